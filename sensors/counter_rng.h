@@ -1,0 +1,50 @@
+#pragma once
+// Counter-based random numbers: every value is a pure function of (seed, stream, frame,
+// counter), so frames rendered in any order, on any number of threads, are identical
+// (pbrt-v4 seeds its samplers the same way: Hash(pixel, seed)). Nothing here has state.
+
+#include <cstdint>
+
+namespace etasim {
+
+/// SplitMix64 finaliser (Steele, Lea & Flood 2014): a bijective avalanche mix of 64 bits.
+inline uint64_t Mix64(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+/// Hash of several 64-bit words, order-sensitive.
+inline uint64_t HashWords(uint64_t a, uint64_t b) { return Mix64(a ^ Mix64(b)); }
+inline uint64_t HashWords(uint64_t a, uint64_t b, uint64_t c) { return HashWords(HashWords(a, b), c); }
+inline uint64_t HashWords(uint64_t a, uint64_t b, uint64_t c, uint64_t d) {
+  return HashWords(HashWords(a, b, c), d);
+}
+
+/// Stable 64-bit hash of a string (FNV-1a then mixed), for naming streams.
+uint64_t HashString(const char* s);
+
+/// Standard normal quantile by table with linear interpolation: 2^12 cells over (0, 1).
+/// Tails are clipped at about +/-3.9 sigma, which is harmless for sensor noise.
+float GaussianFromBits(uint64_t bits);
+
+/// A family of random values for one (seed, stream, frame); index it by counter (pixel) and
+/// channel (which quantity).
+class CounterRng {
+ public:
+  CounterRng(uint64_t seed, uint64_t stream, uint64_t frame) : key_(HashWords(seed, stream, frame)) {}
+  uint64_t Bits(uint64_t counter, uint32_t channel = 0) const {
+    return Mix64(key_ ^ Mix64(counter * 0x100000001b3ull + channel));
+  }
+  /// Uniform in [0, 1).
+  float Uniform(uint64_t counter, uint32_t channel = 0) const {
+    return static_cast<float>(Bits(counter, channel) >> 40) * (1.0f / 16777216.0f);
+  }
+  float Gaussian(uint64_t counter, uint32_t channel = 0) const { return GaussianFromBits(Bits(counter, channel)); }
+
+ private:
+  uint64_t key_;
+};
+
+}  // namespace etasim

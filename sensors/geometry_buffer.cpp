@@ -1,0 +1,349 @@
+#include "sensors/geometry_buffer.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <limits>
+
+namespace etasim {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+const float kNaN = std::numeric_limits<float>::quiet_NaN();
+using Rows = tbb::blocked_range<int>;
+
+// World directions of a tile's 16 camera rays: a 3x3 rotation on SoA arrays (vectorises).
+struct TileDirs {
+  alignas(64) float x[16], y[16], z[16];
+  void Rotate(const Eigen::Matrix3f& R, const CameraRays& rays, int tx, int ty) {
+    const float *cx = rays.x(tx, ty), *cy = rays.y(tx, ty), *cz = rays.z(tx, ty);
+    for (int i = 0; i < 16; ++i) {
+      x[i] = R(0, 0) * cx[i] + R(0, 1) * cy[i] + R(0, 2) * cz[i];
+      y[i] = R(1, 0) * cx[i] + R(1, 1) * cy[i] + R(1, 2) * cz[i];
+      z[i] = R(2, 0) * cx[i] + R(2, 1) * cy[i] + R(2, 2) * cz[i];
+    }
+  }
+};
+
+// Fields of a primary packet that never change within a frame.
+void InitPrimary(RTCRayHit16& rh, const Eigen::Vector3f& o, unsigned mask) {
+  for (int i = 0; i < 16; ++i) {
+    rh.ray.org_x[i] = o.x(), rh.ray.org_y[i] = o.y(), rh.ray.org_z[i] = o.z();
+    rh.ray.mask[i] = mask, rh.ray.flags[i] = 0, rh.ray.time[i] = 0, rh.ray.id[i] = unsigned(i);
+  }
+}
+
+// Per tile: directions, interval and an empty hit (Embree writes the hit fields it finds).
+void FillPrimary(RTCRayHit16& rh, const TileDirs& d) {
+  for (int i = 0; i < 16; ++i) {
+    rh.ray.dir_x[i] = d.x[i], rh.ray.dir_y[i] = d.y[i], rh.ray.dir_z[i] = d.z[i];
+    rh.ray.tnear[i] = 0.0f, rh.ray.tfar[i] = kInf;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+}
+
+void SetShadowRay(RTCRay16& r, int i, const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, float tfar) {
+  r.org_x[i] = o.x(), r.org_y[i] = o.y(), r.org_z[i] = o.z();
+  r.dir_x[i] = d.x(), r.dir_y[i] = d.y(), r.dir_z[i] = d.z();
+  r.tnear[i] = tnear, r.tfar[i] = tfar;
+  r.mask[i] = kMaskOpaque, r.flags[i] = 0, r.time[i] = 0, r.id[i] = unsigned(i);
+}
+
+// Image-space projector shadows (see GeometryPassOptions::Shadows::kEpipolar).
+void EpipolarShadows(const PinholeIntrinsics& K, double baseline, GeometryBuffer& g) {
+  const float fb = static_cast<float>(K.fx * baseline);
+  constexpr float kSlack = 0.05f;  // px: equal projector columns are the same ray, not a shadow
+  tbb::parallel_for(Rows(0, g.height), [&](const Rows& rows) {
+    for (int v = rows.begin(); v < rows.end(); ++v) {
+      float min_up = kInf;
+      for (int u = g.width - 1; u >= 0; --u) {
+        const size_t p = size_t(v) * g.width + u;
+        if (g.range[p] <= 0) continue;
+        const float up = float(u) - fb / g.depth[p];
+        if (min_up < up - kSlack) g.shadowed[p] = 1;
+        min_up = std::min(min_up, up);
+      }
+    }
+  });
+}
+
+// Sun shadow rays in packets of 16: Add() queues a pixel, Flush() casts and stores the sun.
+class SunBatch {
+ public:
+  SunBatch(const RayCaster& caster, GeometryBuffer& g, const Eigen::Vector3f& o_W, const CameraRays& rays,
+           const Eigen::Matrix3f& R_WC, const Eigen::Vector3f& to_sun, float e, uint8_t* state)
+      : caster_(caster), g_(g), o_W_(o_W), rays_(rays), R_WC_(R_WC), to_sun_(to_sun), e_(e), state_(state) {}
+  ~SunBatch() { Flush(); }
+
+  void Add(size_t p, size_t state_index) {
+    const int u = int(p % g_.width), v = int(p / g_.width);
+    const Eigen::Vector3f dir = R_WC_ * rays_.Direction(u, v);
+    const Eigen::Vector3f x = o_W_ + g_.range[p] * dir + 1e-4f * g_.sensed_normal_W[p];
+    SetShadowRay(r_, n_, x, to_sun_, 1e-4f, 1e4f);
+    pixel_[n_] = p;
+    slot_[n_] = state_index;
+    valid_[n_] = -1;
+    if (++n_ == 16) Flush();
+  }
+  void Flush() {
+    if (n_ == 0) return;
+    for (int i = n_; i < 16; ++i) valid_[i] = 0;
+    caster_.Occluded16(valid_, r_);
+    for (int i = 0; i < n_; ++i) {
+      const bool lit = r_.tfar[i] >= 0;
+      const size_t p = pixel_[i];
+      g_.sun[p] = lit ? e_ * g_.sensed_normal_W[p].dot(to_sun_) : 0.0f;
+      if (state_) state_[slot_[i]] = lit ? 1 : 2;
+    }
+    n_ = 0;
+  }
+
+ private:
+  const RayCaster& caster_;
+  GeometryBuffer& g_;
+  Eigen::Vector3f o_W_;
+  const CameraRays& rays_;
+  Eigen::Matrix3f R_WC_;
+  Eigen::Vector3f to_sun_;
+  float e_;
+  uint8_t* state_;
+  alignas(64) RTCRay16 r_;
+  alignas(64) int valid_[16];
+  size_t pixel_[16], slot_[16];
+  int n_ = 0;
+};
+
+void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isometry3d& X_WC, bool adaptive,
+             GeometryBuffer& g) {
+  const Scene& scene = caster.scene();
+  const Eigen::Vector3f to_sun = scene.sun.to_sun.cast<float>();
+  const float e = static_cast<float>(scene.sun.irradiance);
+  const Eigen::Matrix3f R_WC = X_WC.linear().cast<float>();
+  const Eigen::Vector3f o_W = X_WC.translation().cast<float>();
+  const int w = g.width, h = g.height;
+  auto faces_sun = [&](size_t p) { return g.range[p] > 0 && g.sensed_normal_W[p].dot(to_sun) > 0; };
+  if (!adaptive) {
+    tbb::parallel_for(Rows(0, h), [&](const Rows& rows) {
+      SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, nullptr);
+      for (int v = rows.begin(); v < rows.end(); ++v)
+        for (int u = 0; u < w; ++u)
+          if (faces_sun(size_t(v) * w + u)) batch.Add(size_t(v) * w + u, 0);
+    });
+    return;
+  }
+  // Samples at the top-left pixel of every 2x2 block: 0 none, 1 lit, 2 shaded.
+  const int bw = (w + 1) / 2, bh = (h + 1) / 2;
+  std::vector<uint8_t> state(size_t(bw) * bh, 0);
+  tbb::parallel_for(Rows(0, bh), [&](const Rows& rows) {
+    SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, state.data());
+    for (int by = rows.begin(); by < rows.end(); ++by)
+      for (int bx = 0; bx < bw; ++bx) {
+        const size_t p = size_t(2 * by) * w + 2 * bx;
+        if (faces_sun(p)) batch.Add(p, size_t(by) * bw + bx);
+      }
+  });
+  // A block takes its sample's answer when its four pixels are one surface facing the sun and
+  // the neighbouring samples agree; elsewhere (shadow edges, object outlines) every pixel casts.
+  tbb::parallel_for(Rows(0, bh), [&](const Rows& rows) {
+    SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, nullptr);
+    for (int by = rows.begin(); by < rows.end(); ++by)
+      for (int bx = 0; bx < bw; ++bx) {
+        const uint8_t s = state[size_t(by) * bw + bx];
+        const size_t p0 = size_t(2 * by) * w + 2 * bx;
+        bool uniform = s != 0;
+        for (int dy = -1; dy <= 1 && uniform; ++dy)
+          for (int dx = -1; dx <= 1 && uniform; ++dx) {
+            const int nx = bx + dx, ny = by + dy;
+            if (nx >= 0 && ny >= 0 && nx < bw && ny < bh && state[size_t(ny) * bw + nx] != s) uniform = false;
+          }
+        for (int k = 1; k < 4 && uniform; ++k) {
+          const int u = 2 * bx + k % 2, v = 2 * by + k / 2;
+          if (u >= w || v >= h) continue;
+          const size_t p = size_t(v) * w + u;
+          if (!faces_sun(p) || g.sensed_instance[p] != g.sensed_instance[p0]) uniform = false;
+        }
+        for (int k = 1; k < 4; ++k) {
+          const int u = 2 * bx + k % 2, v = 2 * by + k / 2;
+          if (u >= w || v >= h) continue;
+          const size_t p = size_t(v) * w + u;
+          if (!faces_sun(p)) continue;
+          if (uniform)
+            g.sun[p] = s == 1 ? e * g.sensed_normal_W[p].dot(to_sun) : 0.0f;
+          else
+            batch.Add(p, 0);
+        }
+      }
+  });
+}
+
+}  // namespace
+
+void GeometryBuffer::Resize(int w, int h) {
+  width = w, height = h;
+  const size_t n = size();
+  gt_depth.resize(n), instance.resize(n), cls.resize(n), gt_material.resize(n), normal_C.resize(n);
+  range.resize(n), depth.resize(n), cos_incidence.resize(n), material.resize(n), shadowed.resize(n);
+  sun.resize(n), sensed_normal_W.resize(n), sensed_instance.resize(n);
+}
+
+void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isometry3d& X_WC,
+                     const GeometryPassOptions& opt, GeometryBuffer& out) {
+  const PinholeIntrinsics& K = rays.intrinsics();
+  out.Resize(K.width, K.height);
+  const Eigen::Matrix3f R_WC = X_WC.linear().cast<float>();
+  const Eigen::Matrix3f R_CW = R_WC.transpose();
+  const Eigen::Vector3f o_W = X_WC.translation().cast<float>();
+  const Eigen::Vector3f proj_W = (X_WC * opt.projector_C).cast<float>();
+  const Scene& scene = caster.scene();
+  const bool shadow_rays = opt.shadows == GeometryPassOptions::Shadows::kRays;
+  std::vector<uint8_t> glass(scene.materials.size());
+  for (size_t i = 0; i < glass.size(); ++i) glass[i] = scene.materials.at(MaterialId(i)).IsGlass();
+
+  tbb::parallel_for(Rows(0, rays.tiles_y()), [&](const Rows& tile_rows) {
+    alignas(64) RTCRayHit16 rh;
+    alignas(64) RTCRayHit16 behind;
+    alignas(64) RTCRay16 shadow;
+    alignas(64) int sensed_valid[16];
+    alignas(64) int glass_valid[16];
+    TileDirs d;
+    InitPrimary(rh, o_W, kMaskAll);
+    InitPrimary(behind, o_W, kMaskOpaque);
+    // Raw pointers: stores through uint8_t would otherwise make the compiler reload every
+    // vector's data pointer after each one (char stores may alias anything).
+    float* const gt_depth = out.gt_depth.data();
+    InstanceId* const instance = out.instance.data();
+    uint8_t* const cls = out.cls.data();
+    MaterialId* const gt_material = out.gt_material.data();
+    Eigen::Vector3f* const normal_C = out.normal_C.data();
+    float* const range = out.range.data();
+    float* const depth = out.depth.data();
+    float* const cos_incidence = out.cos_incidence.data();
+    MaterialId* const material = out.material.data();
+    uint8_t* const shadowed = out.shadowed.data();
+    float* const sun = out.sun.data();
+    Eigen::Vector3f* const sensed_normal = out.sensed_normal_W.data();
+    InstanceId* const sensed_instance = out.sensed_instance.data();
+    const uint8_t* const is_glass = glass.data();
+    for (int ty = tile_rows.begin(); ty < tile_rows.end(); ++ty) {
+      // Shadow and sun flags of this band of rows start clear (contiguous: one memset each).
+      const size_t row0 = size_t(ty) * CameraRays::kTile * K.width;
+      const size_t row1 = std::min(out.size(), row0 + size_t(CameraRays::kTile) * K.width);
+      std::fill(shadowed + row0, shadowed + row1, 0);
+      std::fill(sun + row0, sun + row1, 0.0f);
+      for (int tx = 0; tx < rays.tiles_x(); ++tx) {
+        const int* valid = rays.valid(tx, ty);
+        const float* dz_C = rays.z(tx, ty);
+        d.Rotate(R_WC, rays, tx, ty);
+        FillPrimary(rh, d);
+        caster.Intersect16(valid, rh);
+
+        // Sensed surface of lane i is written by Sense(); first surfaces here, in one sweep.
+        auto sense = [&](int i, const HitRecord& h) {
+          const size_t p = rays.Pixel(tx, ty, i);
+          const Eigen::Vector3f dir_W(d.x[i], d.y[i], d.z[i]);
+          range[p] = h.t;
+          depth[p] = h.t * dz_C[i];
+          cos_incidence[p] = std::max(0.0f, -h.normal_W.dot(dir_W));
+          material[p] = h.material;
+          sensed_normal[p] = h.normal_W;
+          sensed_instance[p] = h.instance;
+          sensed_valid[i] = -1;
+          if (shadow_rays) {
+            const Eigen::Vector3f start = o_W + h.t * dir_W + 1e-4f * h.normal_W;
+            SetShadowRay(shadow, i, start, proj_W - start, 1e-4f, 1.0f - 1e-4f);
+          }
+        };
+        auto sense_nothing = [&](size_t p) {
+          range[p] = 0.0f, depth[p] = kNaN, cos_incidence[p] = 0.0f, material[p] = 0;
+          sensed_normal[p].setZero();
+          sensed_instance[p] = 0;
+        };
+        bool any_glass = false;
+        for (int i = 0; i < 16; ++i) {
+          sensed_valid[i] = glass_valid[i] = 0;
+          if (!valid[i]) continue;
+          const size_t p = rays.Pixel(tx, ty, i);
+          HitRecord h = caster.Decode(rh, i);
+          if (!h.hit) {
+            gt_depth[p] = kNaN, instance[p] = 0, cls[p] = 0, gt_material[p] = 0;
+            normal_C[p].setZero();
+            sense_nothing(p);
+            continue;
+          }
+          if (h.normal_W.x() * d.x[i] + h.normal_W.y() * d.y[i] + h.normal_W.z() * d.z[i] > 0) h.normal_W = -h.normal_W;
+          gt_depth[p] = h.t * dz_C[i];
+          instance[p] = h.instance;
+          cls[p] = static_cast<uint8_t>(h.cls);
+          gt_material[p] = h.material;
+          normal_C[p] = R_CW * h.normal_W;
+          if (is_glass[h.material]) {
+            any_glass = true;  // the pattern passes the pane: what is behind it is measured
+            glass_valid[i] = -1;
+            sense_nothing(p);
+          } else {
+            sense(i, h);
+          }
+        }
+        if (any_glass) {
+          FillPrimary(behind, d);
+          for (int i = 0; i < 16; ++i)
+            if (glass_valid[i]) behind.ray.tnear[i] = rh.ray.tfar[i] + 1e-4f;
+          caster.Intersect16(glass_valid, behind);
+          for (int i = 0; i < 16; ++i) {
+            if (!glass_valid[i] || behind.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+            HitRecord h = caster.Decode(behind, i);
+            if (h.normal_W.x() * d.x[i] + h.normal_W.y() * d.y[i] + h.normal_W.z() * d.z[i] > 0) h.normal_W = -h.normal_W;
+            sense(i, h);
+          }
+        }
+        if (shadow_rays) {
+          for (int i = 0; i < 16; ++i)
+            if (!sensed_valid[i]) SetShadowRay(shadow, i, o_W, Eigen::Vector3f::UnitZ(), 0.0f, 0.0f);
+          caster.Occluded16(sensed_valid, shadow);
+          for (int i = 0; i < 16; ++i)
+            if (sensed_valid[i] && shadow.tfar[i] < 0) shadowed[rays.Pixel(tx, ty, i)] = 1;
+        }
+      }
+    }
+  });
+  if (opt.shadows == GeometryPassOptions::Shadows::kEpipolar) EpipolarShadows(K, opt.projector_C.x(), out);
+  if (opt.sunlight && scene.sun.irradiance > 0) SunPass(caster, rays, X_WC, opt.adaptive_sun, out);
+}
+
+void RunRawCast(const RayCaster& caster, const CameraRays& rays, const Eigen::Isometry3d& X_WC,
+                const Eigen::Vector3d& projector_C, std::vector<float>& depth_out) {
+  const PinholeIntrinsics& K = rays.intrinsics();
+  depth_out.resize(size_t(K.width) * K.height);
+  const Eigen::Matrix3f R_WC = X_WC.linear().cast<float>();
+  const Eigen::Vector3f o_W = X_WC.translation().cast<float>();
+  const Eigen::Vector3f proj_W = (X_WC * projector_C).cast<float>();
+  tbb::parallel_for(Rows(0, rays.tiles_y()), [&](const Rows& tile_rows) {
+    alignas(64) RTCRayHit16 rh;
+    alignas(64) RTCRay16 shadow;
+    alignas(64) int hit_valid[16];
+    TileDirs d;
+    InitPrimary(rh, o_W, kMaskOpaque);
+    for (int ty = tile_rows.begin(); ty < tile_rows.end(); ++ty)
+      for (int tx = 0; tx < rays.tiles_x(); ++tx) {
+        const int* valid = rays.valid(tx, ty);
+        d.Rotate(R_WC, rays, tx, ty);
+        FillPrimary(rh, d);
+        caster.Intersect16(valid, rh);
+        for (int i = 0; i < 16; ++i) {
+          hit_valid[i] = valid[i] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID ? -1 : 0;
+          const float t = hit_valid[i] ? rh.ray.tfar[i] : 0.0f;
+          const Eigen::Vector3f x(o_W.x() + t * d.x[i], o_W.y() + t * d.y[i], o_W.z() + t * d.z[i]);
+          SetShadowRay(shadow, i, x, proj_W - x, 1e-4f, 1.0f - 1e-4f);
+        }
+        caster.Occluded16(hit_valid, shadow);
+        const float* dz_C = rays.z(tx, ty);
+        for (int i = 0; i < 16; ++i)
+          if (valid[i])
+            depth_out[rays.Pixel(tx, ty, i)] = hit_valid[i] && shadow.tfar[i] >= 0 ? rh.ray.tfar[i] * dz_C[i] : kNaN;
+      }
+  });
+}
+
+}  // namespace etasim

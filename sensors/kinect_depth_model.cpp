@@ -1,0 +1,288 @@
+#include "sensors/kinect_depth_model.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace etasim {
+namespace {
+
+const float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+// Noise channels of the frame's stream; fixed so streams never overlap between quantities.
+// kPixel's 64 bits feed three draws: speckle (bits 52..63 + 28..51), white noise (bits 0..27
+// via a second table cell) and the edge coin; kLattice seeds the correlated field.
+enum Channel : uint32_t { kPixel = 1, kLattice = 2, kEdge = 4 };
+
+using RowRange = tbb::blocked_range<int>;
+
+// acos to ~7e-5 rad (Abramowitz & Stegun 4.4.45), for x in [0, 1].
+inline float FastAcos(float x) {
+  return std::sqrt(1.0f - x) * (1.5707288f + x * (-0.2121144f + x * (0.0742610f - 0.0187293f * x)));
+}
+
+// Marks every pixel within `r` (Chebyshev distance) of a flagged pixel. Rows are dilated by
+// runs, then each output row ORs the 2r+1 dilated rows around it, 64 pixels per word.
+void Dilate(std::vector<uint8_t>& flags, std::vector<uint64_t>& rows_bits, int w, int h, int r) {
+  const int words = (w + 63) / 64;
+  rows_bits.assign(size_t(words) * h, 0);
+  tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
+    for (int v = rows.begin(); v < rows.end(); ++v) {
+      uint64_t* bits = &rows_bits[size_t(v) * words];
+      const uint8_t* f = &flags[size_t(v) * w];
+      for (int u = 0; u < w; ++u) {
+        if (!f[u]) continue;
+        const int lo = std::max(0, u - r), hi = std::min(w - 1, u + r);
+        for (int x = lo; x <= hi; ++x) bits[x >> 6] |= uint64_t(1) << (x & 63);
+      }
+    }
+  });
+  tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
+    std::vector<uint64_t> acc(words);
+    for (int v = rows.begin(); v < rows.end(); ++v) {
+      std::fill(acc.begin(), acc.end(), 0);
+      for (int vv = std::max(0, v - r); vv <= std::min(h - 1, v + r); ++vv)
+        for (int k = 0; k < words; ++k) acc[k] |= rows_bits[size_t(vv) * words + k];
+      uint8_t* f = &flags[size_t(v) * w];
+      for (int u = 0; u < w; ++u) f[u] = (acc[u >> 6] >> (u & 63)) & 1;
+    }
+  });
+}
+
+// Working memory reused across frames by each thread: fresh allocations of a few MB per frame
+// cost more in page faults than the model itself.
+struct Scratch {
+  std::vector<float> disp, disp2, sdisp, snr;
+  std::vector<uint8_t> band;
+  std::vector<uint64_t> band_bits;
+  std::vector<uint32_t> sat;  ///< summed-area table of returning pixels
+  std::vector<float> lattice;
+};
+
+Scratch& ThreadScratch() {
+  thread_local Scratch s;
+  return s;
+}
+
+}  // namespace
+
+double NguyenAxialSigma(const KinectOptions& o, double z, double theta) {
+  const double half_pi = std::numbers::pi / 2;
+  const double th = std::min(theta, half_pi - 0.02);  // the model diverges at 90 degrees
+  const double zc = z - o.nguyen_c;
+  return o.nguyen_a + o.nguyen_b * zc * zc + o.nguyen_d / std::sqrt(z) * th * th / ((half_pi - th) * (half_pi - th));
+}
+
+void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& materials, const KinectOptions& o,
+                           const CounterRng& rng, cv::Mat& depth_out, cv::Mat* ir_out, KinectSignals* signals) {
+  const int w = g.width, h = g.height;
+  const size_t n = g.size();
+  const float fb = static_cast<float>(o.intrinsics.fx * o.baseline);
+  const float steps = static_cast<float>(o.subpixel_steps);
+  const float q2_12 = 1.0f / (steps * steps * 12.0f);  // variance of uniform quantisation
+  Scratch& S = ThreadScratch();
+  S.disp.resize(n), S.sdisp.resize(n), S.snr.resize(n), S.band.resize(n);
+
+  std::vector<float> rho(materials.size()), gloss(materials.size()), transparency(materials.size());
+  for (size_t i = 0; i < materials.size(); ++i) {
+    const Material& m = materials.at(MaterialId(i));
+    rho[i] = static_cast<float>(m.ir_reflectance);
+    gloss[i] = static_cast<float>(m.glossiness);
+    transparency[i] = m.IsGlass() ? static_cast<float>(m.transparency) : 1.0f;
+  }
+  const float read2 = static_cast<float>(o.read_noise * o.read_noise);
+  const float inv_lobe2 = static_cast<float>(1.0 / (2 * o.specular_lobe * o.specular_lobe));
+  const float lobe_cut = static_cast<float>(4 * o.specular_lobe);
+  const float signal_1m = static_cast<float>(o.signal_1m), sun_gain = static_cast<float>(o.sun_gain);
+  const float speckle_sigma = static_cast<float>(o.speckle_sigma), snr_min = static_cast<float>(o.snr_threshold);
+  const float snr_ref = static_cast<float>(o.snr_reference);
+  const float zmin = static_cast<float>(o.min_range), zmax = static_cast<float>(o.max_range);
+  const float na = float(o.nguyen_a), nb = float(o.nguyen_b), nc = float(o.nguyen_c), nd = float(o.nguyen_d);
+  const bool want_snr = signals != nullptr;
+
+  // Returned speckle signal and sun pedestal of pixel p (electrons per window).
+  auto signal_of = [&](size_t p, float theta, float* ambient) {
+    const MaterialId m = g.material[p];
+    const float c = std::min(1.0f, g.cos_incidence[p]);
+    const float tr = transparency[g.gt_material[p]];
+    float ret = (1 - gloss[m]) * c;
+    if (gloss[m] > 0 && theta < lobe_cut) ret += gloss[m] * std::exp(-theta * theta * inv_lobe2);
+    const float r = g.range[p];
+    *ambient = sun_gain * rho[m] * tr * g.sun[p];
+    return signal_1m * rho[m] * tr * tr * ret / (r * r);
+  };
+
+  // Pass 1: which pixels return enough dots (range, projector shadow, speckle SNR with the
+  // sun's shot noise), their clean disparity and their noise sigma.
+  tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
+    for (int v = rows.begin(); v < rows.end(); ++v)
+      for (int u = 0; u < w; ++u) {
+        const size_t p = size_t(v) * w + u;
+        S.disp[p] = kNaN;
+        S.snr[p] = 0.0f;
+        const float z = g.depth[p];
+        if (g.range[p] <= 0 || ((g.shadowed[p] || !(z >= zmin && z <= zmax)) && !want_snr)) continue;
+        const float theta = FastAcos(std::min(1.0f, g.cos_incidence[p]));
+        float a;
+        const float s = signal_of(p, theta, &a);
+        const uint64_t bits = rng.Bits(p, kPixel);
+        const float sm = s * std::max(0.05f, 1.0f + speckle_sigma * GaussianFromBits(bits));
+        const float k = sm / std::sqrt(read2 + sm + a);
+        S.snr[p] = k;
+        if (g.shadowed[p] || k < snr_min || !(z >= zmin && z <= zmax)) continue;
+        S.disp[p] = fb / z;
+        // Nguyen et al. 2012 eq. 4 in disparity units, net of the quantisation's own variance.
+        const float th = std::min(theta, 1.55f), zc = z - nc, q = th / (1.5707963f - th);
+        const float sz = na + nb * zc * zc + nd / std::sqrt(z) * q * q;
+        const float sd_total = sz * fb / (z * z);
+        float sd = std::sqrt(std::max(0.0f, sd_total * sd_total - q2_12));
+        if (k < snr_ref) sd *= snr_ref / k;
+        S.sdisp[p] = sd;
+      }
+  });
+
+  // Pass 2: the 9x9 matching window. (a) Holes: a pixel whose window holds too few returning
+  // pixels drops out, counted exactly with a summed-area table. (b) Depth edges: pixels within
+  // half a window of a disparity jump take the dominant surface, a mix, or drop out.
+  const int r = o.window_px / 2;
+  const float jump = static_cast<float>(o.edge_jump_px);
+  const std::vector<float>& disp = S.disp;
+  S.sat.resize(size_t(w + 1) * (h + 1));
+  for (int u = 0; u <= w; ++u) S.sat[u] = 0;
+  for (int v = 0; v < h; ++v) {
+    uint32_t row_sum = 0;
+    S.sat[size_t(v + 1) * (w + 1)] = 0;
+    for (int u = 0; u < w; ++u) {
+      row_sum += !std::isnan(disp[size_t(v) * w + u]);
+      S.sat[size_t(v + 1) * (w + 1) + u + 1] = S.sat[size_t(v) * (w + 1) + u + 1] + row_sum;
+    }
+  }
+  tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
+    for (int v = rows.begin(); v < rows.end(); ++v)
+      for (int u = 0; u < w; ++u) {
+        const size_t p = size_t(v) * w + u;
+        const float d = disp[p];
+        auto jumps = [&](size_t q) { return !std::isnan(disp[q]) && std::abs(d - disp[q]) > jump; };
+        S.band[p] = !std::isnan(d) && ((u + 1 < w && jumps(p + 1)) || (v + 1 < h && jumps(p + w)));
+      }
+  });
+  Dilate(S.band, S.band_bits, w, h, r);
+  S.disp2 = S.disp;
+  const int stride = r >= 2 ? 2 : 1;  // sample the window on a stride-2 lattice: 25 of 81 taps
+  tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
+    for (int v = rows.begin(); v < rows.end(); ++v)
+      for (int u = 0; u < w; ++u) {
+        const size_t p = size_t(v) * w + u;
+        const float d = disp[p];
+        if (std::isnan(d)) continue;
+        const int u0 = std::max(0, u - r), u1 = std::min(w, u + r + 1), v0 = std::max(0, v - r), v1 = std::min(h, v + r + 1);
+        const auto at = [&](int uu, int vv) { return S.sat[size_t(vv) * (w + 1) + uu]; };
+        const uint32_t filled = at(u1, v1) - at(u0, v1) - at(u1, v0) + at(u0, v0);
+        if (filled < o.min_window_fill * double((u1 - u0) * (v1 - v0))) {
+          S.disp2[p] = kNaN;  // too few dots in the window: hole
+          continue;
+        }
+        if (!S.band[p]) continue;
+        int valid = 0, own = 0;
+        float other_sum = 0;
+        for (int vv = v0 + (v - v0) % stride; vv < v1; vv += stride)
+          for (int uu = u0 + (u - u0) % stride; uu < u1; uu += stride) {
+            const float e = disp[size_t(vv) * w + uu];
+            if (std::isnan(e)) continue;
+            ++valid;
+            if (std::abs(e - d) <= 0.5f * jump) ++own;
+            else other_sum += e;
+          }
+        const float f_own = float(own) / float(std::max(valid, 1));
+        if (f_own >= 0.65f) continue;
+        const float other = other_sum / float(valid - own);
+        if (f_own <= 0.35f) {
+          S.disp2[p] = other;  // the window locks on the dominant surface: the edge moves
+        } else if (rng.Uniform(p, kEdge) < 0.5f) {
+          S.disp2[p] = kNaN;  // ambiguous match rejected
+        } else {
+          S.disp2[p] = f_own * d + (1 - f_own) * other;  // mixed ("flying") pixel
+        }
+      }
+  });
+
+  // Pass 3: spatially correlated disparity noise, then quantisation to 1/steps px.
+  const int L = o.correlation_px;
+  const int lw = w / L + 2, lh = h / L + 2;
+  S.lattice.resize(size_t(lw) * lh);
+  for (size_t i = 0; i < S.lattice.size(); ++i) S.lattice[i] = rng.Gaussian(i, kLattice);
+  // Bilinear interpolation of unit-variance nodes has variance sum(w^2) < 1; normalise it.
+  std::vector<float> norm(size_t(L) * L);
+  for (int j = 0; j < L; ++j)
+    for (int i = 0; i < L; ++i) {
+      const float fx = (i + 0.5f) / L, fy = (j + 0.5f) / L;
+      const float w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+      norm[size_t(j) * L + i] = 1.0f / std::sqrt(w00 * w00 + w10 * w10 + w01 * w01 + w11 * w11);
+    }
+  const float cf = std::sqrt(static_cast<float>(o.correlated_fraction));
+  const float wf = std::sqrt(1.0f - static_cast<float>(o.correlated_fraction));
+  depth_out.create(h, w, CV_32F);
+  tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
+    for (int v = rows.begin(); v < rows.end(); ++v) {
+      float* row = depth_out.ptr<float>(v);
+      const int ly = v / L, jy = v % L;
+      const float fy = (jy + 0.5f) / L;
+      for (int u = 0; u < w; ++u) {
+        const size_t p = size_t(v) * w + u;
+        const float d = S.disp2[p];
+        if (std::isnan(d)) {
+          row[u] = kNaN;
+          continue;
+        }
+        const int lx = u / L, ix = u % L;
+        const float fx = (ix + 0.5f) / L;
+        const float* l0 = &S.lattice[size_t(ly) * lw + lx];
+        const float* l1 = l0 + lw;
+        const float lat = ((1 - fx) * (1 - fy) * l0[0] + fx * (1 - fy) * l0[1] + (1 - fx) * fy * l1[0] + fx * fy * l1[1]) *
+                          norm[size_t(jy) * L + ix];
+        // The white part reuses the pixel's hash: its low 28 bits are independent of the
+        // speckle draw's high bits.
+        const uint64_t bits = rng.Bits(p, kPixel);
+        const float white = GaussianFromBits(bits << 36 | (bits >> 28 & 0xfffffffull));
+        const float k = std::nearbyint((d + S.sdisp[p] * (cf * lat + wf * white)) * steps);
+        const float z = k >= 1 ? fb * steps / k : kNaN;
+        row[u] = z >= zmin && z <= zmax ? z : kNaN;
+      }
+    }
+  });
+
+  if (ir_out) {
+    // IR image: the dot pattern is fixed in projector coordinates, so a surface at disparity d
+    // shows it shifted by d (u_projector = u - d); sunlight adds a flat pedestal.
+    ir_out->create(h, w, CV_16U);
+    tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
+      for (int v = rows.begin(); v < rows.end(); ++v) {
+        uint16_t* row = ir_out->ptr<uint16_t>(v);
+        for (int u = 0; u < w; ++u) {
+          const size_t p = size_t(v) * w + u;
+          if (g.range[p] <= 0) {
+            row[u] = 0;
+            continue;
+          }
+          float a;
+          const float s = signal_of(p, FastAcos(std::min(1.0f, g.cos_incidence[p])), &a);
+          const float d = g.shadowed[p] ? 0.0f : fb / std::max(g.depth[p], 0.05f);
+          const int up = static_cast<int>(std::floor(u - d));
+          const bool dot = !g.shadowed[p] && (Mix64(uint64_t(uint32_t(up)) * 0x9e37u + uint64_t(v) * 0x85ebca6bu) & 0xff) < 28;
+          const float value = (dot ? 8.0f * s : 0.0f) + a + 2.0f;
+          row[u] = static_cast<uint16_t>(std::min(65535.0f, value * 4.0f));
+        }
+      }
+    });
+  }
+  if (signals) {
+    signals->snr = cv::Mat(h, w, CV_32F, S.snr.data()).clone();
+    signals->disparity = cv::Mat(h, w, CV_32F, S.disp2.data()).clone();
+  }
+}
+
+}  // namespace etasim

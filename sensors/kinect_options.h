@@ -1,0 +1,85 @@
+#pragma once
+// Parameters of the Kinect v1 model (sensors/README.md explains the model). Every default
+// cites where it comes from; Validate() rejects bad values once, naming the field.
+
+#include <string>
+
+#include "sensors/pinhole.h"
+
+namespace etasim {
+
+struct KinectOptions {
+  // --- Geometry ----------------------------------------------------------------------------
+  /** IR camera intrinsics: 640x480, f = 580 px (Khoshelham & Elberink 2012 calibrated
+      f = 585.6 px; Smisek et al. 2011 580.6 px), principal point at the centre. */
+  PinholeIntrinsics intrinsics{};
+  /** Projector-camera baseline along +x of the IR camera, m (Khoshelham & Elberink 2012). */
+  double baseline = 0.075;
+  /** Closest and farthest reported depth, m (Microsoft Kinect for Windows spec: 0.8-4.0 m
+      default range; readings exist to ~6 m but degrade, seed 000/001). */
+  double min_range = 0.8;
+  double max_range = 4.0;
+
+  // --- Disparity -----------------------------------------------------------------------------
+  /** Sub-pixel steps of the disparity: 8, i.e. 1/8 px (Khoshelham & Elberink 2012;
+      Konolige & Mihelich, ROS kinect_calibration): output depths lie on that ladder. */
+  int subpixel_steps = 8;
+  /** Axial noise from Nguyen, Izadi & Lovell 2012 (3DIMPVT), eq. 4:
+      sigma_z = a + b (z - c)^2 + d / sqrt(z) * theta^2 / (pi/2 - theta)^2 (m), converted to
+      disparity and net of quantisation, so the measured sigma of the output matches it. */
+  double nguyen_a = 0.0012;
+  double nguyen_b = 0.0019;
+  double nguyen_c = 0.4;
+  double nguyen_d = 0.0001;
+  /** Spatial correlation of the disparity noise: a lattice of this spacing (px), bilinearly
+      interpolated, carries `correlated_fraction` of the variance (the 9x9 matching window
+      correlates neighbouring estimates). */
+  int correlation_px = 4;
+  double correlated_fraction = 0.7;
+
+  // --- Matching window -----------------------------------------------------------------------
+  /** Correlation window of the speckle matcher, px (9x9: Konolige & Mihelich). */
+  int window_px = 9;
+  /** Disparity spread inside the window (px) above which the window straddles an edge. */
+  double edge_jump_px = 1.5;
+  /** Fraction of valid pixels a window needs, else the pixel drops out (too few dots). */
+  double min_window_fill = 0.4;
+
+  // --- Signal and sunlight --------------------------------------------------------------------
+  /** Returned speckle signal for reflectance 1, normal incidence, 1 m, in electrons per
+      window: S = signal_1m * rho * cos(theta) / r^2 (Lambertian return of a point projector).
+      Calibrated so a 0.45 grey floor seen from 1 m height stays valid to ~4 m indoors. */
+  double signal_1m = 10000.0;
+  /** Read noise, electrons. */
+  double read_noise = 5.0;
+  /** Ambient electrons per (W/m^2 of sun on the surface) per unit reflectance: sunlight in
+      the 830 nm band through the band-pass filter. Calibrated so sunlit floor beyond ~3 m
+      vanishes at full sun (~1000 W/m^2) and survives close by, as the seeds report. */
+  double sun_gain = 10.0;
+  /** Relative spread of the returned dot energy inside a window (speckle statistics). */
+  double speckle_sigma = 0.3;
+  /** A pixel survives where S / sqrt(read^2 + S + A) >= snr_threshold. */
+  double snr_threshold = 4.0;
+  /** Below this SNR disparity noise grows as snr_reference / SNR. */
+  double snr_reference = 8.0;
+  /** Angular width of the specular lobe of glossy surfaces, rad. */
+  double specular_lobe = 0.15;
+
+  // --- Other channels ------------------------------------------------------------------------
+  bool render_ir = true;
+  bool render_rgb = true;
+  bool render_player = true;
+  /** Player mask: people farther than this are not segmented (SDK tracking range, m). */
+  double player_max_range = 4.0;
+  /** Player mask: probability of losing a boundary pixel of a person. */
+  double player_edge_miss = 0.5;
+  /** Player mask: people with fewer pixels than this (at 640x480) are not reported. */
+  int player_min_pixels = 600;
+  /** Accelerometer white noise, m/s^2 (Kinect v1 accelerometer: ~1 degree accuracy). */
+  double accel_noise = 0.03;
+
+  /// Throws std::invalid_argument listing every bad field with its value.
+  void Validate() const;
+};
+
+}  // namespace etasim

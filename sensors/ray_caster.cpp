@@ -1,0 +1,179 @@
+#include "sensors/ray_caster.h"
+
+#include <cmath>
+#include <limits>
+
+namespace etasim {
+namespace {
+
+// Uploads a mesh as an Embree triangle geometry into `scene`; returns its geomID.
+unsigned AddTriangles(const EmbreeDevice& device, RTCScene scene, const TriangleMesh& mesh, unsigned mask) {
+  RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                        3 * sizeof(float), mesh.vertices.size()));
+  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                             3 * sizeof(unsigned), mesh.triangles.size()));
+  device.Check("allocating geometry buffers");
+  for (size_t i = 0; i < mesh.vertices.size(); ++i)
+    for (int k = 0; k < 3; ++k) v[3 * i + k] = mesh.vertices[i][k];
+  for (size_t i = 0; i < mesh.triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) idx[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
+  rtcSetGeometryMask(g, mask);
+  rtcCommitGeometry(g);
+  const unsigned id = rtcAttachGeometry(scene, g);
+  rtcReleaseGeometry(g);
+  device.Check("attaching triangle geometry");
+  return id;
+}
+
+std::vector<Eigen::Vector3f> TriangleNormals(const TriangleMesh& m) {
+  std::vector<Eigen::Vector3f> n(m.triangles.size());
+  for (size_t i = 0; i < n.size(); ++i) {
+    const auto& t = m.triangles[i];
+    const Eigen::Vector3f c = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
+    const float len = c.norm();
+    n[i] = len > 0 ? Eigen::Vector3f(c / len) : Eigen::Vector3f::UnitZ();  // degenerate: any unit vector
+  }
+  return n;
+}
+
+unsigned MaskOf(const Scene& scene, MaterialId m) {
+  return scene.materials.at(m).IsGlass() ? kMaskGlass : kMaskOpaque;
+}
+
+}  // namespace
+
+SceneGeometry::SceneGeometry(std::shared_ptr<const Scene> scene, int threads)
+    : scene_(std::move(scene)),
+      device_(std::make_unique<EmbreeDevice>(threads > 0 ? "threads=" + std::to_string(threads) : "")) {
+  static_scene_.reset(rtcNewScene(device_->get()));
+  rtcSetSceneBuildQuality(static_scene_.get(), RTC_BUILD_QUALITY_HIGH);
+  for (const auto& m : scene_->static_meshes) {
+    const unsigned id = AddTriangles(*device_, static_scene_.get(), m.mesh, MaskOf(*scene_, m.material));
+    if (id >= static_labels_.size()) static_labels_.resize(id + 1), static_normals_.resize(id + 1);
+    static_labels_[id] = {m.instance, m.cls, m.material};
+    static_normals_[id] = TriangleNormals(m.mesh);
+  }
+  rtcCommitScene(static_scene_.get());
+  device_->Check("building the static scene");
+
+  for (size_t a = 0; a < scene_->actors.size(); ++a) {
+    const Actor& actor = *scene_->actors[a];
+    for (size_t p = 0; p < actor.parts().size(); ++p) {
+      const ActorPart& part = actor.parts()[p];
+      ScenePtr s(rtcNewScene(device_->get()));
+      AddTriangles(*device_, s.get(), part.mesh, MaskOf(*scene_, part.material));
+      rtcCommitScene(s.get());
+      device_->Check("building an actor part");
+      parts_.push_back({a, p, s.get(), {actor.instance(), actor.cls(), part.material}, TriangleNormals(part.mesh)});
+      part_scenes_.push_back(std::move(s));
+    }
+  }
+}
+
+SceneGeometry::~SceneGeometry() {
+  parts_.clear();
+  part_scenes_.clear();
+  static_scene_.reset();
+}
+
+RayCaster::RayCaster(std::shared_ptr<const SceneGeometry> geometry) : geometry_(std::move(geometry)) {
+  const EmbreeDevice& dev = geometry_->device();
+  top_.reset(rtcNewScene(dev.get()));
+  // Top level holds only a few instances; rebuilding it per tick is microseconds.
+  rtcSetSceneFlags(top_.get(), RTC_SCENE_FLAG_DYNAMIC);
+  rtcSetSceneBuildQuality(top_.get(), RTC_BUILD_QUALITY_LOW);
+  auto add_instance = [&](RTCScene child) {
+    RTCGeometry g = rtcNewGeometry(dev.get(), RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(g, child);
+    const float identity[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+    rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, identity);
+    rtcCommitGeometry(g);
+    const unsigned id = rtcAttachGeometry(top_.get(), g);
+    instances_.emplace_back(g);
+    dev.Check("creating an instance");
+    return id;
+  };
+  static_instance_id_ = add_instance(geometry_->static_scene_.get());
+  for (size_t i = 0; i < geometry_->parts_.size(); ++i) {
+    const unsigned id = add_instance(geometry_->parts_[i].scene);
+    part_instance_ids_.push_back(id);
+    if (id >= part_of_instance_.size()) part_of_instance_.resize(id + 1, -1);
+    part_of_instance_[id] = static_cast<int>(i);
+  }
+  part_rotation_.assign(geometry_->parts_.size(), Eigen::Matrix3f::Identity());
+  SetTime(0.0);
+}
+
+RayCaster::~RayCaster() {
+  instances_.clear();
+  top_.reset();
+}
+
+void RayCaster::SetTime(double t) {
+  time_ = t;
+  const Scene& scene = geometry_->scene();
+  std::vector<Eigen::Isometry3f> poses;
+  size_t next = 0;
+  for (size_t a = 0; a < scene.actors.size(); ++a) {
+    scene.actors[a]->PartPoses(t, poses);
+    for (size_t p = 0; p < poses.size(); ++p, ++next) {
+      const Eigen::Matrix4f M = poses[p].matrix();  // column-major: exactly Embree's 3x4 layout + row 4
+      RTCGeometry g = rtcGetGeometry(top_.get(), part_instance_ids_[next]);
+      rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, M.data());
+      rtcCommitGeometry(g);
+      part_rotation_[next] = poses[p].linear();
+    }
+  }
+  rtcCommitScene(top_.get());
+  geometry_->device().Check("updating actor poses");
+}
+
+void RayCaster::Intersect16(const int* valid, RTCRayHit16& rayhit) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect16(valid, top_.get(), &ctx, &rayhit);
+}
+
+void RayCaster::Occluded16(const int* valid, RTCRay16& ray) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  // Keep the default (incoherent) traversal here: Embree 3.13.5's coherent packet path never
+  // returned on shadow packets from a wall towards the projector (seen on the default
+  // scenario; the same rays as single rays or incoherent packets finish in microseconds).
+  rtcOccluded16(valid, top_.get(), &ctx, &ray);
+}
+
+HitRecord RayCaster::Cast(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, float tfar,
+                          unsigned mask) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh;
+  rh.ray.org_x = o.x(), rh.ray.org_y = o.y(), rh.ray.org_z = o.z();
+  rh.ray.dir_x = d.x(), rh.ray.dir_y = d.y(), rh.ray.dir_z = d.z();
+  rh.ray.tnear = tnear, rh.ray.tfar = tfar;
+  rh.ray.mask = mask, rh.ray.flags = 0, rh.ray.time = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(top_.get(), &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
+  HitRecord h = Label(rh.hit.instID[0], rh.hit.geomID, rh.hit.primID);
+  h.t = rh.ray.tfar;
+  return h;
+}
+
+bool RayCaster::Occluded(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, float tfar,
+                         unsigned mask) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRay r;
+  r.org_x = o.x(), r.org_y = o.y(), r.org_z = o.z();
+  r.dir_x = d.x(), r.dir_y = d.y(), r.dir_z = d.z();
+  r.tnear = tnear, r.tfar = tfar;
+  r.mask = mask, r.flags = 0, r.time = 0;
+  rtcOccluded1(top_.get(), &ctx, &r);
+  return r.tfar < 0;  // Embree sets tfar = -inf on occlusion
+}
+
+}  // namespace etasim

@@ -1,0 +1,124 @@
+#pragma once
+// Ray casting of a Scene with Embree 3. SceneGeometry holds what never changes (the static
+// meshes in one BVH, each actor part in its own); a RayCaster instances them into a small
+// top-level scene and moves the actor instances with SetTime(), so people walk without any
+// rebuild of the static BVH. RayCasters are cheap: one per thread or walker shares one
+// SceneGeometry.
+
+#include <embree3/rtcore.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "scenes/scene.h"
+#include "sensors/embree_device.h"
+
+namespace etasim {
+
+/// Ray masks: glass is its own class so the IR pattern and sun rays can pass it.
+enum RayMask : unsigned { kMaskOpaque = 1u, kMaskGlass = 2u, kMaskAll = 0xffffffffu };
+
+/// What a ray hit, with labels; `hit` false when it escaped.
+struct HitRecord {
+  bool hit = false;
+  float t = 0.0f;                    ///< distance along the (unit) ray direction, m.
+  Eigen::Vector3f normal_W{0, 0, 1};  ///< unit geometric normal, world frame, not yet faced.
+  InstanceId instance = 0;
+  SemanticClass cls = SemanticClass::kNone;
+  MaterialId material = 0;
+};
+
+class SceneGeometry {
+ public:
+  /// Builds the BVHs. Embree uses `threads` build threads (0 = all).
+  explicit SceneGeometry(std::shared_ptr<const Scene> scene, int threads = 0);
+  ~SceneGeometry();
+
+  const Scene& scene() const { return *scene_; }
+  const EmbreeDevice& device() const { return *device_; }
+
+ private:
+  friend class RayCaster;
+  struct Label {
+    InstanceId instance;
+    SemanticClass cls;
+    MaterialId material;
+  };
+  struct Part {
+    size_t actor, part;
+    RTCScene scene;
+    Label label;
+    std::vector<Eigen::Vector3f> normals;  ///< unit normal of each triangle, part frame
+  };
+  std::shared_ptr<const Scene> scene_;
+  std::unique_ptr<EmbreeDevice> device_;
+  ScenePtr static_scene_;
+  std::vector<Label> static_labels_;  ///< by geomID in the static scene
+  /// Unit normal of every static triangle by [geomID][primID]: a table lookup is cheaper than
+  /// normalising Embree's Ng for every ray.
+  std::vector<std::vector<Eigen::Vector3f>> static_normals_;
+  std::vector<ScenePtr> part_scenes_;
+  std::vector<Part> parts_;
+};
+
+class RayCaster {
+ public:
+  explicit RayCaster(std::shared_ptr<const SceneGeometry> geometry);
+  ~RayCaster();
+  RayCaster(const RayCaster&) = delete;
+  RayCaster& operator=(const RayCaster&) = delete;
+
+  /// Poses every actor part at time t (s) and recommits the top-level scene only.
+  void SetTime(double t);
+  double time() const { return time_; }
+  const Scene& scene() const { return geometry_->scene(); }
+
+  /// Raw 16-wide packets (64-byte aligned), for hot loops. `valid[i]` = -1 active, 0 not.
+  void Intersect16(const int* valid, RTCRayHit16& rayhit) const;
+  void Occluded16(const int* valid, RTCRay16& ray) const;
+  /// Labels and world normal of lane `i` of an intersected packet (inline: hot path).
+  HitRecord Decode(const RTCRayHit16& rh, int i) const {
+    if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) return {};
+    HitRecord h = Label(rh.hit.instID[0][i], rh.hit.geomID[i], rh.hit.primID[i]);
+    h.t = rh.ray.tfar[i];
+    return h;
+  }
+
+  /// Single rays (direction need not be unit; t is then in units of |dir|).
+  HitRecord Cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float tnear, float tfar,
+                 unsigned mask = kMaskAll) const;
+  bool Occluded(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float tnear, float tfar,
+                unsigned mask = kMaskAll) const;
+
+ private:
+  HitRecord Label(unsigned inst, unsigned geom, unsigned prim) const {
+    HitRecord h;
+    h.hit = true;
+    const SceneGeometry::Label* l = nullptr;
+    if (inst == static_instance_id_) {
+      l = &geometry_->static_labels_[geom];
+      h.normal_W = geometry_->static_normals_[geom][prim];
+    } else if (inst < part_of_instance_.size() && part_of_instance_[inst] >= 0) {
+      // Part normals live in the part's frame: rotate them into the world.
+      const int part = part_of_instance_[inst];
+      l = &geometry_->parts_[part].label;
+      h.normal_W = part_rotation_[part] * geometry_->parts_[part].normals[prim];
+    }
+    if (l) h.instance = l->instance, h.cls = l->cls, h.material = l->material;
+    return h;
+  }
+
+  std::shared_ptr<const SceneGeometry> geometry_;
+  ScenePtr top_;
+  unsigned static_instance_id_ = 0;
+  std::vector<unsigned> part_instance_ids_;      ///< top-level geomID of each part
+  std::vector<int> part_of_instance_;            ///< top-level geomID -> part index, -1 = static
+  std::vector<Eigen::Matrix3f> part_rotation_;   ///< current rotation of each part, for normals
+  std::vector<GeometryPtr> instances_;
+  double time_ = -1.0;
+};
+
+}  // namespace etasim

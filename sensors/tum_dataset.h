@@ -1,0 +1,73 @@
+#pragma once
+// TUM RGB-D dataset folders (Sturm et al. 2012): rgb/ and depth/ PNGs (depth uint16 x 5000),
+// rgb.txt, depth.txt, groundtruth.txt (tx ty tz qx qy qz qw of the camera in the world),
+// accelerometer.txt. etasim adds truth/ (depth, class, instance, normal), ir/, player/,
+// classes.json and instances.json. The writer's folders can be read back by the reader, as can
+// recorded Kinect sequences of the TUM benchmark.
+
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "scenes/scene.h"
+#include "sensors/sensor_frame.h"
+
+namespace etasim {
+
+struct TumWriteOptions {
+  bool ir = true;
+  bool truth = true;
+  bool player = true;
+};
+
+class TumWriter {
+ public:
+  TumWriter(std::string folder, TumWriteOptions options);
+  /// Writes one frame's images; safe to call from several threads for different frames.
+  void Write(const Frame& frame);
+  /// Writes the index files (sorted by frame index), classes.json and instances.json.
+  void Finish(const Scene& scene);
+  /// Name of a frame's files: its timestamp with 6 decimals, as TUM does.
+  static std::string Stamp(double t);
+
+ private:
+  struct Row {
+    double t;
+    Eigen::Isometry3d X_WC;
+    Eigen::Vector3d accel;
+  };
+  std::string folder_;
+  TumWriteOptions options_;
+  std::mutex mutex_;
+  std::map<uint64_t, Row> rows_;
+};
+
+/// One frame read back from a TUM folder (no ground truth unless the folder has truth/).
+struct TumFrame {
+  SensorFrame observed;
+  bool has_truth = false;
+  GroundTruth truth;
+};
+
+class TumReader {
+ public:
+  /// Opens a folder; InputError when depth.txt is missing or malformed.
+  explicit TumReader(const std::string& folder);
+  size_t size() const { return depth_.size(); }
+  /// Frame i: depth matched with the nearest rgb and accelerometer sample in time.
+  TumFrame Read(size_t i, const PinholeIntrinsics& intrinsics) const;
+  bool has_truth() const;
+
+ private:
+  struct Entry {
+    double t;
+    std::string file;
+  };
+  std::string folder_;
+  std::vector<Entry> depth_, rgb_;
+  std::vector<std::pair<double, Eigen::Vector3d>> accel_;
+  std::vector<std::pair<double, Eigen::Isometry3d>> poses_;
+};
+
+}  // namespace etasim

@@ -1,0 +1,23 @@
+# etasim::sim — orchestration (device rig, clock, outputs) and the `etasim` CLI.
+configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/sim/version.h" @ONLY)
+
+add_library(etasim_sim STATIC
+  bench_command.cpp
+  device_rig.cpp
+  image_previews.cpp
+  output_dir.cpp
+  pcd_export.cpp
+  progress.cpp
+  render_command.cpp
+  scene_command.cpp
+)
+add_library(etasim::sim ALIAS etasim_sim)
+target_include_directories(etasim_sim PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/generated")
+target_include_directories(etasim_sim SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(etasim_sim
+  PUBLIC etasim::trials etasim::sensors etasim::scenes CLI11::CLI11
+  PRIVATE etasim::warnings nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs TBB::tbb
+          pcl_common pcl_io)
+
+add_executable(etasim main.cpp)
+target_link_libraries(etasim PRIVATE etasim::sim etasim::warnings)

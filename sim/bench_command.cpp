@@ -1,0 +1,183 @@
+#include "sim/bench_command.h"
+
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "scenes/scenario_loader.h"
+#include "sensors/kinect_v1.h"
+#include "sensors/player_mask.h"
+#include "sensors/rgb_shader.h"
+#include "sim/device_rig.h"
+#include "sim/version.h"
+
+namespace etasim {
+namespace {
+
+struct BenchArgs {
+  std::string scenario;
+  int reps = 20;
+  bool json = false;
+  double time = 5.0;
+};
+
+// Times several stages round-robin (stage 1, 2, ..., n, then again) so that slow phases of a
+// shared machine hit every stage alike; reports the median and the minimum of each, ms.
+class Interleaved {
+ public:
+  void Add(std::string name, std::function<void()> fn) { stages_.push_back({std::move(name), std::move(fn), {}}); }
+  void Run(int reps) {
+    for (auto& s : stages_) s.fn();  // warm-up
+    for (int r = 0; r < reps; ++r)
+      for (auto& s : stages_) {
+        const auto t0 = std::chrono::steady_clock::now();
+        s.fn();
+        s.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      }
+  }
+  double Median(const std::string& name) { return Stat(name, false); }
+  double Min(const std::string& name) { return Stat(name, true); }
+
+ private:
+  struct Stage {
+    std::string name;
+    std::function<void()> fn;
+    std::vector<double> ms;
+  };
+  double Stat(const std::string& name, bool min) {
+    for (auto& s : stages_)
+      if (s.name == name) {
+        std::vector<double> v = s.ms;
+        if (min) return *std::min_element(v.begin(), v.end());
+        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+        return v[v.size() / 2];
+      }
+    throw std::logic_error("no stage " + name);
+  }
+  std::vector<Stage> stages_;
+};
+
+void BenchRender(const BenchArgs& a) {
+  const Scenario s = a.scenario.empty() ? DefaultScenario() : LoadScenario(a.scenario);
+  const DeviceRig rig = MakeDeviceRig(s);
+  auto scene = std::make_shared<Scene>(BuildScene(s));
+  nlohmann::json out;
+  // One core: the figure the issue asks for, and comparable from machine to machine.
+  tbb::task_arena arena(1);
+  arena.execute([&] {
+    const auto tb = std::chrono::steady_clock::now();
+    auto geometry = std::make_shared<SceneGeometry>(scene, 1);
+    const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tb).count();
+    RayCaster caster(geometry);
+    const KinectV1 sensor(rig.kinect, s.seed);
+    const StraightWalk body(s, *scene, 1.0, false);
+    caster.SetTime(a.time);
+    const MountedCamera cam = body.Camera(rig.mount, a.time);
+    const GeometryPassOptions gopt = sensor.geometry_options();
+
+    std::vector<float> raw;
+    const CameraRays& rays = sensor.rays();
+    GeometryBuffer g;
+    GeometryPassOptions bare = gopt, no_sun = gopt, ray_shadows = gopt;
+    bare.shadows = GeometryPassOptions::Shadows::kNone;
+    bare.sunlight = false;
+    no_sun.sunlight = false;
+    ray_shadows.shadows = GeometryPassOptions::Shadows::kRays;
+    cv::Mat depth, ir, rgb, player;
+    const CounterRng rng = sensor.StreamFor(0, "kinect_v1/depth");
+    RunGeometryPass(caster, rays, cam.X_WC, gopt, g);
+    Interleaved t;
+    t.Add("raw_cast_ms", [&] { RunRawCast(caster, rays, cam.X_WC, gopt.projector_C, raw); });
+    t.Add("full_model_ms", [&] {
+      RunGeometryPass(caster, rays, cam.X_WC, gopt, g);
+      ApplyKinectDepthModel(g, scene->materials, rig.kinect, rng, depth);
+    });
+    t.Add("primary_only_ms", [&] { RunGeometryPass(caster, rays, cam.X_WC, bare, g); });
+    t.Add("primary_shadows_ms", [&] { RunGeometryPass(caster, rays, cam.X_WC, no_sun, g); });
+    t.Add("geometry_pass_ms", [&] { RunGeometryPass(caster, rays, cam.X_WC, gopt, g); });
+    t.Add("depth_model_ms", [&] { ApplyKinectDepthModel(g, scene->materials, rig.kinect, rng, depth); });
+    t.Add("depth_model_ir_ms", [&] { ApplyKinectDepthModel(g, scene->materials, rig.kinect, rng, depth, &ir); });
+    t.Add("geometry_pass_shadow_rays_ms", [&] { RunGeometryPass(caster, rays, cam.X_WC, ray_shadows, g); });
+    t.Add("rgb_ms", [&] {
+      RunGeometryPass(caster, rays, cam.X_WC, gopt, g);  // restore the default geometry first
+      ShadeRgb(g, *scene, rays, cam.X_WC, rng, rgb);
+    });
+    t.Add("player_mask_ms", [&] { ComputePlayerMask(g, *scene, depth, {}, rng, player); });
+    t.Add("capture_all_channels_ms", [&] { (void)sensor.Capture(caster, cam, body.X_WB(a.time), a.time, 0); });
+    t.Add("actor_update_ms", [&] { caster.SetTime(a.time); });
+    t.Run(a.reps);
+    // Single rays vs 16-ray packets for the same primary rays: why the geometry pass uses packets.
+    const PinholeIntrinsics& K = rig.kinect.intrinsics;
+    const Eigen::Matrix3f R = cam.X_WC.linear().cast<float>();
+    const Eigen::Vector3f o = cam.X_WC.translation().cast<float>();
+    Interleaved single;
+    single.Add("single", [&] {
+      for (int v = 0; v < K.height; ++v)
+        for (int u = 0; u < K.width; ++u) (void)caster.Cast(o, R * rays.Direction(u, v), 0, 1e30f);
+    });
+    single.Run(std::max(3, a.reps / 5));
+    const double rgb_ms = t.Median("rgb_ms") - t.Median("geometry_pass_ms");
+    nlohmann::json fastest;
+    for (const char* k : {"raw_cast_ms", "full_model_ms", "geometry_pass_ms", "depth_model_ms"}) fastest[k] = t.Min(k);
+    fastest["ratio"] = t.Min("full_model_ms") / t.Min("raw_cast_ms");
+    out = {{"scenario", s.name},
+           {"etasim_version", kEtasimVersion},
+           {"threads", 1},
+           {"reps", a.reps},
+           {"resolution", {K.width, K.height}},
+           {"triangles", scene->TriangleCount()},
+           {"bvh_build_ms", build_ms},
+           {"raw_cast_ms", t.Median("raw_cast_ms")},
+           {"full_model_ms", t.Median("full_model_ms")},
+           {"ratio", t.Median("full_model_ms") / t.Median("raw_cast_ms")},
+           {"primary_only_ms", t.Median("primary_only_ms")},
+           {"projector_shadows_epipolar_ms", t.Median("primary_shadows_ms") - t.Median("primary_only_ms")},
+           {"projector_shadows_rays_ms", t.Median("geometry_pass_shadow_rays_ms") - t.Median("geometry_pass_ms")},
+           {"sun_rays_ms", t.Median("geometry_pass_ms") - t.Median("primary_shadows_ms")},
+           {"geometry_pass_ms", t.Median("geometry_pass_ms")},
+           {"depth_model_ms", t.Median("depth_model_ms")},
+           {"ir_image_ms", std::max(0.0, t.Median("depth_model_ir_ms") - t.Median("depth_model_ms"))},
+           {"rgb_ms", std::max(0.0, rgb_ms)},
+           {"player_mask_ms", t.Median("player_mask_ms")},
+           {"capture_all_channels_ms", t.Median("capture_all_channels_ms")},
+           {"single_ray_primary_ms", single.Median("single")},
+           {"actor_update_ms", t.Median("actor_update_ms")},
+           {"fastest", fastest},
+           {"target", {{"full_model_ms_max", 10.0}, {"ratio_max", 2.0}}}};
+  });
+  if (a.json) {
+    std::printf("%s\n", out.dump(2).c_str());
+    return;
+  }
+  std::printf("etasim bench render  (%s, %dx%d, 1 thread, median of %d)\n", s.name.c_str(), rig.kinect.intrinsics.width,
+              rig.kinect.intrinsics.height, a.reps);
+  for (const char* k : {"raw_cast_ms", "full_model_ms", "ratio", "primary_only_ms", "projector_shadows_epipolar_ms",
+                        "projector_shadows_rays_ms", "sun_rays_ms", "geometry_pass_ms", "depth_model_ms", "ir_image_ms",
+                        "rgb_ms", "player_mask_ms", "capture_all_channels_ms", "single_ray_primary_ms", "actor_update_ms",
+                        "bvh_build_ms"})
+    std::printf("  %-34s %8.3f\n", k, out[k].get<double>());
+  for (const auto& [k, v] : out["fastest"].items()) std::printf("  fastest %-26s %8.3f\n", k.c_str(), v.get<double>());
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App& app) {
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks of the hot stages, as ratios to their reference paths");
+  bench->require_subcommand(1);
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* render = bench->add_subcommand("render", "Kinect v1 frame: full model vs a raw Embree cast of the same rays");
+  render->add_option("--scenario", args->scenario, "Scenario YAML (default: built-in default)");
+  render->add_option("--reps", args->reps, "Timed repetitions (median reported)")->check(CLI::Range(1, 10000));
+  render->add_option("--time", args->time, "Scene time of the frame, s")->check(CLI::Range(0.0, 1e6));
+  render->add_flag("--json", args->json, "Print JSON");
+  render->callback([args] { BenchRender(*args); });
+}
+
+}  // namespace etasim

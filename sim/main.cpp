@@ -1,0 +1,40 @@
+// etasim: simulation testbed for electronic travel aids. One executable, one subcommand per job.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "scenes/input_error.h"
+#include "sim/bench_command.h"
+#include "sim/render_command.h"
+#include "sim/scene_command.h"
+#include "sim/version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app("etasim: test electronic travel aids (sensor, detector, warning code, walker) in simulation", "etasim");
+  app.set_version_flag("--version", etasim::kEtasimVersion);
+  app.require_subcommand(1);
+  etasim::AddRenderCommand(app);
+  etasim::AddSceneCommand(app);
+  etasim::AddBenchCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Usage errors are input errors: one line, exit code 2.
+    std::fprintf(stderr, "etasim: %s (see --help)\n", e.what());
+    return 2;
+  } catch (const etasim::InputError& e) {
+    std::fprintf(stderr, "etasim: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "etasim: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

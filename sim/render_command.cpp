@@ -1,0 +1,126 @@
+#include "sim/render_command.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "scenes/scenario_loader.h"
+#include "sensors/tum_dataset.h"
+#include "sim/device_rig.h"
+#include "sim/image_previews.h"
+#include "sim/output_dir.h"
+#include "sim/pcd_export.h"
+#include "sim/progress.h"
+#include "sim/version.h"
+#include "trials/walker_profile.h"
+
+namespace etasim {
+namespace {
+
+struct RenderArgs {
+  std::string scenario;
+  int frames = 10;
+  int64_t seed = -1;
+  bool walk = false;
+  double start = 0.0;
+  std::string out;
+  int jobs = 0;
+  bool no_pcd = false;
+  bool quiet = false;
+};
+
+void Render(const RenderArgs& a) {
+  Scenario s = a.scenario.empty() ? DefaultScenario() : LoadScenario(a.scenario);
+  if (a.seed >= 0) s.seed = uint64_t(a.seed);
+  const DeviceRig rig = MakeDeviceRig(s);
+  const WalkerProfile profile = LoadWalkerProfile(s.walker.profile, s.file);
+  auto scene = std::make_shared<Scene>(BuildScene(s));
+  OutputDir out(a.out);  // validated before any work, removed again if anything fails
+
+  std::unique_ptr<tbb::global_control> threads;
+  if (a.jobs > 0) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a.jobs);
+  auto geometry = std::make_shared<SceneGeometry>(scene);
+  const KinectV1 sensor(rig.kinect, s.seed);
+  const StraightWalk body(s, *scene, profile.preferred_speed, a.walk);
+  TumWriter writer(out.Path(""), {});
+  tbb::enumerable_thread_specific<std::unique_ptr<RayCaster>> casters;
+  Progress progress("render", size_t(a.frames), a.quiet);
+  // Five previews spread over the run (all frames when there are fewer).
+  std::set<int> previews;
+  for (int i = 0; i < 5; ++i) previews.insert(a.frames <= 5 ? std::min(i, a.frames - 1) : int(std::lround(i * (a.frames - 1) / 4.0)));
+
+  // Frames are independent (noise is keyed by frame index), so they render in parallel, each
+  // thread with its own top-level scene over the shared BVHs.
+  tbb::parallel_for(0, a.frames, [&](int k) {
+    auto& caster = casters.local();
+    if (!caster) caster = std::make_unique<RayCaster>(geometry);
+    const double t = a.start + k / rig.rate;
+    caster->SetTime(t);
+    const Frame f = sensor.Capture(*caster, body.Camera(rig.mount, t), body.X_WB(t), t, uint64_t(k));
+    writer.Write(f);
+    if (!a.no_pcd) WriteFramePcd(f.observed, out.Path("cloud/" + TumWriter::Stamp(t) + ".pcd"));
+    if (previews.count(k)) {
+      char name[64];
+      std::snprintf(name, sizeof name, "%04d", k);
+      cv::imwrite(out.Path(std::string("preview/overview_") + name + ".png"), Overview(f, rig.kinect.min_range, rig.kinect.max_range));
+      cv::imwrite(out.Path(std::string("preview/depth_") + name + ".png"),
+                  ColorizeDepth(f.observed.depth, rig.kinect.min_range, rig.kinect.max_range));
+      cv::imwrite(out.Path(std::string("preview/labels_") + name + ".png"), ColorizeClasses(f.truth.cls));
+    }
+    progress.Advance();
+  });
+  writer.Finish(*scene);
+
+  nlohmann::json meta = {
+      {"etasim_version", kEtasimVersion},
+      {"scenario", s.name},
+      {"scenario_file", s.file},
+      {"scenario_sha256", s.sha256},
+      {"seed", s.seed},
+      {"frames", a.frames},
+      {"rate_hz", rig.rate},
+      {"walk", a.walk},
+      {"walker_speed_mps", a.walk ? profile.preferred_speed : 0.0},
+      {"sensor", {{"model", "kinect_v1"},
+                  {"mount", s.device.sensor.mount},
+                  {"height_m", rig.mount.height},
+                  {"pitch_rad", rig.mount.pitch},
+                  {"intrinsics", {{"width", rig.kinect.intrinsics.width}, {"height", rig.kinect.intrinsics.height},
+                                  {"fx", rig.kinect.intrinsics.fx}, {"fy", rig.kinect.intrinsics.fy},
+                                  {"cx", rig.kinect.intrinsics.cx}, {"cy", rig.kinect.intrinsics.cy}}},
+                  {"baseline_m", rig.kinect.baseline},
+                  {"min_range_m", rig.kinect.min_range},
+                  {"max_range_m", rig.kinect.max_range},
+                  {"depth_png_scale", 5000}}},
+  };
+  WriteFileAtomic(out.Path("metadata.json"), meta.dump(2) + "\n");
+  out.Commit();
+  if (!a.quiet)
+    std::fprintf(stderr, "render: %d frames of '%s' written to %s\n", a.frames, s.name.c_str(), out.final_path().c_str());
+}
+
+}  // namespace
+
+void AddRenderCommand(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand("render", "Render Kinect v1 frames with ground truth as a TUM RGB-D folder");
+  cmd->add_option("scenario", args->scenario, "Scenario YAML (default: the built-in default scenario)");
+  cmd->add_option("--frames,-n", args->frames, "Number of frames, at the device rate")->check(CLI::Range(1, 100000));
+  cmd->add_option("--seed", args->seed, "Seed for all noise (default: the scenario's)")->check(CLI::Range(int64_t(0), int64_t(1) << 53));
+  cmd->add_flag("--walk", args->walk, "Walk from walker.start towards walker.goal at the profile's speed");
+  cmd->add_option("--start", args->start, "Time of the first frame, s")->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--out,-o", args->out, "Output folder (replaced atomically)")->required();
+  cmd->add_option("--jobs,-j", args->jobs, "Threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_flag("--no-pcd", args->no_pcd, "Do not write PCD clouds");
+  cmd->add_flag("--quiet,-q", args->quiet, "No progress output");
+  cmd->callback([args] { Render(*args); });
+}
+
+}  // namespace etasim
