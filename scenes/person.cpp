@@ -24,7 +24,7 @@ double StrideLength(double speed, double height) {
 
 Person::Person(InstanceId id, const PersonSpec& spec, const FloorProfile& floor, MaterialId skin,
                MaterialId shirt, MaterialId trousers)
-    : Actor(id, SemanticClass::kPerson), spec_(spec), floor_(&floor) {
+    : Actor(id, SemanticClass::kPerson), spec_(spec), floor_(floor) {
   cumulative_.push_back(0.0);
   for (size_t i = 1; i < spec_.path.size(); ++i) {
     const double dx = spec_.path[i][0] - spec_.path[i - 1][0], dy = spec_.path[i][1] - spec_.path[i - 1][1];
@@ -89,7 +89,7 @@ Footprint Person::FootprintAt(double t) const {
   Footprint f;
   f.center = p.head<2>();
   f.radius = 0.25 * spec_.height / 1.75;  // shoulder half-width 0.23 m plus swing
-  f.bottom = floor_->HeightAt(p.y());
+  f.bottom = floor_.HeightAt(p.y());
   f.top = f.bottom + spec_.height;
   return f;
 }
@@ -109,7 +109,7 @@ void Person::PartPoses(double t, std::vector<Eigen::Isometry3f>& X_WP) const {
   const float bounce = amp * 0.02f * s * std::cos(2 * phase);
 
   const float hip_z = 0.93f * s + bounce;
-  const Eigen::Isometry3f X_WB = PlanarPose(float(p.x()), float(p.y()), float(floor_->HeightAt(p.y())), float(p.z()));
+  const Eigen::Isometry3f X_WB = PlanarPose(float(p.x()), float(p.y()), float(floor_.HeightAt(p.y())), float(p.z()));
   X_WP.resize(kPartCount);
   const Eigen::Isometry3f X_WH = X_WB * T(0, 0, hip_z);  // hip centre
   X_WP[kPelvisTorso] = X_WH;

@@ -16,7 +16,7 @@ const float kNaN = std::numeric_limits<float>::quiet_NaN();
 // Noise channels of the frame's stream; fixed so streams never overlap between quantities.
 // kPixel's 64 bits feed three draws: speckle (bits 52..63 + 28..51), white noise (bits 0..27
 // via a second table cell) and the edge coin; kLattice seeds the correlated field.
-enum Channel : uint32_t { kPixel = 1, kLattice = 2, kEdge = 4 };
+enum Channel : uint32_t { kPixel = 1, kLattice = 2, kEdge = 4, kGrazing = 6 };
 
 using RowRange = tbb::blocked_range<int>;
 
@@ -103,6 +103,7 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
   const float zmin = static_cast<float>(o.min_range), zmax = static_cast<float>(o.max_range);
   const float na = float(o.nguyen_a), nb = float(o.nguyen_b), nc = float(o.nguyen_c), nd = float(o.nguyen_d);
   const bool want_snr = signals != nullptr;
+  const float graze0 = static_cast<float>(o.grazing_start), graze1 = static_cast<float>(o.grazing_end);
 
   // Returned speckle signal and sun pedestal of pixel p (electrons per window).
   auto signal_of = [&](size_t p, float theta, float* ambient) {
@@ -134,6 +135,10 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
         const float k = sm / std::sqrt(read2 + sm + a);
         S.snr[p] = k;
         if (g.shadowed[p] || k < snr_min || !(z >= zmin && z <= zmax)) continue;
+        if (theta > graze0) {
+          const float x = std::min(1.0f, (theta - graze0) / (graze1 - graze0));
+          if (rng.Uniform(p, kGrazing) < x * x * (3 - 2 * x)) continue;  // smoothstep
+        }
         S.disp[p] = fb / z;
         // Nguyen et al. 2012 eq. 4 in disparity units, net of the quantisation's own variance.
         const float th = std::min(theta, 1.55f), zc = z - nc, q = th / (1.5707963f - th);

@@ -34,6 +34,9 @@ void KinectOptions::Validate() const {
   need(speckle_sigma >= 0 && speckle_sigma <= 2, "speckle_sigma", speckle_sigma, "0..2");
   need(finite(snr_threshold) && snr_threshold >= 0, "snr_threshold", snr_threshold, ">= 0");
   need(finite(snr_reference) && snr_reference > 0, "snr_reference", snr_reference, "> 0");
+  need(finite(grazing_start) && grazing_start > 0 && grazing_start < 1.5708, "grazing_start", grazing_start, "0..pi/2 rad");
+  need(finite(grazing_end) && grazing_end > grazing_start && grazing_end <= 1.5708, "grazing_end", grazing_end,
+       "grazing_start..pi/2 rad");
   need(finite(specular_lobe) && specular_lobe > 0, "specular_lobe", specular_lobe, "> 0");
   need(finite(player_max_range) && player_max_range > 0, "player_max_range", player_max_range, "> 0");
   need(player_edge_miss >= 0 && player_edge_miss <= 1, "player_edge_miss", player_edge_miss, "0..1");

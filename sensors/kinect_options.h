@@ -62,6 +62,13 @@ struct KinectOptions {
   double snr_threshold = 4.0;
   /** Below this SNR disparity noise grows as snr_reference / SNR. */
   double snr_reference = 8.0;
+  /** Grazing incidence: the projected dots stretch by 1/cos(theta) and the 9x9 correlation
+      stops matching. Pixels keep their reading with probability 1 up to `grazing_start` and
+      0 beyond `grazing_end` (smoothstep between), rad: 75 and 88 deg. Nguyen et al. 2012's
+      axial noise diverges towards 90 deg; a belt-worn Kinect still reads the floor 4 m ahead
+      (incidence 76 deg at 1 m height), which seed 000's ground detection relies on. */
+  double grazing_start = 1.3090;
+  double grazing_end = 1.5359;
   /** Angular width of the specular lobe of glossy surfaces, rad. */
   double specular_lobe = 0.15;
 

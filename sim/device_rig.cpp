@@ -28,7 +28,7 @@ DeviceRig MakeDeviceRig(const Scenario& s) {
 }
 
 StraightWalk::StraightWalk(const Scenario& s, const Scene& scene, double speed, bool walking)
-    : start_(s.walker.start[0], s.walker.start[1]), speed_(speed), walking_(walking), floor_(&scene.floor) {
+    : start_(s.walker.start[0], s.walker.start[1]), speed_(speed), walking_(walking), floor_(scene.floor) {
   const Eigen::Vector2d goal(s.walker.goal[0], s.walker.goal[1]);
   length_ = (goal - start_).norm();
   dir_ = (goal - start_) / length_;
@@ -39,7 +39,7 @@ Eigen::Isometry3d StraightWalk::X_WB(double t) const {
   const double s = walking_ ? std::min(speed_ * std::max(0.0, t), length_) : 0.0;
   const Eigen::Vector2d p = start_ + s * dir_;
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(p.x(), p.y(), floor_->HeightAt(p.y()));
+  X.translation() = Eigen::Vector3d(p.x(), p.y(), floor_.HeightAt(p.y()));
   X.rotate(Eigen::AngleAxisd(std::atan2(-dir_.x(), dir_.y()), Eigen::Vector3d::UnitZ()));
   return X;
 }

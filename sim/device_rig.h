@@ -36,7 +36,7 @@ class StraightWalk {
   Eigen::Vector2d start_, dir_;
   double length_, speed_, stride_;
   bool walking_;
-  const FloorProfile* floor_;
+  FloorProfile floor_;
 };
 
 }  // namespace etasim

@@ -1,1 +1,28 @@
-# placeholder
+# Tests mirror the source folders: one GoogleTest executable per library folder.
+include(GoogleTest)
+
+add_library(etasim_test_support STATIC test_support.cpp)
+target_link_libraries(etasim_test_support PUBLIC etasim::sim GTest::gtest GTest::gmock etasim::warnings)
+target_include_directories(etasim_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(etasim_test_support PUBLIC
+  ETASIM_BINARY="$<TARGET_FILE:etasim>"
+  ETASIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  ETASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# etasim_test(NAME SOURCES...): a test executable whose gtest cases become ctest tests.
+function(etasim_test name)
+  if(NOT ARGN)
+    return()
+  endif()
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE etasim_test_support GTest::gtest_main)
+  add_dependencies(${name} etasim)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+file(GLOB SCENES_TESTS CONFIGURE_DEPENDS scenes/*_test.cpp)
+file(GLOB SENSORS_TESTS CONFIGURE_DEPENDS sensors/*_test.cpp)
+file(GLOB SIM_TESTS CONFIGURE_DEPENDS sim/*_test.cpp)
+etasim_test(scenes_tests ${SCENES_TESTS})
+etasim_test(sensors_tests ${SENSORS_TESTS})
+etasim_test(sim_tests ${SIM_TESTS})

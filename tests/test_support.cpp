@@ -1,0 +1,70 @@
+#include "test_support.h"
+
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+
+namespace etasim::test {
+
+std::shared_ptr<Scene> EmptyScene() {
+  auto s = std::make_shared<Scene>();
+  s->materials = MaterialLibrary::Default();
+  s->instances.push_back({SemanticClass::kNone, "none", false});
+  return s;
+}
+
+InstanceId AddBox(Scene& scene, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, SemanticClass cls,
+                  const std::string& material) {
+  const InstanceId id = scene.AddInstance(cls, std::string(ClassName(cls)));
+  scene.AddMesh(MakeBox(lo, hi), id, cls, *scene.materials.Find(material));
+  return id;
+}
+
+std::shared_ptr<Scene> WallScene(double distance, const std::string& material) {
+  auto s = EmptyScene();
+  const float y = static_cast<float>(distance);
+  AddBox(*s, {-10, y, -5}, {10, y + 0.2f, 5}, SemanticClass::kWall, material);
+  return s;
+}
+
+Eigen::Isometry3d CameraLookingForward(double height, double pitch) {
+  BodyMountOptions m;
+  m.height = height;
+  m.pitch = pitch;
+  m.forward = 0.0;
+  return MountPose(m);
+}
+
+MountedCamera AtRest(const Eigen::Isometry3d& X_WC) { return {X_WC, Eigen::Vector3d::Zero()}; }
+
+Frame Capture(const std::shared_ptr<Scene>& scene, const Eigen::Isometry3d& X_WC, uint64_t seed, double t,
+              uint64_t frame, KinectOptions options) {
+  auto geometry = std::make_shared<SceneGeometry>(scene);
+  RayCaster caster(geometry);
+  caster.SetTime(t);
+  const KinectV1 sensor(options, seed);
+  return sensor.Capture(caster, AtRest(X_WC), Eigen::Isometry3d::Identity(), t, frame);
+}
+
+int RunEtasim(const std::string& args, std::string* output) {
+  const std::string cmd = std::string(ETASIM_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return -1;
+  std::array<char, 4096> buf;
+  std::string out;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  if (output) *output = out;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string TempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("etasim_test_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+}  // namespace etasim::test

@@ -1,0 +1,37 @@
+#pragma once
+// Helpers shared by the tests: analytic scenes (a wall at a known distance, a box before a
+// wall, a sunlit floor), camera poses, and running the etasim binary.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+
+#include "scenes/scene.h"
+#include "sensors/kinect_v1.h"
+#include "sensors/ray_caster.h"
+
+namespace etasim::test {
+
+/// An empty scene with the shipped materials and the "none" instance.
+std::shared_ptr<Scene> EmptyScene();
+/// Adds an axis-aligned box (one instance) and returns its id.
+InstanceId AddBox(Scene& scene, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, SemanticClass cls,
+                  const std::string& material);
+/// A wall facing -y at y = distance, 20 m wide and 10 m high, of `material`.
+std::shared_ptr<Scene> WallScene(double distance, const std::string& material = "paint_white");
+
+/// Camera at (0, 0, height) looking along +y, pitched by `pitch` (rad, negative = down).
+Eigen::Isometry3d CameraLookingForward(double height, double pitch = 0.0);
+/// Mounted camera at rest (no gait motion) at that pose.
+MountedCamera AtRest(const Eigen::Isometry3d& X_WC);
+
+/// Renders one frame of `scene` at time t.
+Frame Capture(const std::shared_ptr<Scene>& scene, const Eigen::Isometry3d& X_WC, uint64_t seed = 1,
+              double t = 0.0, uint64_t frame = 0, KinectOptions options = {});
+
+/// Runs `etasim ARGS` (a shell command line), returns its exit code; stdout+stderr in *output.
+int RunEtasim(const std::string& args, std::string* output);
+/// A fresh, empty temporary folder for one test.
+std::string TempDir(const std::string& name);
+
+}  // namespace etasim::test
