@@ -77,8 +77,8 @@ class SunBatch {
       : caster_(caster), g_(g), o_W_(o_W), rays_(rays), R_WC_(R_WC), to_sun_(to_sun), e_(e), state_(state) {}
   ~SunBatch() { Flush(); }
 
-  void Add(size_t p, size_t state_index) {
-    const int u = int(p % g_.width), v = int(p / g_.width);
+  void Add(int u, int v, size_t state_index) {
+    const size_t p = size_t(v) * g_.width + u;
     const Eigen::Vector3f dir = R_WC_ * rays_.Direction(u, v);
     const Eigen::Vector3f x = o_W_ + g_.range[p] * dir + 1e-4f * g_.sensed_normal_W[p];
     SetShadowRay(r_, n_, x, to_sun_, 1e-4f, 1e4f);
@@ -129,50 +129,80 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
       SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, nullptr);
       for (int v = rows.begin(); v < rows.end(); ++v)
         for (int u = 0; u < w; ++u)
-          if (faces_sun(size_t(v) * w + u)) batch.Add(size_t(v) * w + u, 0);
+          if (faces_sun(size_t(v) * w + u)) batch.Add(u, v, 0);
     });
     return;
   }
-  // Samples at the top-left pixel of every 2x2 block: 0 none, 1 lit, 2 shaded.
-  const int bw = (w + 1) / 2, bh = (h + 1) / 2;
-  std::vector<uint8_t> state(size_t(bw) * bh, 0);
-  tbb::parallel_for(Rows(0, bh), [&](const Rows& rows) {
-    SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, state.data());
+  // Coarse to fine: sun visibility is sampled at the top-left pixel of every 4x4 block, then
+  // of every 2x2 block where the 4x4 answer is not certain, then per pixel where the 2x2
+  // answer is not. A block is certain when its pixels are one surface facing the sun and the
+  // samples of the 8 blocks around it agree with its own (so shadow edges always refine).
+  // States: 0 no surface facing the sun, 1 lit, 2 shaded.
+  auto sun_of = [&](size_t p, uint8_t state) { return state == 1 ? e * g.sensed_normal_W[p].dot(to_sun) : 0.0f; };
+  auto certain = [&](const std::vector<uint8_t>& states, int bw, int bh, int bx, int by, int size) {
+    const uint8_t s = states[size_t(by) * bw + bx];
+    if (s == 0) return false;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = bx + dx, ny = by + dy;
+        if (nx >= 0 && ny >= 0 && nx < bw && ny < bh && states[size_t(ny) * bw + nx] != s) return false;
+      }
+    const size_t p0 = size_t(by * size) * w + bx * size;
+    for (int v = by * size; v < std::min(h, (by + 1) * size); ++v)
+      for (int u = bx * size; u < std::min(w, (bx + 1) * size); ++u) {
+        const size_t p = size_t(v) * w + u;
+        if (!faces_sun(p) || g.sensed_instance[p] != g.sensed_instance[p0]) return false;
+      }
+    return true;
+  };
+  const int bw4 = (w + 3) / 4, bh4 = (h + 3) / 4, bw2 = (w + 1) / 2, bh2 = (h + 1) / 2;
+  std::vector<uint8_t> s4(size_t(bw4) * bh4, 0), s2(size_t(bw2) * bh2, 0);
+  tbb::parallel_for(Rows(0, bh4), [&](const Rows& rows) {
+    SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, s4.data());
     for (int by = rows.begin(); by < rows.end(); ++by)
-      for (int bx = 0; bx < bw; ++bx) {
-        const size_t p = size_t(2 * by) * w + 2 * bx;
-        if (faces_sun(p)) batch.Add(p, size_t(by) * bw + bx);
+      for (int bx = 0; bx < bw4; ++bx) {
+        if (faces_sun(size_t(4 * by) * w + 4 * bx)) batch.Add(4 * bx, 4 * by, size_t(by) * bw4 + bx);
       }
   });
-  // A block takes its sample's answer when its four pixels are one surface facing the sun and
-  // the neighbouring samples agree; elsewhere (shadow edges, object outlines) every pixel casts.
-  tbb::parallel_for(Rows(0, bh), [&](const Rows& rows) {
+  // 2x2 states: inherited inside certain 4x4 blocks, sampled elsewhere.
+  tbb::parallel_for(Rows(0, bh4), [&](const Rows& rows) {
+    SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, s2.data());
+    for (int by = rows.begin(); by < rows.end(); ++by)
+      for (int bx = 0; bx < bw4; ++bx) {
+        const bool sure = certain(s4, bw4, bh4, bx, by, 4);
+        const uint8_t s = s4[size_t(by) * bw4 + bx];
+        for (int k = 0; k < 4; ++k) {
+          const int cx = 2 * bx + k % 2, cy = 2 * by + k / 2;
+          if (cx >= bw2 || cy >= bh2) continue;
+          const size_t p = size_t(2 * cy) * w + 2 * cx;
+          const size_t slot = size_t(cy) * bw2 + cx;
+          if (k == 0) {
+            s2[slot] = s;  // the 4x4 sample itself
+          } else if (sure) {
+            s2[slot] = s;
+            g.sun[p] = sun_of(p, s);
+          } else if (faces_sun(p)) {
+            batch.Add(2 * cx, 2 * cy, slot);
+          }
+        }
+      }
+  });
+  // Pixels: filled inside certain 2x2 blocks, cast elsewhere.
+  tbb::parallel_for(Rows(0, bh2), [&](const Rows& rows) {
     SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, nullptr);
     for (int by = rows.begin(); by < rows.end(); ++by)
-      for (int bx = 0; bx < bw; ++bx) {
-        const uint8_t s = state[size_t(by) * bw + bx];
-        const size_t p0 = size_t(2 * by) * w + 2 * bx;
-        bool uniform = s != 0;
-        for (int dy = -1; dy <= 1 && uniform; ++dy)
-          for (int dx = -1; dx <= 1 && uniform; ++dx) {
-            const int nx = bx + dx, ny = by + dy;
-            if (nx >= 0 && ny >= 0 && nx < bw && ny < bh && state[size_t(ny) * bw + nx] != s) uniform = false;
-          }
-        for (int k = 1; k < 4 && uniform; ++k) {
-          const int u = 2 * bx + k % 2, v = 2 * by + k / 2;
-          if (u >= w || v >= h) continue;
-          const size_t p = size_t(v) * w + u;
-          if (!faces_sun(p) || g.sensed_instance[p] != g.sensed_instance[p0]) uniform = false;
-        }
+      for (int bx = 0; bx < bw2; ++bx) {
+        const bool sure = certain(s2, bw2, bh2, bx, by, 2);
+        const uint8_t s = s2[size_t(by) * bw2 + bx];
         for (int k = 1; k < 4; ++k) {
           const int u = 2 * bx + k % 2, v = 2 * by + k / 2;
           if (u >= w || v >= h) continue;
           const size_t p = size_t(v) * w + u;
           if (!faces_sun(p)) continue;
-          if (uniform)
-            g.sun[p] = s == 1 ? e * g.sensed_normal_W[p].dot(to_sun) : 0.0f;
+          if (sure)
+            g.sun[p] = sun_of(p, s);
           else
-            batch.Add(p, 0);
+            batch.Add(u, v, 0);
         }
       }
   });

@@ -27,9 +27,9 @@ struct GeometryPassOptions {
   enum class Shadows { kNone, kRays, kEpipolar };
   Shadows shadows = Shadows::kEpipolar;
   bool sunlight = true;  ///< cast sun shadow rays (only when the scene's sun is on).
-  /** Sun visibility is sampled once per 2x2 block and refined to every pixel wherever the
-      block or its neighbours disagree or change surface; false casts one ray per pixel (the
-      reference). Shadows thinner than two pixels can be missed by the sampling. */
+  /** Sun visibility is sampled per 4x4 block, refined to 2x2 blocks and then to pixels
+      wherever a block or its neighbours disagree or change surface; false casts one ray per
+      pixel (the reference). Shadows thinner than the sampling step can be missed. */
   bool adaptive_sun = true;
 };
 

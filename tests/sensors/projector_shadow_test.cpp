@@ -52,3 +52,36 @@ TEST(ProjectorShadows, EpipolarScanAgreesWithShadowRaysOnTheDefaultScenario) {
 
 }  // namespace
 }  // namespace etasim
+
+namespace etasim {
+namespace {
+
+// The coarse-to-fine sun sampling against one sun ray per pixel.
+TEST(SunSampling, AdaptiveSamplingAgreesWithOneRayPerPixel) {
+  const Scenario s = DefaultScenario();
+  auto scene = std::make_shared<Scene>(BuildScene(s));
+  const DeviceRig rig = MakeDeviceRig(s);
+  RayCaster caster(std::make_shared<SceneGeometry>(scene));
+  const KinectV1 sensor(KinectOptions{}, 1);
+  for (double t : {0.0, 6.0}) {
+    caster.SetTime(t);
+    const Eigen::Isometry3d X_WC = StraightWalk(s, *scene, 0.8, true).Camera(rig.mount, t).X_WC;
+    GeometryPassOptions every = sensor.geometry_options(), adaptive = every;
+    every.adaptive_sun = false;
+    adaptive.adaptive_sun = true;
+    GeometryBuffer a, b;
+    RunGeometryPass(caster, sensor.rays(), X_WC, every, a);
+    RunGeometryPass(caster, sensor.rays(), X_WC, adaptive, b);
+    int lit = 0, differ = 0;
+    for (size_t p = 0; p < a.size(); ++p) {
+      lit += a.sun[p] > 0;
+      differ += (a.sun[p] > 0) != (b.sun[p] > 0);
+      if (a.sun[p] > 0 && b.sun[p] > 0) EXPECT_FLOAT_EQ(a.sun[p], b.sun[p]);
+    }
+    EXPECT_GT(lit, 10000) << "the default scenario has sun patches";
+    EXPECT_LT(differ, 0.002 * a.size()) << "t = " << t;
+  }
+}
+
+}  // namespace
+}  // namespace etasim
