@@ -70,7 +70,8 @@ void BuildStairs(const Scenario& s, const Scene& scene_in, const Ids& ids, Scene
   const float bottom = static_cast<float>(scene_in.floor.min_level()) - 0.05f;
   constexpr float kNoseThickness = 0.04f;
   for (const auto& st : s.stairs) {
-    const InstanceId id = scene.AddInstance(SemanticClass::kStairs, "stairs_" + std::to_string(&st - s.stairs.data()));
+    const std::string index = std::to_string(&st - s.stairs.data());
+    const InstanceId id = scene.AddInstance(SemanticClass::kStairs, "stairs_" + index);
     const bool up = st.direction == StairsSpec::Direction::kUp;
     const float sign = up ? 1.0f : -1.0f;
     const float rise = static_cast<float>(st.rise), run = static_cast<float>(st.run);
@@ -103,7 +104,7 @@ void BuildStairs(const Scenario& s, const Scene& scene_in, const Ids& ids, Scene
     if (st.handrail) {
       // Rail 0.9 m above the pitch line (EN/ISO 21542 recommends 0.85-1.0 m), extended 0.3 m
       // level at both ends, 5 cm from each wall.
-      const InstanceId rid = scene.AddInstance(SemanticClass::kHandrail, "handrail_" + std::to_string(id));
+      const InstanceId rid = scene.AddInstance(SemanticClass::kHandrail, "handrail_" + index);
       TriangleMesh rail;
       const float extent = static_cast<float>(st.steps - 1) * run;
       const float z_start = level0 + 0.9f, z_end = level0 + sign * static_cast<float>(st.steps) * rise + 0.9f;

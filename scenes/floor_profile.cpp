@@ -16,13 +16,13 @@ FloorProfile FloorProfile::Build(double length, const std::vector<StairsSpec>& s
     // A flight of N risers has N-1 treads between its two floors (the last riser lands on floor).
     const double extent = (s.steps - 1) * s.run;
     if (s.at < y + 0.3)
-      ThrowInputError(file, s.line, "world.stairs.at",
-                      "flight at y = " + std::to_string(s.at) + " overlaps the previous flight or the "
-                      "corridor start (allowed >= " + std::to_string(y + 0.3) + ")");
+      ThrowInputError(file, s.line, s.key + ".at",
+                      "flight at y = " + FormatValue(s.at) + " overlaps the previous flight or the "
+                      "corridor start (allowed >= " + FormatValue(y + 0.3) + ")");
     if (s.at + extent > length - 0.3)
-      ThrowInputError(file, s.line, "world.stairs.at",
-                      "flight from y = " + std::to_string(s.at) + " to " + std::to_string(s.at + extent) +
-                          " does not fit in the corridor (length " + std::to_string(length) + ")");
+      ThrowInputError(file, s.line, s.key + ".at",
+                      "flight from y = " + FormatValue(s.at) + " to " + FormatValue(s.at + extent) +
+                          " does not fit in the corridor (length " + FormatValue(length) + ")");
     p.strips_.push_back({y, s.at, level, false});
     const double sign = s.direction == StairsSpec::Direction::kUp ? 1.0 : -1.0;
     for (int k = 1; k < s.steps; ++k) {

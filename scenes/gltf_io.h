@@ -28,7 +28,8 @@ std::vector<ImportedMesh> LoadGltf(const std::string& path, SemanticClass defaul
                                    const std::string& default_material);
 
 /// Writes the scene at time t as binary glTF (.glb) or text glTF (.gltf, buffers embedded):
-/// one node per instance with `extras` {class, material, instance, instance_name}, base colours
+/// one node per mesh, named after its instance, with `extras` {class, material, instance,
+/// moving}; base colours
 /// from the visible albedo. Written to a temporary file and renamed.
 void ExportGltf(const Scene& scene, double t, const std::string& path);
 

@@ -1,5 +1,7 @@
 #include "scenes/input_error.h"
 
+#include <cstdio>
+
 namespace etasim {
 
 std::string FormatInputError(std::string_view file, int line, std::string_view key,
@@ -20,6 +22,12 @@ std::string FormatInputError(std::string_view file, int line, std::string_view k
   for (char& c : out)
     if (c == '\n' || c == '\r') c = ' ';
   return out;
+}
+
+std::string FormatValue(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
 }
 
 void ThrowInputError(std::string_view file, int line, std::string_view key,

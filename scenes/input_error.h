@@ -18,6 +18,9 @@ class InputError : public std::runtime_error {
 std::string FormatInputError(std::string_view file, int line, std::string_view key,
                              std::string_view message);
 
+/// A number as people write it in messages: "7.5", "0.3", "1e-05".
+std::string FormatValue(double v);
+
 [[noreturn]] void ThrowInputError(std::string_view file, int line, std::string_view key,
                                   std::string_view message);
 

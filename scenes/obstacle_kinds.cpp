@@ -72,9 +72,10 @@ std::vector<ObstaclePiece> BuildObstacleGeometry(const ObstacleKind& kind, const
       const float r = 0.5f * std::min(w, d);
       TriangleMesh pot = MakeFrustum(0.55f * r, 0.67f * r, 0.35f * h, 24);
       out.push_back({pot.Transform(Translate(0, 0, b)), material});
+      // Crown from 0.30 h to the top (h), on a stem rising from the pot's rim.
       TriangleMesh leaves = MakeEllipsoid({r, r, 0.35f * h}, 8, 14);
-      leaves.Append(MakeCylinder(0.04f * r, 0.35f * h, 8).Transform(Translate(0, 0, 0.3f * h)));
-      leaves.Transform(Translate(0, 0, b + 0.64f * h));
+      leaves.Transform(Translate(0, 0, b + 0.65f * h));
+      leaves.Append(MakeCylinder(0.04f * r, 0.30f * h, 8).Transform(Translate(0, 0, b + 0.34f * h)));
       out.push_back({std::move(leaves), "foliage"});
       return out;
     }

@@ -47,6 +47,7 @@ struct StairsSpec {
   double nosing = 0.025;  ///< m the tread overhangs the riser.
   bool handrail = true;
   int line = 0;        ///< source line, for messages.
+  std::string key = "world.stairs";  ///< key path, for messages ("world.stairs[1]").
 };
 
 struct ObstacleSpec {

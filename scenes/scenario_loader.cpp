@@ -8,6 +8,7 @@
 
 #include "scenes/asset_paths.h"
 #include "scenes/default_scenario.h"
+#include "scenes/floor_profile.h"
 #include "scenes/input_error.h"
 #include "scenes/obstacle_kinds.h"
 #include "scenes/sha256.h"
@@ -69,6 +70,7 @@ StairsSpec ReadStairs(YamlMap m) {
   s.run = m.Number("run", s.run, Range::Between(0.15, 1.0));
   s.nosing = m.Number("nosing", s.nosing, Range::Between(0, 0.06));
   s.handrail = m.Bool("handrail", s.handrail);
+  s.key = m.path();
   m.Finish();
   return s;
 }
@@ -160,8 +162,8 @@ WalkerSpec ReadWalker(YamlMap m, const Scenario& s) {
     const double hw = s.corridor->width / 2;
     for (auto [key, p] : {std::pair{"start", w.start}, std::pair{"goal", w.goal}})
       if (std::abs(p[0]) > hw || p[1] < 0 || p[1] > len)
-        m.Fail(key, "[" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + "] is outside the corridor (allowed |x| <= " +
-                        std::to_string(hw) + ", 0 <= y <= " + std::to_string(len) + ")");
+        m.Fail(key, "[" + FormatValue(p[0]) + ", " + FormatValue(p[1]) + "] is outside the corridor (allowed |x| <= " +
+                        FormatValue(hw) + ", 0 <= y <= " + FormatValue(len) + ")");
   }
   if (std::hypot(w.goal[0] - w.start[0], w.goal[1] - w.start[1]) < 0.5)
     m.Fail("goal", "is less than 0.5 m from the start");
@@ -194,6 +196,7 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
   s.materials = ReadMaterials(world.Map("materials"));
   for (auto& m : world.MapList("stairs")) s.stairs.push_back(ReadStairs(m));
   if (!s.stairs.empty() && !s.corridor) world.Fail("stairs", "stairs need a corridor");
+  if (s.corridor) (void)FloorProfile::Build(s.corridor->length, s.stairs, name);  // flights fit, no overlap
   for (auto& m : world.MapList("obstacles")) s.obstacles.push_back(ReadObstacle(m));
   for (auto& m : world.MapList("people")) s.people.push_back(ReadPerson(m));
   world.Finish();

@@ -44,8 +44,15 @@ void AddObstacle(const Scenario& s, size_t index, Scene& scene) {
   const double floor_z = scene.floor.HeightAt(o.at[1]);
   const std::string where = "world.obstacles[" + std::to_string(index) + "]";
   if (!o.mesh.empty()) {
+    if (!o.material.empty()) scene.materials.Require(o.material, s.file, o.line, where + ".material");
     const std::string material = o.material.empty() ? "plastic_grey" : o.material;
-    auto meshes = LoadGltf(o.mesh, SemanticClass::kObstacle, material);
+    std::vector<ImportedMesh> meshes;
+    try {
+      meshes = LoadGltf(o.mesh, SemanticClass::kObstacle, material);
+    } catch (const InputError& e) {
+      // Name the scenario line that asked for the model, then what is wrong inside it.
+      ThrowInputError(s.file, o.line, where + ".mesh", e.what());
+    }
     const SemanticClass cls = meshes.front().cls;
     const InstanceId id = scene.AddInstance(cls, std::string(ClassName(cls)) + "_" + std::to_string(index));
     const Eigen::Isometry3f X = PlanarPose(float(o.at[0]), float(o.at[1]), float(floor_z + o.bottom.value_or(0.0)), float(o.yaw));
@@ -93,7 +100,12 @@ Scene BuildScene(const Scenario& s) {
     BuildCorridor(s, scene);
   }
   if (!s.world_gltf.empty()) {
-    auto meshes = LoadGltf(s.world_gltf, SemanticClass::kWall, "paint_white");
+    std::vector<ImportedMesh> meshes;
+    try {
+      meshes = LoadGltf(s.world_gltf, SemanticClass::kWall, "paint_white");
+    } catch (const InputError& e) {
+      ThrowInputError(s.file, 0, "world.gltf", e.what());
+    }
     for (auto& im : meshes) {
       const InstanceId id = scene.AddInstance(im.cls, im.name);
       const MaterialId mat = scene.materials.Require(im.material, s.world_gltf, 0,

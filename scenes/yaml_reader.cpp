@@ -10,17 +10,12 @@
 namespace etasim {
 namespace {
 
-std::string FormatNumber(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 std::string DescribeRange(const Range& r) {
   const bool has_min = r.min > -1e299, has_max = r.max < 1e299;
-  if (has_min && has_max) return "allowed " + FormatNumber(r.min) + ".." + FormatNumber(r.max);
-  if (has_min) return std::string("allowed ") + (r.min_exclusive ? "> " : ">= ") + FormatNumber(r.min);
-  if (has_max) return "allowed <= " + FormatNumber(r.max);
+  if (has_min && has_max) return "allowed " + FormatValue(r.min) + ".." + FormatValue(r.max);
+  if (has_min) return std::string("allowed ") + (r.min_exclusive ? "> " : ">= ") + FormatValue(r.min);
+  if (has_max) return "allowed <= " + FormatValue(r.max);
   return "allowed: a finite number";
 }
 
@@ -91,6 +86,7 @@ void YamlMap::Fail(const std::string& key, const std::string& message) const {
 }
 
 bool YamlMap::Has(const std::string& key) const {
+  read_.insert(key);  // asking about a key declares it: it is allowed, and `key:` alone is fine
   if (!node_ || !node_.IsMap()) return false;
   const YAML::Node& n = node_;
   YAML::Node v = n[key];
@@ -137,15 +133,18 @@ int YamlMap::Integer(const std::string& key, int default_value, Range range) {
     return default_value;
   }
   YAML::Node n = Get(key);
-  int v = 0;
+  double parsed = 0;
   try {
     if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
-    v = n.as<int>();
+    parsed = n.as<double>();
   } catch (const YAML::Exception&) {
     Fail(key, DescribeNode(n) + " is not an integer (" + DescribeRange(range) + ")");
   }
-  ToNumber(n, key, range);
-  return v;
+  (void)parsed;
+  const double v = ToNumber(n, key, range);  // range errors first: "99999999999" is out of range
+  if (v != std::floor(v) || std::abs(v) > 2147483647.0)
+    Fail(key, DescribeNode(n) + " is not an integer (" + DescribeRange(range) + ")");
+  return static_cast<int>(v);
 }
 
 bool YamlMap::Bool(const std::string& key, bool default_value) {

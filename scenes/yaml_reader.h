@@ -37,6 +37,7 @@ class YamlMap {
   /// Same for an in-memory document; `name` stands in for the file name in messages.
   static YamlMap LoadString(const std::string& text, const std::string& name);
 
+  /// True when the key is present with a non-null value. Declares the key as known.
   bool Has(const std::string& key) const;
 
   double Number(const std::string& key, double default_value, Range range = {});

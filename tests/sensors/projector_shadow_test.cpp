@@ -76,7 +76,9 @@ TEST(SunSampling, AdaptiveSamplingAgreesWithOneRayPerPixel) {
     for (size_t p = 0; p < a.size(); ++p) {
       lit += a.sun[p] > 0;
       differ += (a.sun[p] > 0) != (b.sun[p] > 0);
-      if (a.sun[p] > 0 && b.sun[p] > 0) EXPECT_FLOAT_EQ(a.sun[p], b.sun[p]);
+      if (a.sun[p] > 0 && b.sun[p] > 0) {
+        EXPECT_FLOAT_EQ(a.sun[p], b.sun[p]);
+      }
     }
     EXPECT_GT(lit, 10000) << "the default scenario has sun patches";
     EXPECT_LT(differ, 0.002 * a.size()) << "t = " << t;
