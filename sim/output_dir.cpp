@@ -26,7 +26,9 @@ OutputDir::OutputDir(std::string path) : final_(std::move(path)) {
   const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
   fs::create_directories(parent, ec);
   if (ec) ThrowInputError("", 0, "--out", "cannot create '" + parent.string() + "': " + ec.message());
-  staging_ = (parent / ("." + p.filename().string() + ".partial-" + std::to_string(::getpid()))).string();
+  std::string hidden = ".";  // built by appending: GCC 12 warns (-Wrestrict) on "." + string&&
+  hidden.append(p.filename().string()).append(".partial-").append(std::to_string(::getpid()));
+  staging_ = (parent / hidden).string();
   fs::remove_all(staging_, ec);
   fs::create_directories(staging_, ec);
   if (ec) ThrowInputError("", 0, "--out", "cannot create '" + staging_ + "': " + ec.message());
