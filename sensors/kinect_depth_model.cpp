@@ -103,6 +103,7 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
   const float zmin = static_cast<float>(o.min_range), zmax = static_cast<float>(o.max_range);
   const float na = float(o.nguyen_a), nb = float(o.nguyen_b), nc = float(o.nguyen_c), nd = float(o.nguyen_d);
   const bool want_snr = signals != nullptr;
+  const float inv_fb = 1.0f / fb;
   const float graze0 = static_cast<float>(o.grazing_start), graze1 = static_cast<float>(o.grazing_end);
 
   // Returned speckle signal and sun pedestal of pixel p (electrons per window).
@@ -139,11 +140,17 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
           const float x = std::min(1.0f, (theta - graze0) / (graze1 - graze0));
           if (rng.Uniform(p, kGrazing) < x * x * (3 - 2 * x)) continue;  // smoothstep
         }
-        S.disp[p] = fb / z;
+        const float d = fb / z;
+        S.disp[p] = d;
         // Nguyen et al. 2012 eq. 4 in disparity units, net of the quantisation's own variance.
-        const float th = std::min(theta, 1.55f), zc = z - nc, q = th / (1.5707963f - th);
-        const float sz = na + nb * zc * zc + nd / std::sqrt(z) * q * q;
-        const float sd_total = sz * fb / (z * z);
+        // The angular term is below 0.01 mm under 0.3 rad: skip its divisions there.
+        const float zc = z - nc;
+        float sz = na + nb * zc * zc;
+        if (theta > 0.3f) {
+          const float th = std::min(theta, 1.55f), q = th / (1.5707963f - th);
+          sz += nd / std::sqrt(z) * q * q;
+        }
+        const float sd_total = sz * d * d * inv_fb;  // sigma_z f b / z^2
         float sd = std::sqrt(std::max(0.0f, sd_total * sd_total - q2_12));
         if (k < snr_ref) sd *= snr_ref / k;
         S.sdisp[p] = sd;
