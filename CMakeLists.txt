@@ -27,13 +27,14 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
-find_package(PCL 1.13 REQUIRED COMPONENTS common io)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io features segmentation filters sample_consensus search)
 
 # Where the shipped assets live; ETASIM_ASSETS in the environment overrides it at run time.
 set(ETASIM_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(scenes)
 add_subdirectory(sensors)
+add_subdirectory(detectors)
 add_subdirectory(trials)
 add_subdirectory(sim)
 

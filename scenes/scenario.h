@@ -2,6 +2,8 @@
 // The scenario file (DESIGN.md section 3) as plain data. ScenarioLoader fills it and is the only
 // place that knows YAML; everything here is already validated and in SI units (radians).
 
+#include <yaml-cpp/yaml.h>
+
 #include <array>
 #include <optional>
 #include <string>
@@ -98,6 +100,9 @@ struct SensorSpec {
 struct DeviceSpec {
   SensorSpec sensor;
   std::string detector = "plane_segmentation";
+  int detector_line = 0;
+  /// `device.detector_options`: a mapping validated by the detector's own options reader.
+  YAML::Node detector_options;
   std::string encoding = "tongue_matrix";
 };
 

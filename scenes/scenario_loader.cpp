@@ -146,6 +146,11 @@ DeviceSpec ReadDevice(YamlMap m) {
   d.sensor.max_range = s.Number("max_range", d.sensor.max_range, Range::Between(d.sensor.min_range + 0.1, 10.0));
   s.Finish();
   d.detector = m.String("detector", d.detector);
+  d.detector_line = m.LineOf("detector");
+  if (m.Has("detector_options")) {
+    YamlMap opts = m.Map("detector_options");  // its keys are checked by the detector itself
+    d.detector_options = opts.node();
+  }
   d.encoding = m.String("encoding", d.encoding);
   m.Finish();
   return d;

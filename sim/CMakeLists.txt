@@ -3,7 +3,10 @@ configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/sim/version.h
 
 add_library(etasim_sim STATIC
   bench_command.cpp
+  detect_command.cpp
+  detection_overlay.cpp
   device_rig.cpp
+  frame_source.cpp
   image_previews.cpp
   output_dir.cpp
   pcd_export.cpp
@@ -15,7 +18,7 @@ add_library(etasim::sim ALIAS etasim_sim)
 target_include_directories(etasim_sim PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_include_directories(etasim_sim SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(etasim_sim
-  PUBLIC etasim::trials etasim::sensors etasim::scenes CLI11::CLI11
+  PUBLIC etasim::trials etasim::detectors etasim::sensors etasim::scenes CLI11::CLI11
   PRIVATE etasim::warnings nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs TBB::tbb
           pcl_common pcl_io)
 

@@ -12,6 +12,10 @@
 #include <vector>
 
 #include "scenes/scenario_loader.h"
+#include "detectors/fast_plane_extractor.h"
+#include "detectors/organized_cloud.h"
+#include "detectors/plane_segmentation.h"
+#include "detectors/ransac_vlaminck.h"
 #include "sensors/kinect_v1.h"
 #include "sensors/player_mask.h"
 #include "sensors/rgb_shader.h"
@@ -166,6 +170,71 @@ void BenchRender(const BenchArgs& a) {
   for (const auto& [k, v] : out["fastest"].items()) std::printf("  fastest %-26s %8.3f\n", k.c_str(), v.get<double>());
 }
 
+void BenchDetect(const BenchArgs& a) {
+  const Scenario s = a.scenario.empty() ? DefaultScenario() : LoadScenario(a.scenario);
+  const DeviceRig rig = MakeDeviceRig(s);
+  auto scene = std::make_shared<Scene>(BuildScene(s));
+  nlohmann::json out;
+  tbb::task_arena arena(1);
+  arena.execute([&] {
+    RayCaster caster(std::make_shared<SceneGeometry>(scene, 1));
+    caster.SetTime(a.time);
+    const StraightWalk body(s, *scene, 1.0, false);
+    const Frame f = KinectV1(rig.kinect, s.seed).Capture(caster, body.Camera(rig.mount, a.time), body.X_WB(a.time), a.time, 0);
+    const DeviceMounting mount{rig.mount.height};
+    PlaneSegmentationOptions fast_opt, pcl_opt;
+    for (auto* o : {&fast_opt, &pcl_opt}) {
+      o->ground_height_min = mount.sensor_height - 0.2, o->ground_height_max = mount.sensor_height + 0.2;
+      o->assumed_sensor_height = mount.sensor_height;
+    }
+    fast_opt.planes = PlaneSegmentationOptions::Planes::kFast;
+    pcl_opt.planes = PlaneSegmentationOptions::Planes::kPcl;
+    PlaneSegmentation fast(fast_opt), pcl(pcl_opt);
+    RansacVlaminck ransac({});
+    // The reference: PCL's two stages alone, on the same 320x240 cloud the pipeline builds.
+    cv::Mat small = DownsampleDepth(f.observed.depth, 2);
+    FillIsolatedHoles(small);
+    const auto cloud = ToOrganizedCloud(small, f.observed.intrinsics.Downsampled(2));
+    PclPlaneExtractor reference(pcl_opt.extraction);
+    FastPlaneExtractor own(fast_opt.extraction);
+    Detections last;
+    Interleaved t;
+    t.Add("pipeline_ms", [&] { last = fast.Detect(f.observed); });
+    t.Add("pcl_reference_ms", [&] { (void)reference.Extract(*cloud); });
+    t.Add("pipeline_pcl_planes_ms", [&] { (void)pcl.Detect(f.observed); });
+    t.Add("fast_planes_only_ms", [&] { (void)own.Extract(*cloud); });
+    t.Add("ransac_vlaminck_ms", [&] { (void)ransac.Detect(f.observed); });
+    t.Run(a.reps);
+    nlohmann::json stages;
+    for (const auto& [name, ms] : last.timings_ms) stages[name] = ms;
+    out = {{"scenario", s.name},
+           {"etasim_version", kEtasimVersion},
+           {"threads", 1},
+           {"reps", a.reps},
+           {"resolution", {cloud->width, cloud->height}},
+           {"pipeline_ms", t.Median("pipeline_ms")},
+           {"pcl_reference_ms", t.Median("pcl_reference_ms")},
+           {"ratio", t.Median("pipeline_ms") / t.Median("pcl_reference_ms")},
+           {"pipeline_hz", 1000.0 / t.Median("pipeline_ms")},
+           {"pipeline_pcl_planes_ms", t.Median("pipeline_pcl_planes_ms")},
+           {"fast_planes_only_ms", t.Median("fast_planes_only_ms")},
+           {"ransac_vlaminck_ms", t.Median("ransac_vlaminck_ms")},
+           {"pipeline_stages_ms", stages},
+           {"fastest", {{"pipeline_ms", t.Min("pipeline_ms")}, {"pcl_reference_ms", t.Min("pcl_reference_ms")},
+                        {"ratio", t.Min("pipeline_ms") / t.Min("pcl_reference_ms")}}},
+           {"target", {{"ratio_max", 0.5}}}};
+  });
+  if (a.json) {
+    std::printf("%s\n", out.dump(2).c_str());
+    return;
+  }
+  std::printf("etasim bench detect  (%s, plane_segmentation at 320x240, 1 thread, median of %d)\n", s.name.c_str(), a.reps);
+  for (const char* k : {"pipeline_ms", "pcl_reference_ms", "ratio", "pipeline_hz", "pipeline_pcl_planes_ms", "fast_planes_only_ms",
+                        "ransac_vlaminck_ms"})
+    std::printf("  %-34s %8.3f\n", k, out[k].get<double>());
+  for (const auto& [k, v] : out["pipeline_stages_ms"].items()) std::printf("  stage %-28s %8.3f\n", k.c_str(), v.get<double>());
+}
+
 }  // namespace
 
 void AddBenchCommand(CLI::App& app) {
@@ -178,6 +247,12 @@ void AddBenchCommand(CLI::App& app) {
   render->add_option("--time", args->time, "Scene time of the frame, s")->check(CLI::Range(0.0, 1e6));
   render->add_flag("--json", args->json, "Print JSON");
   render->callback([args] { BenchRender(*args); });
+  CLI::App* detect = bench->add_subcommand("detect", "plane_segmentation at 320x240 vs PCL's normals + OMPS alone on the same frame");
+  detect->add_option("--scenario", args->scenario, "Scenario YAML (default: built-in default)");
+  detect->add_option("--reps", args->reps, "Timed repetitions (median reported)")->check(CLI::Range(1, 10000));
+  detect->add_option("--time", args->time, "Scene time of the frame, s")->check(CLI::Range(0.0, 1e6));
+  detect->add_flag("--json", args->json, "Print JSON");
+  detect->callback([args] { BenchDetect(*args); });
 }
 
 }  // namespace etasim

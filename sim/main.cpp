@@ -6,6 +6,7 @@
 
 #include "scenes/input_error.h"
 #include "sim/bench_command.h"
+#include "sim/detect_command.h"
 #include "sim/render_command.h"
 #include "sim/scene_command.h"
 #include "sim/version.h"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", etasim::kEtasimVersion);
   app.require_subcommand(1);
   etasim::AddRenderCommand(app);
+  etasim::AddDetectCommand(app);
   etasim::AddSceneCommand(app);
   etasim::AddBenchCommand(app);
   try {

@@ -22,9 +22,11 @@ endfunction()
 
 file(GLOB SCENES_TESTS CONFIGURE_DEPENDS scenes/*_test.cpp)
 file(GLOB SENSORS_TESTS CONFIGURE_DEPENDS sensors/*_test.cpp)
+file(GLOB DETECTORS_TESTS CONFIGURE_DEPENDS detectors/*_test.cpp)
 file(GLOB SIM_TESTS CONFIGURE_DEPENDS sim/*_test.cpp)
 etasim_test(scenes_tests ${SCENES_TESTS})
 etasim_test(sensors_tests ${SENSORS_TESTS})
+etasim_test(detectors_tests ${DETECTORS_TESTS})
 etasim_test(sim_tests ${SIM_TESTS})
 
 if(ETASIM_BUILD_BENCHMARKS)

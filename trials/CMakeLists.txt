@@ -4,5 +4,5 @@ add_library(etasim_trials STATIC
 )
 add_library(etasim::trials ALIAS etasim_trials)
 target_link_libraries(etasim_trials
-  PUBLIC etasim::sensors etasim::scenes
+  PUBLIC etasim::detectors etasim::sensors etasim::scenes
   PRIVATE etasim::warnings)

@@ -1,0 +1,258 @@
+#include "detectors/ransac_vlaminck.h"
+
+#include <pcl/filters/extract_indices.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "detectors/obstacle_fusion.h"
+#include "detectors/organized_cloud.h"
+#include "detectors/user_frame.h"
+
+namespace etasim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+double Ms(Clock::time_point& t) {
+  const auto now = Clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - t).count();
+  t = now;
+  return ms;
+}
+
+// One RANSAC plane with an axis constraint; returns inlier indices and the coefficients.
+bool FitPlane(const Cloud::Ptr& cloud, int model, const Eigen::Vector3f& axis, double eps, double distance, int iterations,
+              pcl::PointIndices& inliers, Eigen::Vector4f& plane) {
+  if (cloud->size() < 10) return false;
+  pcl::SACSegmentation<pcl::PointXYZ> seg;
+  seg.setOptimizeCoefficients(true);
+  seg.setModelType(model);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setAxis(axis);
+  seg.setEpsAngle(eps);  // 0 would mean no constraint at all (NOTES-PCL.md)
+  seg.setDistanceThreshold(distance);
+  seg.setMaxIterations(iterations);
+  seg.setInputCloud(cloud);
+  pcl::ModelCoefficients c;
+  seg.segment(inliers, c);
+  if (inliers.indices.empty() || c.values.size() < 4) return false;
+  plane = Eigen::Vector4f(c.values[0], c.values[1], c.values[2], c.values[3]);
+  const float n = plane.head<3>().norm();
+  plane /= n;
+  if (plane[3] < 0) plane = -plane;  // the sensor on the positive side
+  return true;
+}
+
+}  // namespace
+
+void RansacVlaminckOptions::Validate() const {
+  std::ostringstream bad;
+  auto need = [&](bool ok, const char* name, double v, const char* allowed) {
+    if (!ok) bad << (bad.tellp() > 0 ? "; " : "") << name << " = " << v << " (allowed " << allowed << ")";
+  };
+  auto angle = [](double a) { return std::isfinite(a) && a > 0 && a < 1.5708; };
+  need(std::isfinite(voxel) && voxel >= 0.005 && voxel <= 0.5, "voxel", voxel, "0.005..0.5 m");
+  need(std::isfinite(max_depth) && max_depth > 0, "max_depth", max_depth, "> 0 m");
+  need(std::isfinite(ransac_distance) && ransac_distance > 0, "ransac_distance", ransac_distance, "> 0 m");
+  need(ransac_iterations >= 1, "ransac_iterations", ransac_iterations, ">= 1");
+  need(angle(ground_angle), "ground_angle", ground_angle, "0..pi/2 rad");
+  need(std::isfinite(ground_height_min) && ground_height_min > 0, "ground_height_min", ground_height_min, "> 0 m");
+  need(std::isfinite(ground_height_max) && ground_height_max > ground_height_min, "ground_height_max", ground_height_max,
+       "> ground_height_min");
+  need(ground_min_voxels >= 1, "ground_min_voxels", ground_min_voxels, ">= 1");
+  need(angle(wall_angle), "wall_angle", wall_angle, "0..pi/2 rad");
+  need(wall_min_voxels >= 1, "wall_min_voxels", wall_min_voxels, ">= 1");
+  need(max_walls >= 0, "max_walls", max_walls, ">= 0");
+  need(std::isfinite(cluster_tolerance) && cluster_tolerance > 0, "cluster_tolerance", cluster_tolerance, "> 0 m");
+  need(min_obstacle_voxels >= 1, "min_obstacle_voxels", min_obstacle_voxels, ">= 1");
+  need(std::isfinite(max_obstacle_height) && max_obstacle_height > min_obstacle_height, "max_obstacle_height",
+       max_obstacle_height, "> min_obstacle_height");
+  try {
+    warning.Validate();
+  } catch (const std::invalid_argument& e) {
+    bad << (bad.tellp() > 0 ? "; " : "") << e.what();
+  }
+  if (bad.tellp() > 0) throw std::invalid_argument(bad.str());
+}
+
+RansacVlaminck::RansacVlaminck(RansacVlaminckOptions options) : options_(std::move(options)) { options_.Validate(); }
+
+Detections RansacVlaminck::Detect(const SensorFrame& f) {
+  const RansacVlaminckOptions& o = options_;
+  Detections d;
+  d.timestamp = f.timestamp;
+  const auto start = Clock::now();
+  auto t = start;
+  const UserFrame uf = UserFrame::FromAccelerometer(f.accel);
+  d.up_C = uf.up_C;
+  const PinholeIntrinsics& K = f.intrinsics;
+  const int W = f.depth.cols, H = f.depth.rows;
+
+  // Full-resolution points (valid only), each with its pixel for the back-projection; the
+  // grid is built from 2x2 blocks, the configuration seed 000 compared both methods in.
+  Cloud::Ptr full(new Cloud), blocks(new Cloud);
+  std::vector<int> pixel_of;
+  full->reserve(size_t(W) * H);
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u) {
+      const float z = f.depth.at<float>(v, u);
+      if (!std::isfinite(z) || z > o.max_depth) continue;
+      full->push_back({float((u - K.cx) / K.fx * z), float((v - K.cy) / K.fy * z), z});
+      pixel_of.push_back(v * W + u);
+    }
+  const cv::Mat small = DownsampleDepth(f.depth, 2);
+  const PinholeIntrinsics K2 = K.Downsampled(2);
+  for (int v = 0; v < small.rows; ++v)
+    for (int u = 0; u < small.cols; ++u) {
+      const float z = small.at<float>(v, u);
+      if (std::isfinite(z) && z <= o.max_depth)
+        blocks->push_back({float((u - K2.cx) / K2.fx * z), float((v - K2.cy) / K2.fy * z), z});
+    }
+  // Voxel grid (with its leaf layout saved, to back-project voxel labels onto pixels).
+  Cloud::Ptr voxels(new Cloud);
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
+  grid.setInputCloud(blocks);
+  grid.setLeafSize(float(o.voxel), float(o.voxel), float(o.voxel));
+  grid.setSaveLeafLayout(true);
+  grid.filter(*voxels);
+  d.timings_ms.emplace_back("voxel_grid", Ms(t));
+
+  // The ground: RANSAC for a plane perpendicular to gravity, checked for height and size.
+  std::vector<uint8_t> voxel_label(voxels->size(), kLabelObstacle);
+  pcl::PointIndices ground;
+  Eigen::Vector4f gp;
+  const bool have = FitPlane(voxels, pcl::SACMODEL_PERPENDICULAR_PLANE, uf.up_C, o.ground_angle, o.ransac_distance,
+                             o.ransac_iterations, ground, gp);
+  const double ground_height = have ? gp[3] * gp.head<3>().dot(uf.up_C) : 0.0;
+  d.ground_found = have && int(ground.indices.size()) >= o.ground_min_voxels && ground_height >= o.ground_height_min &&
+                   ground_height <= o.ground_height_max;
+  d.timings_ms.emplace_back("ransac_ground", Ms(t));
+  if (!d.ground_found) {
+    // Vlaminck et al. assume obstacles stand on the ground: without it, nothing is reported.
+    d.labels = cv::Mat::zeros(H, W, CV_8U);
+    d.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    return d;
+  }
+  DetectedPlane ground_plane;
+  ground_plane.kind = DetectedPlane::Kind::kGround;
+  ground_plane.coefficients_C = gp;
+  ground_plane.normal_G = uf.ToG(gp.head<3>());
+  ground_plane.height = ground_height;
+  ground_plane.inliers = int(ground.indices.size());
+  d.planes.push_back(ground_plane);
+  for (int k : ground.indices) voxel_label[size_t(k)] = kLabelGround;
+
+  // Walls: planes parallel to gravity, removed one after the other.
+  std::vector<int> remaining;
+  for (size_t i = 0; i < voxels->size(); ++i)
+    if (voxel_label[i] == kLabelObstacle) remaining.push_back(int(i));
+  for (int w = 0; w < o.max_walls; ++w) {
+    Cloud::Ptr rest(new Cloud);
+    for (int i : remaining) rest->push_back(voxels->points[size_t(i)]);
+    pcl::PointIndices in;
+    Eigen::Vector4f wp;
+    if (!FitPlane(rest, pcl::SACMODEL_PARALLEL_PLANE, uf.up_C, o.wall_angle, o.ransac_distance, o.ransac_iterations, in, wp))
+      break;
+    if (int(in.indices.size()) < o.wall_min_voxels) break;
+    DetectedPlane wall;
+    wall.kind = DetectedPlane::Kind::kWall;
+    wall.coefficients_C = wp;
+    wall.normal_G = uf.ToG(wp.head<3>());
+    wall.inliers = int(in.indices.size());
+    double nearest = 1e9;
+    for (int k : in.indices) {
+      const int vi = remaining[size_t(k)];
+      voxel_label[size_t(vi)] = kLabelWall;
+      const auto& p = voxels->points[size_t(vi)];
+      const Eigen::Vector3f g = uf.ToG({p.x, p.y, p.z});
+      if (std::abs(g.x()) <= o.warning.front_half_width) nearest = std::min(nearest, double(std::hypot(g.x(), g.z())));
+    }
+    if (wall.normal_G.z() < -0.8f && nearest <= o.warning.blocked_distance && (!d.blocked_at || nearest < *d.blocked_at))
+      d.blocked_at = nearest;
+    d.planes.push_back(wall);
+    std::vector<int> next;
+    for (int i : remaining)
+      if (voxel_label[size_t(i)] == kLabelObstacle) next.push_back(i);
+    remaining.swap(next);
+  }
+  d.timings_ms.emplace_back("ransac_walls", Ms(t));
+
+  // Obstacles: Euclidean clusters of the rest, between the floor and head height.
+  Cloud::Ptr rest(new Cloud);
+  std::vector<int> rest_voxel;
+  for (int i : remaining) {
+    const auto& p = voxels->points[size_t(i)];
+    const double h = ground_height + uf.Up({p.x, p.y, p.z});
+    if (h < o.min_obstacle_height || h > o.max_obstacle_height) {
+      voxel_label[size_t(i)] = kLabelNone;
+      continue;
+    }
+    rest->push_back(p);
+    rest_voxel.push_back(i);
+  }
+  std::vector<int> cluster_of_voxel(voxels->size(), -1);
+  std::vector<pcl::PointIndices> clusters;
+  if (!rest->empty()) {
+    auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+    tree->setInputCloud(rest);
+    pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+    ec.setClusterTolerance(o.cluster_tolerance);
+    ec.setMinClusterSize(o.min_obstacle_voxels);
+    ec.setMaxClusterSize(int(rest->size()));
+    ec.setSearchMethod(tree);
+    ec.setInputCloud(rest);
+    ec.extract(clusters);
+  }
+  for (size_t c = 0; c < clusters.size(); ++c)
+    for (int k : clusters[c].indices) cluster_of_voxel[size_t(rest_voxel[size_t(k)])] = int(c);
+  for (size_t i = 0; i < voxels->size(); ++i)
+    if (voxel_label[i] == kLabelObstacle && cluster_of_voxel[i] < 0) voxel_label[i] = kLabelNone;
+  d.timings_ms.emplace_back("clustering", Ms(t));
+
+  // Back-projection of the voxel results onto the image (seed 000 section 4.4).
+  d.labels = cv::Mat::zeros(H, W, CV_8U);
+  std::vector<cv::Mat> masks(clusters.size());
+  std::vector<std::vector<Eigen::Vector3f>> points(clusters.size());
+  for (auto& m : masks) m = cv::Mat::zeros(H, W, CV_8U);
+  const Eigen::Vector3i lo = grid.getMinBoxCoordinates(), hi = grid.getMaxBoxCoordinates();
+  const Eigen::Vector3i mul = grid.getDivisionMultiplier();
+  const std::vector<int> layout = grid.getLeafLayout();
+  for (size_t i = 0; i < full->size(); ++i) {
+    const auto& p = full->points[i];
+    // PCL's index arithmetic wraps for cells outside the grid box: check the box first.
+    const Eigen::Vector3i ijk = grid.getGridCoordinates(p.x, p.y, p.z);
+    if (ijk.x() < lo.x() || ijk.y() < lo.y() || ijk.z() < lo.z() || ijk.x() > hi.x() || ijk.y() > hi.y() || ijk.z() > hi.z())
+      continue;
+    // getCentroidIndexAt() without its 128-bit load of a 3-int vector (GCC -Warray-bounds).
+    const int cell = (ijk.x() - lo.x()) * mul.x() + (ijk.y() - lo.y()) * mul.y() + (ijk.z() - lo.z()) * mul.z();
+    const int vi = cell >= 0 && cell < int(layout.size()) ? layout[size_t(cell)] : -1;
+    if (vi < 0) continue;
+    const int px = pixel_of[i];
+    d.labels.ptr<uint8_t>()[px] = voxel_label[size_t(vi)];
+    if (const int c = cluster_of_voxel[size_t(vi)]; c >= 0 && voxel_label[size_t(vi)] == kLabelObstacle) {
+      masks[size_t(c)].ptr<uint8_t>()[px] = 255;
+      points[size_t(c)].push_back({p.x, p.y, p.z});
+    }
+  }
+  for (size_t c = 0; c < clusters.size(); ++c) {
+    DetectedObstacle ob = MakeObstacle(points[c], uf, masks[c], false);
+    ob.points = int(clusters[c].indices.size());
+    d.obstacles.push_back(std::move(ob));
+  }
+  d.warning = FuseWarning(d, o.warning);
+  d.timings_ms.emplace_back("fusion", Ms(t));
+  d.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  return d;
+}
+
+}  // namespace etasim

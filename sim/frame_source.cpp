@@ -1,0 +1,130 @@
+#include "sim/frame_source.h"
+
+#include <tbb/enumerable_thread_specific.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "scenes/input_error.h"
+#include "scenes/scenario_loader.h"
+#include "sensors/tum_dataset.h"
+#include "sim/device_rig.h"
+#include "trials/walker_profile.h"
+
+namespace etasim {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ScenarioSource final : public FrameSource {
+ public:
+  ScenarioSource(Scenario s, const FrameSourceOptions& o) : s_(std::move(s)), o_(o) {
+    if (o.seed) s_.seed = *o.seed;
+    rig_ = MakeDeviceRig(s_);
+    const WalkerProfile profile = LoadWalkerProfile(s_.walker.profile, s_.file);
+    scene_ = std::make_shared<Scene>(BuildScene(s_));
+    geometry_ = std::make_shared<SceneGeometry>(scene_);
+    sensor_ = std::make_unique<KinectV1>(rig_.kinect, s_.seed);
+    body_ = std::make_unique<StraightWalk>(s_, *scene_, profile.preferred_speed, o.walk);
+  }
+  size_t size() const override { return size_t(o_.frames); }
+  SourceFrame Get(size_t k) const override {
+    auto& caster = casters_.local();
+    if (!caster) caster = std::make_unique<RayCaster>(geometry_);
+    const double t = o_.start + double(k) / rig_.rate;
+    caster->SetTime(t);
+    Frame f = sensor_->Capture(*caster, body_->Camera(rig_.mount, t), body_->X_WB(t), t, k);
+    if (o_.clean) {
+      // An ideal depth camera: the true depth wherever the real one could measure at all.
+      f.observed.depth = f.truth.depth.clone();
+      for (float& z : cv::Mat_<float>(f.observed.depth))
+        if (!(z >= rig_.kinect.min_range && z <= rig_.kinect.max_range)) z = std::numeric_limits<float>::quiet_NaN();
+    }
+    return {std::move(f.observed), std::move(f.truth)};
+  }
+  const Scene* scene() const override { return scene_.get(); }
+  DeviceMounting mounting() const override { return {rig_.mount.height}; }
+  std::string description() const override { return s_.name + " (" + s_.file + ")"; }
+  const Scenario* scenario() const override { return &s_; }
+
+ private:
+  Scenario s_;
+  FrameSourceOptions o_;
+  DeviceRig rig_;
+  std::shared_ptr<Scene> scene_;
+  std::shared_ptr<SceneGeometry> geometry_;
+  std::unique_ptr<KinectV1> sensor_;
+  std::unique_ptr<StraightWalk> body_;
+  mutable tbb::enumerable_thread_specific<std::unique_ptr<RayCaster>> casters_;
+};
+
+class TumSource final : public FrameSource {
+ public:
+  TumSource(const std::string& folder, const FrameSourceOptions& o) : folder_(folder), reader_(folder), o_(o) {
+    // Intrinsics and mounting from an etasim metadata.json when there is one; else the Kinect
+    // v1 defaults (the TUM benchmark's Kinects are close to them).
+    std::ifstream meta(folder + "/metadata.json");
+    if (meta) {
+      try {
+        const auto j = nlohmann::json::parse(meta);
+        const auto& k = j.at("sensor").at("intrinsics");
+        K_.width = k.at("width"), K_.height = k.at("height");
+        K_.fx = k.at("fx"), K_.fy = k.at("fy"), K_.cx = k.at("cx"), K_.cy = k.at("cy");
+        mount_.sensor_height = j.at("sensor").at("height_m");
+      } catch (const std::exception& e) {
+        ThrowInputError(folder + "/metadata.json", 0, "sensor", std::string("unreadable: ") + e.what());
+      }
+    }
+    std::ifstream inst(folder + "/instances.json");
+    if (inst && reader_.has_truth()) {
+      try {
+        for (const auto& i : nlohmann::json::parse(inst)) {
+          const auto cls = ClassFromName(i.at("class").get<std::string>());
+          scene_.instances.push_back({cls.value_or(SemanticClass::kObstacle), i.at("name"), i.at("moving")});
+        }
+        has_scene_ = true;
+      } catch (const std::exception& e) {
+        ThrowInputError(folder + "/instances.json", 0, "", std::string("unreadable: ") + e.what());
+      }
+    }
+  }
+  size_t size() const override { return std::min(reader_.size(), size_t(o_.frames)); }
+  SourceFrame Get(size_t k) const override {
+    TumFrame f = reader_.Read(k, K_);
+    SourceFrame out{std::move(f.observed), std::nullopt};
+    if (f.has_truth && has_scene_) {
+      if (o_.clean) out.observed.depth = f.truth.depth.clone();
+      out.truth = std::move(f.truth);
+    }
+    return out;
+  }
+  const Scene* scene() const override { return has_scene_ ? &scene_ : nullptr; }
+  DeviceMounting mounting() const override { return mount_; }
+  std::string description() const override { return "TUM folder " + folder_; }
+
+ private:
+  std::string folder_;
+  TumReader reader_;
+  FrameSourceOptions o_;
+  PinholeIntrinsics K_;
+  DeviceMounting mount_;
+  Scene scene_;
+  bool has_scene_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> OpenScenarioSource(Scenario scenario, const FrameSourceOptions& o) {
+  return std::make_unique<ScenarioSource>(std::move(scenario), o);
+}
+
+std::unique_ptr<FrameSource> OpenFrameSource(const std::string& input, const FrameSourceOptions& o) {
+  std::error_code ec;
+  if (fs::is_directory(input, ec)) return std::make_unique<TumSource>(input, o);
+  return std::make_unique<ScenarioSource>(input.empty() || input == "default" ? DefaultScenario() : LoadScenario(input), o);
+}
+
+}  // namespace etasim
