@@ -12,6 +12,7 @@ add_library(etasim_sim STATIC
   pcd_export.cpp
   progress.cpp
   render_command.cpp
+  reproduce_command.cpp
   scene_command.cpp
 )
 add_library(etasim::sim ALIAS etasim_sim)

@@ -1,5 +1,7 @@
 // etasim: simulation testbed for electronic travel aids. One executable, one subcommand per job.
 
+#include <pcl/console/print.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -8,16 +10,21 @@
 #include "sim/bench_command.h"
 #include "sim/detect_command.h"
 #include "sim/render_command.h"
+#include "sim/reproduce_command.h"
 #include "sim/scene_command.h"
 #include "sim/version.h"
 
 int main(int argc, char** argv) {
+  // PCL reports "RANSAC found no model" on stderr; for a detector that is an ordinary outcome
+  // (no ground in view), and the one-line error contract of the CLI must not be broken by it.
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   CLI::App app("etasim: test electronic travel aids (sensor, detector, warning code, walker) in simulation", "etasim");
   app.set_version_flag("--version", etasim::kEtasimVersion);
   app.require_subcommand(1);
   etasim::AddRenderCommand(app);
   etasim::AddDetectCommand(app);
   etasim::AddSceneCommand(app);
+  etasim::AddReproduceCommand(app);
   etasim::AddBenchCommand(app);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,11 @@
+# Seed 004 Table I: item in path at 182 cm: a carton whose front face is 1.82 m ahead of the
+# sensor (box centre at 1.0 + 1.82 + 0.2).
+name: seed004-item
+seed: 45
+world:
+  corridor: {length: 12, width: 2.0}
+  obstacles:
+    - {kind: box, size: [0.5, 0.4, 0.5], at: [0.0, 3.02]}
+device:
+  sensor: {mount: walker}
+walker: {start: [0.0, 0.5], goal: [0.0, 11.0]}

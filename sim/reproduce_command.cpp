@@ -1,0 +1,177 @@
+#include "sim/reproduce_command.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "detectors/evaluation.h"
+#include "scenes/asset_paths.h"
+#include "sim/frame_source.h"
+#include "sim/output_dir.h"
+#include "sim/progress.h"
+#include "sim/version.h"
+
+namespace etasim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReproduceArgs {
+  int frames = 20;
+  int situation_frames = 5;
+  int jobs = 0;
+  std::string json;
+  bool quiet = false;
+};
+
+const std::vector<std::string> kDetectors = {"plane_segmentation", "ransac_vlaminck"};
+
+std::vector<std::string> ScenariosIn(const std::string& folder) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(AssetPath(folder), ec))
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// Every frame of every scenario of `files`, evaluated for `detector`.
+std::vector<FrameEvaluation> RunSet(const std::vector<std::string>& files, const std::string& detector, int frames, bool walk,
+                                    Progress& progress, std::vector<Detections>* detections = nullptr) {
+  std::vector<FrameEvaluation> out;
+  for (const auto& file : files) {
+    FrameSourceOptions o;
+    o.frames = frames, o.walk = walk;
+    const auto src = OpenFrameSource(file, o);
+    std::vector<FrameEvaluation> evals(src->size());
+    std::vector<Detections> dets(src->size());
+    tbb::enumerable_thread_specific<std::unique_ptr<Detector>> local;
+    tbb::parallel_for(size_t(0), src->size(), [&](size_t k) {
+      auto& d = local.local();
+      if (!d) d = MakeDetector(detector, nullptr, src->mounting(), file);
+      const SourceFrame f = src->Get(k);
+      dets[k] = d->Detect(f.observed);
+      evals[k] = Evaluate(dets[k], *f.truth, *src->scene(), f.observed.intrinsics);
+      progress.Advance();
+    });
+    out.insert(out.end(), evals.begin(), evals.end());
+    if (detections) detections->insert(detections->end(), dets.begin(), dets.end());
+  }
+  return out;
+}
+
+EvaluationSummary Summarise(const std::vector<FrameEvaluation>& evals) {
+  EvaluationAccumulator acc;
+  for (const auto& e : evals) acc.Add(e);
+  return acc.Summary();
+}
+
+void Reproduce(const ReproduceArgs& a) {
+  std::unique_ptr<tbb::global_control> threads;
+  if (a.jobs > 0) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a.jobs);
+  const auto set1 = ScenariosIn("scenarios/seed000_dataset1"), set2 = ScenariosIn("scenarios/seed000_dataset2");
+  const auto situations = ScenariosIn("scenarios/seed004_table1");
+  const size_t total = kDetectors.size() * ((set1.size() + set2.size()) * size_t(a.frames) + situations.size() * size_t(a.situation_frames));
+  Progress progress("reproduce", total, a.quiet);
+  nlohmann::json j = {{"etasim_version", kEtasimVersion}, {"frames_per_scenario", a.frames}};
+
+  // Seed 000 Table 3: pixel and object level P/R/F per dataset and overall.
+  std::map<std::string, std::map<std::string, EvaluationSummary>> table3;  // set -> detector -> summary
+  for (const auto& det : kDetectors) {
+    const auto e1 = RunSet(set1, det, a.frames, true, progress), e2 = RunSet(set2, det, a.frames, true, progress);
+    std::vector<FrameEvaluation> all = e1;
+    all.insert(all.end(), e2.begin(), e2.end());
+    table3["Overall"][det] = Summarise(all);
+    table3["Dataset1"][det] = Summarise(e1);
+    table3["Dataset2"][det] = Summarise(e2);
+  }
+  // Seed 004 Table I: what each detector reports in each situation.
+  struct Row {
+    std::string name;
+    std::map<std::string, std::string> reported;
+    std::string actual;
+  };
+  std::vector<Row> rows;
+  for (const auto& file : situations) {
+    Row row;
+    row.name = fs::path(file).stem().string();
+    for (const auto& det : kDetectors) {
+      std::vector<Detections> d;
+      const auto evals = RunSet({file}, det, a.situation_frames, false, progress, &d);
+      std::vector<double> dist;
+      std::map<Warning::Class, int> classes;
+      for (const auto& x : d) {
+        ++classes[x.warning.cls];
+        if (x.warning.cls != Warning::Class::kNone) dist.push_back(x.warning.distance);
+      }
+      const auto mode = std::max_element(classes.begin(), classes.end(), [](auto& p, auto& q) { return p.second < q.second; })->first;
+      char text[96];
+      if (mode == Warning::Class::kNone || dist.empty()) {
+        std::snprintf(text, sizeof text, "*");
+      } else {
+        std::nth_element(dist.begin(), dist.begin() + dist.size() / 2, dist.end());
+        std::snprintf(text, sizeof text, "%s %.0f cm", std::string(ToString(mode)).c_str(), 100 * dist[dist.size() / 2]);
+      }
+      row.reported[det] = text;
+      if (row.actual.empty()) {
+        const FrameEvaluation& e = evals.front();
+        if (e.truth == Situation::kBarrierFree) row.actual = "*";
+        else if (e.distance) std::snprintf(text, sizeof text, "%.0f cm", 100 * e.distance->truth), row.actual = text;
+        else row.actual = std::string(ToString(e.truth));
+      }
+    }
+    rows.push_back(row);
+  }
+
+  auto pct = [](double x) { return 100.0 * x; };
+  std::printf("\nSeed 000 Table 3 (reproduced): obstacle detection, Kinect v1 model, %d frames per scenario\n", a.frames);
+  std::printf("%-9s %-20s %21s   %21s\n", "", "", "Pixel level", "Object level");
+  std::printf("%-9s %-20s %6s %6s %6s   %6s %6s %6s\n", "", "", "P", "R", "F", "P", "R", "F");
+  for (const char* set : {"Overall", "Dataset1", "Dataset2"}) {
+    for (const auto& det : kDetectors) {
+      const auto& s = table3[set][det];
+      std::printf("%-9s %-20s %6.1f %6.1f %6.1f   %6.1f %6.1f %6.1f\n", det == kDetectors.front() ? set : "",
+                  det == "plane_segmentation" ? "Our (plane_seg.)" : "[24] (ransac)", pct(s.pixel.precision()),
+                  pct(s.pixel.recall()), pct(s.pixel.f()), pct(s.object.precision()), pct(s.object.recall()), pct(s.object.f()));
+      j["table3"][set][det] = s.ToJson();
+    }
+  }
+  std::printf("Seed 000's own: Overall Our 76.9 80 78.4 | 63.5 73.4 68.1; [24] 81.9 73.7 77.6 | 61.9 66.9 64.3\n");
+  std::printf("                Dataset1 Our 68.3 73.6 70.9 | 51.7 56.2 53.8; [24] 69.9 66.9 68.3 | 46.8 54.9 50.6\n");
+  std::printf("                Dataset2 Our 85.6 85.9 85.8 | 75 92.5 82.8;   [24] 94.9 80.3 87 | 81.8 80.1 81\n");
+  std::printf("\nSeed 004 Table I (reproduced): walker-mounted Kinect, %d frames per situation\n", a.situation_frames);
+  std::printf("%-18s %-24s %-24s %-12s %s\n", "Obstacle type", "plane_segmentation", "ransac_vlaminck", "Actual", "seed 004 (approach 1 / 2 / actual)");
+  const std::map<std::string, std::string> seed = {{"none", "* / * / *"}, {"wall", "130 / 120 / 128 cm"},
+                                                   {"drop", "+ / + / +"}, {"stairwell_bottom", "129 / 119 / 125 cm"},
+                                                   {"item", "187 / 172 / 182 cm"}};
+  for (const auto& r : rows) {
+    std::printf("%-18s %-24s %-24s %-12s %s\n", r.name.c_str(), r.reported.at(kDetectors[0]).c_str(), r.reported.at(kDetectors[1]).c_str(),
+                r.actual.c_str(), seed.count(r.name) ? seed.at(r.name).c_str() : "");
+    j["table1"][r.name] = {{"reported", r.reported}, {"actual", r.actual}};
+  }
+  if (!a.json.empty()) WriteFileAtomic(a.json, j.dump(2) + "\n");
+}
+
+}  // namespace
+
+void AddReproduceCommand(CLI::App& app) {
+  CLI::App* rep = app.add_subcommand("reproduce", "Reproduce the seeds' result tables from built-in scene sets");
+  rep->require_subcommand(1);
+  auto args = std::make_shared<ReproduceArgs>();
+  CLI::App* det = rep->add_subcommand("detection", "Seed 000 Table 3 (P/R/F per dataset, both detectors) and seed 004 Table I");
+  det->add_option("--frames", args->frames, "Frames per scenario of the seed 000 sets (5 scenarios each)")->check(CLI::Range(1, 10000));
+  det->add_option("--situation-frames", args->situation_frames, "Frames per seed 004 situation")->check(CLI::Range(1, 10000));
+  det->add_option("--jobs,-j", args->jobs, "Threads (default: all)")->check(CLI::Range(1, 1024));
+  det->add_option("--json", args->json, "Also write the tables as JSON to this file");
+  det->add_flag("--quiet,-q", args->quiet, "No progress output");
+  det->callback([args] { Reproduce(*args); });
+}
+
+}  // namespace etasim
