@@ -31,7 +31,7 @@ PlaneSegmentationOptions ReadPlaneSegmentation(YamlMap* m, const DeviceMounting&
   o.ground_height_max = mount.sensor_height + 0.2;
   o.assumed_sensor_height = mount.sensor_height;
   if (!m) return o;
-  const std::string planes = m->Choice("planes", "pcl", {"fast", "pcl"});
+  const std::string planes = m->Choice("planes", "fast", {"fast", "pcl"});
   o.planes = planes == "fast" ? PlaneSegmentationOptions::Planes::kFast : PlaneSegmentationOptions::Planes::kPcl;
   o.downsample = m->Integer("downsample", o.downsample, Range::Between(1, 8));
   o.extraction.min_inliers = m->Integer("min_plane_inliers", o.extraction.min_inliers, Range::Between(3, 1e7));

@@ -80,6 +80,18 @@ FastPlaneExtractor::FastPlaneExtractor(PlaneExtractionOptions options, FastPlane
   fast_.Validate();
 }
 
+// Mean squared distance of the points summarised by `m` to the plane `f` (n . p + d = 0):
+// E[(n.p + d)^2] = n^T E[p p^T] n + 2 d n . E[p] + d^2.
+double MeanSquaredDistance(const FastPlaneExtractor::Moments& m, const FastPlaneExtractor::Fit& f) {
+  if (m.n <= 0) return 0;
+  const Eigen::Vector3d& n = f.normal;
+  const Eigen::Vector3d mean(m.sx / m.n, m.sy / m.n, m.sz / m.n);
+  Eigen::Matrix3d second;
+  second << m.sxx, m.sxy, m.sxz, m.sxy, m.syy, m.syz, m.sxz, m.syz, m.szz;
+  second /= m.n;
+  return std::max(0.0, n.dot(second * n) + 2 * f.d * n.dot(mean) + f.d * f.d);
+}
+
 double FastPlaneExtractor::Sigma(double z) const {
   const double zc = z - fast_.sigma_c;
   return fast_.sigma_a + fast_.sigma_b * zc * zc;
@@ -202,18 +214,29 @@ PlaneExtraction FastPlaneExtractor::Extract(const pcl::PointCloud<pcl::PointXYZ>
     regions_.push_back(region);
   }
   // Merge regions that are one plane (a floor cut in two by an obstacle), until none merge.
+  // Only regions that are planes in their own right merge: two small coplanar patches far apart
+  // (the sides of two boxes) would otherwise make one wide "wall".
   const int nregions = int(regions_.size());
   for (bool changed = true; changed;) {
     changed = false;
     for (int i = 0; i < nregions; ++i) {
       Region& a = regions_[size_t(i)];
-      if (a.merged_into >= 0 || a.cells < 2) continue;
+      if (a.merged_into >= 0 || a.cells < 2 || a.moments.n < options_.min_inliers) continue;
       for (int j = i + 1; j < nregions; ++j) {
         Region& b = regions_[size_t(j)];
-        if (b.merged_into >= 0 || b.cells < 2) continue;
+        if (b.merged_into >= 0 || b.cells < 2 || b.moments.n < options_.min_inliers) continue;
         // Signed: both face the origin, so the two walls of a corridor (opposite normals, equal d)
         // stay apart.
-        if (a.fit.normal.dot(b.fit.normal) < cos_thr || std::fabs(a.fit.d - b.fit.d) > dist_thr) continue;
+        // The same plane: normals and offsets agree, or (far and noisy fragments, whose own
+        // normal is uncertain) the smaller region's points lie on the larger one's plane within
+        // the sensor's noise.
+        const bool agree = a.fit.normal.dot(b.fit.normal) >= cos_thr && std::fabs(a.fit.d - b.fit.d) <= dist_thr;
+        const Region& big = a.moments.n >= b.moments.n ? a : b;
+        const Region& small = &big == &a ? b : a;
+        const bool on_plane = big.fit.normal.dot(small.fit.normal) >= std::cos(3 * options_.angular_threshold) &&
+                              std::sqrt(MeanSquaredDistance(small.moments, big.fit)) <=
+                                  std::max(dist_thr, fast_.noise_factor * Sigma(small.fit.centroid.z()));
+        if (!agree && !on_plane) continue;
         a.moments.Add(b.moments);
         a.fit = FitPlane(a.moments);
         a.cells += b.cells;

@@ -134,6 +134,17 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
     if (const int l = ex.labels.ptr<int>()[i]; l >= 0) members[size_t(l)].push_back(i);
   auto point = [&](int i) { const auto& p = cloud->points[size_t(i)]; return Eigen::Vector3f(p.x, p.y, p.z); };
   int ground = -1;
+  // The floor's height before the planes are classified: the largest horizontal plane in the
+  // ground band, else the mount height.
+  double ground_height_hint = o.assumed_sensor_height;
+  {
+    int best = 0;
+    for (const auto& r : ex.planes) {
+      const double c = r.coefficients.head<3>().dot(uf.up_C), h = r.coefficients[3] * c;
+      if (c > cos_ground && h >= o.ground_height_min && h <= o.ground_height_max && r.inliers > best)
+        best = r.inliers, ground_height_hint = h;
+    }
+  }
   for (size_t i = 0; i < ex.planes.size(); ++i) {
     DetectedPlane& p = planes[i];
     const PlaneRegion& r = ex.planes[i];
@@ -151,15 +162,23 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
     } else if (cos_up < -cos_ground) {
       p.kind = Kind::kCeiling;
     } else if (std::abs(cos_up) < sin_wall && r.inliers >= o.wall_min_points * scale) {
-      // Extent up and along the plane's horizontal direction.
+      // Extent up and along the plane's horizontal direction; a plane cut by the top of the
+      // image goes on above what the camera sees (a walker's camera looking down sees walls
+      // only near the floor).
       const Eigen::Vector3f along = uf.up_C.cross(n).normalized();
       float lo = 1e9f, hi = -1e9f, left = 1e9f, right = -1e9f;
+      bool cut_by_top = false;
       for (int k : members[i]) {
         const Eigen::Vector3f x = point(k);
         const float h = uf.Up(x), a = along.dot(x);
         lo = std::min(lo, h), hi = std::max(hi, h), left = std::min(left, a), right = std::max(right, a);
+        cut_by_top |= k < 2 * W;
       }
-      p.kind = hi - lo >= o.wall_min_extent && right - left >= o.wall_min_width ? Kind::kWall : Kind::kOther;
+      // A plane cut by the top of the image must come down to the floor to count as tall: the
+      // topmost riser of a flight seen from a walker is cut too, but starts steps above it.
+      const bool reaches_floor = lo <= -(ground_height_hint - 0.1);
+      const bool tall = hi - lo >= o.wall_min_extent || (cut_by_top && reaches_floor);
+      p.kind = tall && right - left >= o.wall_min_width ? Kind::kWall : Kind::kOther;
     }
   }
   if (ground >= 0) planes[size_t(ground)].kind = Kind::kGround;
@@ -198,7 +217,7 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
       }
     }
   }
-  timer.Lap("refine");
+  timer.Lap("plane_membership");
 
   // 5. People from the player mask (seed 000 section 3.2.4: the Kinect SDK's human index).
   std::map<int, std::vector<int>> people;

@@ -15,10 +15,11 @@ namespace etasim {
 struct PlaneSegmentationOptions {
   /** Block size of the downsampling (seed 000 section 3.2.1: 2x2, 76 800 points at VGA). */
   int downsample = 2;
-  /** Plane path: "fast" (etasim's cell-based extractor) or "pcl" (integral-image normals +
-      OrganizedMultiPlaneSegmentation, the seed's). */
+  /** Plane path: "fast" (etasim's cell-based extractor, the default: it agrees with the PCL
+      path on every built-in scene, tests/detectors/plane_paths_agreement_test.cpp) or "pcl"
+      (integral-image normals + OrganizedMultiPlaneSegmentation, the seed's, the reference). */
   enum class Planes { kFast, kPcl };
-  Planes planes = Planes::kPcl;
+  Planes planes = Planes::kFast;
   PlaneExtractionOptions extraction;
 
   /** Ground: normal within this angle of gravity, rad (seed 000: "almost 0 degree"). */
@@ -32,7 +33,8 @@ struct PlaneSegmentationOptions {
   /** Walls: normal within this angle of horizontal, rad; at least this many points at full
       resolution, this vertical extent and this horizontal extent (m): stair risers, box faces,
       door leaves and bins that OMPS fits a plane to stay obstacles; a wall 1 m ahead of a belt
-      camera still shows 0.86 m of height and 1.1 m of width. */
+      camera still shows 0.86 m of height and 1.1 m of width. A plane cut by the top of the
+      image counts as tall: a walker's camera looking down sees walls only near the floor. */
   double wall_angle = 0.1745;
   int wall_min_points = 4000;
   double wall_min_extent = 0.7;
