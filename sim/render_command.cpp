@@ -37,7 +37,7 @@ struct RenderArgs {
 };
 
 void Render(const RenderArgs& a) {
-  Scenario s = a.scenario.empty() ? DefaultScenario() : LoadScenario(a.scenario);
+  Scenario s = a.scenario.empty() || a.scenario == "default" ? DefaultScenario() : LoadScenario(a.scenario);
   if (a.seed >= 0) s.seed = uint64_t(a.seed);
   const DeviceRig rig = MakeDeviceRig(s);
   const WalkerProfile profile = LoadWalkerProfile(s.walker.profile, s.file);
@@ -111,7 +111,7 @@ void Render(const RenderArgs& a) {
 void AddRenderCommand(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "Render Kinect v1 frames with ground truth as a TUM RGB-D folder");
-  cmd->add_option("scenario", args->scenario, "Scenario YAML (default: the built-in default scenario)");
+  cmd->add_option("scenario", args->scenario, "Scenario YAML (default or 'default': the built-in default scenario)");
   cmd->add_option("--frames,-n", args->frames, "Number of frames, at the device rate")->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", args->seed, "Seed for all noise (default: the scenario's)")->check(CLI::Range(int64_t(0), int64_t(1) << 53));
   cmd->add_flag("--walk", args->walk, "Walk from walker.start towards walker.goal at the profile's speed");
