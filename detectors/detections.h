@@ -23,6 +23,7 @@ struct DetectedObstacle {
   cv::Rect rect;          ///< bounding rectangle in the image
   cv::Mat mask;           ///< CV_8U, 255 on its pixels (full resolution)
   int points = 0;         ///< at the detector's processing resolution
+  double bottom_height = 0.0;  ///< m above the floor of its lowest point
 };
 
 struct DetectedPlane {

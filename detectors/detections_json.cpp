@@ -32,6 +32,7 @@ nlohmann::json WarningToJson(const Warning& w) {
     j["direction"] = ToString(w.direction);
     j["level"] = ToString(w.level);
     j["distance_m"] = Round(w.distance);
+    if (w.head_height) j["head_height"] = true;
   }
   return j;
 }
@@ -49,7 +50,8 @@ nlohmann::json DetectionsToJson(const Detections& d) {
                               {"box_min_G", Vec(o.box_min)},
                               {"box_max_G", Vec(o.box_max)},
                               {"rect", {o.rect.x, o.rect.y, o.rect.width, o.rect.height}},
-                              {"points", o.points}});
+                              {"points", o.points},
+                              {"bottom_height_m", Round(o.bottom_height)}});
   j["planes"] = nlohmann::json::array();
   for (const auto& p : d.planes)
     j["planes"].push_back({{"kind", ToString(p.kind)}, {"normal_G", Vec(p.normal_G)}, {"height_m", Round(p.height)},

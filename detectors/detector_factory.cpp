@@ -20,6 +20,7 @@ WarningOptions ReadWarning(YamlMap m, WarningOptions w) {
   w.far_max = m.Number("far_max", w.far_max, Range::Positive());
   w.front_half_width = m.Number("front_half_width", w.front_half_width, Range::Between(0.05, 5));
   w.blocked_distance = m.Number("blocked_distance", w.blocked_distance, Range::Positive());
+  w.head_height_min = m.Number("head_height_min", w.head_height_min, Range::Between(0.3, 2.5));
   m.Finish();
   return w;
 }

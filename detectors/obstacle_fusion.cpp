@@ -31,17 +31,23 @@ DetectedObstacle MakeObstacle(const std::vector<Eigen::Vector3f>& points_C, cons
   return o;
 }
 
+double BottomHeight(const DetectedObstacle& o, double ground_height, int image_rows) {
+  if (o.rect.y + o.rect.height >= image_rows - 2) return 0.0;
+  return std::max(0.0, ground_height - double(o.box_max.y()));  // y_G points down from the sensor
+}
+
 Warning FuseWarning(const Detections& d, const WarningOptions& opt) {
   struct Candidate {
     double distance;
     int priority;  // lower wins a tie
     Warning::Class cls;
     Warning::Direction direction;
+    bool head_height = false;
   };
   std::vector<Candidate> c;
   for (const auto& o : d.obstacles)
     c.push_back({o.distance, o.moving ? 2 : 3, o.moving ? Warning::Class::kMoving : Warning::Class::kStationary,
-                 opt.DirectionOf(o.box_min.x(), o.box_max.x())});
+                 opt.DirectionOf(o.box_min.x(), o.box_max.x()), o.bottom_height >= opt.head_height_min});
   if (d.drop) c.push_back({d.drop->distance, 0, Warning::Class::kDrop, Warning::Direction::kFront});
   if (d.stairs)
     c.push_back({d.stairs->distance, d.stairs->up ? 4 : 1, d.stairs->up ? Warning::Class::kStairsUp : Warning::Class::kStairsDown,
@@ -60,6 +66,7 @@ Warning FuseWarning(const Detections& d, const WarningOptions& opt) {
   w.direction = best->direction;
   w.distance = best->distance;
   w.level = opt.LevelOf(best->distance);
+  w.head_height = best->head_height;
   return w;
 }
 

@@ -15,6 +15,10 @@ namespace etasim {
 DetectedObstacle MakeObstacle(const std::vector<Eigen::Vector3f>& points_C, const UserFrame& frame,
                               const cv::Mat& mask, bool moving);
 
+/// Height above the floor of an obstacle's lowest point, m; 0 when the image cuts it off at
+/// the bottom (what is below the view is unknown: assume it stands on the floor).
+double BottomHeight(const DetectedObstacle& o, double ground_height, int image_rows);
+
 /// The warning for `d`: the nearest of its obstacles, stairs, drop and blocking wall within
 /// options.far_max; at equal distance a fall (drop, stairs down) outranks the rest.
 Warning FuseWarning(const Detections& d, const WarningOptions& options);

@@ -403,13 +403,16 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
     for (int k : c.indices) pts.push_back(point(k)), label[size_t(k)] = kLabelObstacle;
     DetectedObstacle ob = MakeObstacle(pts, uf, mask_of(c.indices), false);
     ob.points = int(pts.size());
+    ob.bottom_height = BottomHeight(ob, ground_height, f.depth.rows);
     d.obstacles.push_back(std::move(ob));
   }
   for (auto& [id, idx] : people) {
     if (int(idx.size()) < min_points / 2) continue;
     std::vector<Eigen::Vector3f> pts;
     for (int k : idx) pts.push_back(point(k));
-    d.obstacles.push_back(MakeObstacle(pts, uf, mask_of(idx), true));
+    DetectedObstacle person = MakeObstacle(pts, uf, mask_of(idx), true);
+    person.bottom_height = BottomHeight(person, ground_height, f.depth.rows);
+    d.obstacles.push_back(std::move(person));
   }
   // A wall across the walking direction, close ahead, blocks the path.
   for (int w : wall_planes) {

@@ -247,6 +247,7 @@ Detections RansacVlaminck::Detect(const SensorFrame& f) {
   for (size_t c = 0; c < clusters.size(); ++c) {
     DetectedObstacle ob = MakeObstacle(points[c], uf, masks[c], false);
     ob.points = int(clusters[c].indices.size());
+    ob.bottom_height = BottomHeight(ob, ground_height, H);
     d.obstacles.push_back(std::move(ob));
   }
   d.warning = FuseWarning(d, o.warning);

@@ -15,6 +15,9 @@ struct Warning {
   Direction direction = Direction::kFront;
   Level level = Level::kFar;
   double distance = 0.0;  ///< m, horizontal from the sensor; 0 when cls is kNone.
+  /** The obstacle's lowest point is at or above head_height_min (WarningOptions) above the
+      floor: nothing below it for a cane to find (a hanging sign). Seed 003 alerts these apart. */
+  bool head_height = false;
 
   bool operator==(const Warning& o) const {
     return cls == o.cls && (cls == Class::kNone || (direction == o.direction && level == o.level));
@@ -40,6 +43,9 @@ struct WarningOptions {
   double front_half_width = 0.35;
   /** A wall across the walking direction closer than this blocks the path, m. */
   double blocked_distance = 1.5;
+  /** An obstacle whose lowest point is this high above the floor is a head-height obstacle, m
+      (above the knee-to-waist zone a long cane sweeps). */
+  double head_height_min = 1.0;
 
   void Validate() const;  ///< throws std::invalid_argument naming the field
   Warning::Level LevelOf(double distance) const;

@@ -1,8 +1,7 @@
 # etasim::trials — walkers, encodings, perception, metrics. Depends on sensors and scenes.
-add_library(etasim_trials STATIC
-  walker_profile.cpp
-)
+file(GLOB ETASIM_TRIAL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+add_library(etasim_trials STATIC ${ETASIM_TRIAL_SOURCES})
 add_library(etasim::trials ALIAS etasim_trials)
 target_link_libraries(etasim_trials
   PUBLIC etasim::detectors etasim::sensors etasim::scenes
-  PRIVATE etasim::warnings)
+  PRIVATE etasim::warnings TBB::tbb)

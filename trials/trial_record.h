@@ -1,0 +1,79 @@
+#pragma once
+// What one simulated walker's trial leaves behind: its path, its events and its metrics
+// (DESIGN.md section 6). trials.jsonl holds one of these per line; results.json summarises
+// them; report.html draws them.
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "detectors/warning.h"
+
+namespace etasim {
+
+struct PathSample {
+  double t = 0;        ///< s
+  double x = 0, y = 0; ///< m, world
+  double heading = 0;  ///< rad, atan2 convention of PlanarPose (0 = +y)
+  double speed = 0;    ///< m/s
+};
+
+struct TrialEvent {
+  enum class Type {
+    kCollision,          ///< body (or head) contact with an obstacle, wall or person; once per instance
+    kNearMiss,           ///< clearance under 0.3 m to an instance never touched
+    kFall,               ///< stepped into a descending stair or drop unwarned
+    kWarningSent,        ///< the device started delivering a code
+    kWarningPerceived,   ///< the person understood a code (correctly or not)
+    kMisread,            ///< perceived code differs from the delivered one
+    kStop,               ///< the walker stopped (to scan, at stairs, at a cane contact)
+    kCaneContact,        ///< the white cane touched something
+    kGoal,               ///< reached the goal
+    kTimeout,            ///< gave up: the trial's time limit
+  };
+  double t = 0;
+  Type type = Type::kStop;
+  double x = 0, y = 0;      ///< where the walker was
+  int instance = 0;         ///< scene instance involved (0 = none)
+  std::string what;         ///< class or code name, e.g. "sign", "S-front-near"
+};
+
+std::string_view ToString(TrialEvent::Type t);
+
+struct TrialMetrics {
+  int collisions = 0;
+  int head_collisions = 0;  ///< of which above 1.2 m: what a cane cannot find
+  int falls = 0;
+  int near_misses = 0;
+  int stops = 0;
+  int warnings_sent = 0;
+  int warnings_perceived = 0;
+  int warnings_misread = 0;
+  double time = 0;             ///< s until the goal, a fall or the time limit
+  double distance = 0;         ///< m walked
+  double walking_speed = 0;    ///< m/s: progress towards the goal per second
+  double ppws = 0;             ///< percentage of preferred walking speed: speed / preferred x 100
+  double path_efficiency = 0;  ///< straight start-goal distance / distance walked
+  bool reached_goal = false;
+};
+
+/// A sensor frame kept for the report.
+struct FrameSnapshot {
+  double t = 0;
+  cv::Mat overlay;  ///< BGR image with detections drawn
+  Warning warning;
+};
+
+struct TrialRecord {
+  int walker = 0;
+  uint64_t seed = 0;
+  std::string profile;
+  double preferred_speed = 0;  ///< m/s of this individual
+  std::vector<PathSample> path;
+  std::vector<TrialEvent> events;
+  TrialMetrics metrics;
+  std::vector<FrameSnapshot> snapshots;
+};
+
+}  // namespace etasim
