@@ -108,8 +108,10 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
   Detections d;
   d.timestamp = f.timestamp;
   StageTimer timer(d);
-  const int ds = o.downsample;
-  const double scale = 1.0 / (ds * ds);  // points here per point at full resolution
+  // Frames already at 320x240 (the Kinect's QVGA mode) are not downsampled again; point counts
+  // given "at full resolution" mean 640x480 whatever the input.
+  const int ds = std::max(1, std::min(o.downsample, f.depth.cols / 320));
+  const double scale = double(f.depth.cols / ds) * double(f.depth.rows / ds) / (640.0 * 480.0);
 
   // 1. Organized cloud at 2x2 blocks (seed 000 section 3.2.1).
   cv::Mat small = DownsampleDepth(f.depth, ds);

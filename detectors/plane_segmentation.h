@@ -13,7 +13,8 @@
 namespace etasim {
 
 struct PlaneSegmentationOptions {
-  /** Block size of the downsampling (seed 000 section 3.2.1: 2x2, 76 800 points at VGA). */
+  /** Block size of the downsampling (seed 000 section 3.2.1: 2x2, 76 800 points at VGA);
+      never below 320 px wide (QVGA input is used as it is). */
   int downsample = 2;
   /** Plane path: "fast" (etasim's cell-based extractor, the default: it agrees with the PCL
       path on every built-in scene, tests/detectors/plane_paths_agreement_test.cpp) or "pcl"

@@ -1,10 +1,22 @@
 #include "sensors/kinect_options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 namespace etasim {
+
+KinectOptions KinectOptions::Qvga() const {
+  KinectOptions q = *this;
+  q.intrinsics = intrinsics.Downsampled(2);
+  q.subpixel_steps = subpixel_steps * 2;
+  q.window_px = std::max(3, window_px / 2) | 1;
+  q.correlation_px = std::max(1, correlation_px / 2);
+  q.edge_jump_px = edge_jump_px / 2;
+  q.player_min_pixels = player_min_pixels;  // scaled with the image area by the player mask
+  return q;
+}
 
 void KinectOptions::Validate() const {
   std::ostringstream bad;

@@ -87,6 +87,10 @@ struct KinectOptions {
 
   /// Throws std::invalid_argument listing every bad field with its value.
   void Validate() const;
+
+  /// The device's 320x240 depth mode: the same optics and disparity ladder (the 1/8 px steps of
+  /// the VGA disparity are 1/16 px here), windows and correlation scaled by half.
+  KinectOptions Qvga() const;
 };
 
 }  // namespace etasim

@@ -14,6 +14,11 @@ add_library(etasim_sim STATIC
   render_command.cpp
   reproduce_command.cpp
   scene_command.cpp
+  trial_command.cpp
+  trial_loop.cpp
+  trial_outputs.cpp
+  trial_runner.cpp
+  trial_report.cpp
 )
 add_library(etasim::sim ALIAS etasim_sim)
 target_include_directories(etasim_sim PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/generated")

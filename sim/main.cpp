@@ -1,5 +1,7 @@
 // etasim: simulation testbed for electronic travel aids. One executable, one subcommand per job.
 
+#include <malloc.h>
+
 #include <pcl/console/print.h>
 
 #include <CLI/CLI.hpp>
@@ -12,9 +14,15 @@
 #include "sim/render_command.h"
 #include "sim/reproduce_command.h"
 #include "sim/scene_command.h"
+#include "sim/trial_command.h"
 #include "sim/version.h"
 
 int main(int argc, char** argv) {
+  // Frames allocate the same few large images over and over. glibc serves blocks over 128 KiB
+  // with fresh mmap()s, and the kernel then zeroes every page again: ~10 % of a trial's time in
+  // page faults (perf, `etasim trial`). Keeping them on the heap reuses the memory.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   // PCL reports "RANSAC found no model" on stderr; for a detector that is an ordinary outcome
   // (no ground in view), and the one-line error contract of the CLI must not be broken by it.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
@@ -25,6 +33,7 @@ int main(int argc, char** argv) {
   etasim::AddDetectCommand(app);
   etasim::AddSceneCommand(app);
   etasim::AddReproduceCommand(app);
+  etasim::AddTrialCommand(app);
   etasim::AddBenchCommand(app);
   try {
     app.parse(argc, argv);

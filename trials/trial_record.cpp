@@ -13,6 +13,7 @@ std::string_view ToString(TrialEvent::Type t) {
     case TrialEvent::Type::kStop: return "stop";
     case TrialEvent::Type::kCaneContact: return "cane_contact";
     case TrialEvent::Type::kGoal: return "goal";
+    case TrialEvent::Type::kTurnedBack: return "turned_back";
     case TrialEvent::Type::kTimeout: return "timeout";
   }
   return "stop";

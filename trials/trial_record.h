@@ -30,6 +30,7 @@ struct TrialEvent {
     kStop,               ///< the walker stopped (to scan, at stairs, at a cane contact)
     kCaneContact,        ///< the white cane touched something
     kGoal,               ///< reached the goal
+    kTurnedBack,         ///< gave up: no way round after repeated scans
     kTimeout,            ///< gave up: the trial's time limit
   };
   double t = 0;
@@ -56,6 +57,7 @@ struct TrialMetrics {
   double ppws = 0;             ///< percentage of preferred walking speed: speed / preferred x 100
   double path_efficiency = 0;  ///< straight start-goal distance / distance walked
   bool reached_goal = false;
+  bool turned_back = false;
 };
 
 /// A sensor frame kept for the report.

@@ -1,13 +1,39 @@
 #include "trials/walker_profile.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <sstream>
+#include <stdexcept>
 
 #include "scenes/asset_paths.h"
 #include "scenes/input_error.h"
 #include "scenes/yaml_reader.h"
 
 namespace etasim {
+
+void WalkerProfile::Validate() const {
+  std::ostringstream bad;
+  auto need = [&](bool ok, const char* n, double v, const char* allowed) {
+    if (!ok) bad << (bad.tellp() > 0 ? "; " : "") << n << " = " << v << " (allowed " << allowed << ")";
+  };
+  need(preferred_speed >= 0.1 && preferred_speed <= 2.5, "preferred_speed", preferred_speed, "0.1..2.5 m/s");
+  need(speed_sd >= 0 && speed_sd < preferred_speed, "speed_sd", speed_sd, "0..preferred_speed");
+  need(body_radius >= 0.1 && body_radius <= 0.5, "body_radius", body_radius, "0.1..0.5 m");
+  need(height >= 1.0 && height <= 2.2, "height", height, "1.0..2.2 m");
+  need(sight_range > 0, "sight_range", sight_range, "> 0 m");
+  need(cane_reach > 0 && cane_reach <= 2, "cane_reach", cane_reach, "0..2 m");
+  need(cane_height > 0 && cane_height <= 1.2, "cane_height", cane_height, "0..1.2 m");
+  need(reaction_time >= 0 && reaction_time <= 5, "reaction_time", reaction_time, "0..5 s");
+  need(reaction_sd >= 0 && reaction_sd <= 2, "reaction_sd", reaction_sd, "0..2 s");
+  need(error_scale >= 0 && error_scale <= 10, "error_scale", error_scale, "0..10");
+  need(slow_factor > 0 && slow_factor <= 1, "slow_factor", slow_factor, "0..1");
+  need(scan_time >= 0 && scan_time <= 30, "scan_time", scan_time, "0..30 s");
+  need(sidestep >= 0 && sidestep <= 3, "sidestep", sidestep, "0..3 m");
+  need(stairs_speed > 0 && stairs_speed <= preferred_speed, "stairs_speed", stairs_speed, "0..preferred_speed");
+  need(memory > 0 && memory <= 30, "memory", memory, "0..30 s");
+  if (bad.tellp() > 0) throw std::invalid_argument(bad.str());
+}
 
 std::vector<std::string> WalkerProfileNames() {
   std::vector<std::string> names;
@@ -25,12 +51,34 @@ WalkerProfile LoadWalkerProfile(const std::string& name, const std::string& refe
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
     ThrowInputError(referring_file, line, "walker.profile", "unknown profile '" + name + "' (allowed: " + list + ")");
   }
-  YamlMap m = YamlMap::LoadFile(AssetPath("walkers/" + name + ".yaml"));
+  const std::string path = AssetPath("walkers/" + name + ".yaml");
+  YamlMap m = YamlMap::LoadFile(path);
   WalkerProfile p;
   p.name = m.String("name", name);
-  p.preferred_speed = m.RequiredNumber("preferred_speed", Range::Between(0.1, 2.5));
   p.source = m.String("source", "");
+  p.preferred_speed = m.RequiredNumber("preferred_speed", Range::Between(0.1, 2.5));
+  p.speed_sd = m.Number("speed_sd", p.speed_sd, Range::Between(0, 1));
+  p.body_radius = m.Number("body_radius", p.body_radius, Range::Between(0.1, 0.5));
+  p.height = m.Number("height", p.height, Range::Between(1.0, 2.2));
+  p.sighted = m.Bool("sighted", p.sighted);
+  p.sight_range = m.Number("sight_range", p.sight_range, Range::Positive());
+  p.cane = m.Bool("cane", p.cane);
+  p.cane_reach = m.Number("cane_reach", p.cane_reach, Range::Between(0.1, 2));
+  p.cane_height = m.Number("cane_height", p.cane_height, Range::Between(0.05, 1.2));
+  p.reaction_time = m.Number("reaction_time", p.reaction_time, Range::Between(0, 5));
+  p.reaction_sd = m.Number("reaction_sd", p.reaction_sd, Range::Between(0, 2));
+  p.error_scale = m.Number("error_scale", p.error_scale, Range::Between(0, 10));
+  p.slow_factor = m.Number("slow_factor", p.slow_factor, {0, 1, true});
+  p.scan_time = m.Number("scan_time", p.scan_time, Range::Between(0, 30));
+  p.sidestep = m.Number("sidestep", p.sidestep, Range::Between(0, 3));
+  p.stairs_speed = m.Number("stairs_speed", p.stairs_speed, Range::Positive());
+  p.memory = m.Number("memory", p.memory, Range::Positive());
   m.Finish();
+  try {
+    p.Validate();
+  } catch (const std::invalid_argument& e) {
+    ThrowInputError(path, 0, "", e.what());
+  }
   return p;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// Walker profiles (assets/walkers/*.yaml): who wears the device. The trial issue adds the
-// response rules; the foundation needs the preferred speed for `render --walk`.
+// Walker profiles (assets/walkers/*.yaml): who wears the device, how fast they walk, how they
+// sense the way (eyes, cane, device) and how they respond to what they perceive.
 
 #include <string>
 #include <vector>
@@ -9,15 +9,38 @@ namespace etasim {
 
 struct WalkerProfile {
   std::string name;
-  /** Preferred (comfortable) walking speed, m/s. */
+  std::string source;  ///< where the numbers come from
+  /** Preferred (comfortable) walking speed, m/s, and its spread between individuals. */
   double preferred_speed = 1.0;
-  /** Where the speed comes from. */
-  std::string source;
+  double speed_sd = 0.08;
+  /** Body: shoulder half-width used for contact (m), height (m). */
+  double body_radius = 0.22;
+  double height = 1.75;
+  /** Sees the way (sighted): perfect, immediate perception of everything within sight_range. */
+  bool sighted = false;
+  double sight_range = 6.0;
+  /** A long cane sweeping the floor ahead: finds what reaches below cane_height within
+      cane_reach (m), and drops; nothing above the knee (DESIGN.md section 6). */
+  bool cane = false;
+  double cane_reach = 1.0;
+  double cane_height = 0.5;
+  /** Reaction time to a perceived code, s (mean and spread between individuals). */
+  double reaction_time = 0.6;
+  double reaction_sd = 0.12;
+  /** 1 = trained (seed 000: 30 min training), > 1 multiplies misreadings (novice). */
+  double error_scale = 1.0;
+  /** Response rules. */
+  double slow_factor = 0.7;      ///< speed fraction after a medium warning
+  double scan_time = 1.5;        ///< s standing still after a near front warning or a cane contact
+  double sidestep = 0.6;         ///< m lateral step around an obstacle in front
+  double stairs_speed = 0.35;    ///< m/s on stairs after a stairs warning
+  double memory = 2.5;           ///< s a percept guides the walker without being refreshed
+
+  void Validate() const;  ///< std::invalid_argument naming the field
 };
 
 /// Loads assets/walkers/<name>.yaml; an unknown name is an InputError listing the profiles.
-WalkerProfile LoadWalkerProfile(const std::string& name, const std::string& referring_file = "",
-                                int line = 0);
+WalkerProfile LoadWalkerProfile(const std::string& name, const std::string& referring_file = "", int line = 0);
 /// Names of the shipped profiles.
 std::vector<std::string> WalkerProfileNames();
 

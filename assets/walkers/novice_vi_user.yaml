@@ -1,5 +1,11 @@
 name: novice_vi_user
-# First use of the device: slower and more cautious (seed 000 section 4.6 notes users who did
-# not follow the training walked at irregular speeds).
-preferred_speed: 0.6
+# First use of the device: slower, slower to react, twice the misreadings of a trained user
+# (seed 000 section 4.6: users who did not follow the training read codes worse).
 source: "seed 003 section V, seed 000 section 4.6"
+preferred_speed: 0.6
+speed_sd: 0.08
+cane: true
+reaction_time: 0.9
+reaction_sd: 0.2
+error_scale: 2.0
+scan_time: 2.5

@@ -1,0 +1,104 @@
+#include "sim/trial_command.h"
+
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "scenes/scenario_loader.h"
+#include "sim/output_dir.h"
+#include "sim/progress.h"
+#include "sim/trial_outputs.h"
+
+namespace etasim {
+namespace {
+
+struct TrialArgs {
+  std::string scenario;
+  int walkers = 0;
+  std::string profile, encoding, detector;
+  int64_t seed = -1;
+  bool no_device = false;
+  double compute_time = -1;
+  bool vga = false;
+  int jobs = 0;
+  std::string out;
+  bool quiet = false;
+};
+
+void PrintTable(const nlohmann::json& r) {
+  const auto& s = r["summary"];
+  auto row = [&](const char* label, const char* key, const char* unit, double scale = 1) {
+    const auto& m = s[key];
+    std::printf("  %-20s %8.2f   [%6.2f, %6.2f] %s\n", label, scale * m["mean"].get<double>(), scale * m["ci95"][0].get<double>(),
+                scale * m["ci95"][1].get<double>(), unit);
+  };
+  std::printf("%s, %d walkers (%s), device %s\n", r["scenario"].get<std::string>().c_str(), r["walkers"].get<int>(),
+              r["profile"].get<std::string>().c_str(),
+              r["device"].is_null() ? "none" : (r["device"]["detector"].get<std::string>() + " + " +
+                                                r["device"]["encoding"].get<std::string>()).c_str());
+  std::printf("  %-20s %8s   %-16s\n", "metric", "mean", "95% interval");
+  row("collisions", "collisions", "per walker");
+  row("  of them head", "head_collisions", "per walker");
+  row("falls", "falls", "per walker");
+  row("near misses", "near_misses", "per walker");
+  row("walking speed", "walking_speed", "m/s");
+  row("PPWS", "ppws", "% of preferred");
+  row("time", "time", "s");
+  std::printf("  %-20s %8.0f%%\n", "reached goal", 100 * s["reached_goal"].get<double>());
+  std::printf("  realtime factor %.1f x per walker (one core), wall %.1f s\n", r["timing"]["realtime_factor"].get<double>(),
+              r["timing"]["wall_s"].get<double>());
+}
+
+void Trial(const TrialArgs& a) {
+  TrialOverrides ov;
+  if (!a.profile.empty()) ov.profile = a.profile;
+  if (!a.encoding.empty()) ov.encoding = a.encoding;
+  if (!a.detector.empty()) ov.detector = a.detector;
+  if (a.walkers > 0) ov.walkers = a.walkers;
+  if (a.seed >= 0) ov.seed = uint64_t(a.seed);
+  if (a.compute_time >= 0) ov.compute_time = a.compute_time;
+  ov.no_device = a.no_device;
+  ov.full_resolution = a.vga;
+  Scenario s = a.scenario.empty() || a.scenario == "default" ? DefaultScenario() : LoadScenario(a.scenario);
+  const TrialPlan plan = MakeTrialPlan(std::move(s), ov);
+  OutputDir out(a.out);
+  std::unique_ptr<tbb::global_control> threads;
+  if (a.jobs > 0) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a.jobs);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<TrialOutcome> outcomes;
+  {
+    Progress progress("trial", size_t(plan.walkers), a.quiet);
+    outcomes = RunTrials(plan, &progress);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const nlohmann::json results = WriteTrialOutputs(plan, outcomes, wall, out);
+  out.Commit();
+  if (!a.quiet) {
+    PrintTable(results);
+    std::fprintf(stderr, "trial: %d walkers -> %s (report.html)\n", plan.walkers, out.final_path().c_str());
+  }
+}
+
+}  // namespace
+
+void AddTrialCommand(CLI::App& app) {
+  auto args = std::make_shared<TrialArgs>();
+  CLI::App* cmd = app.add_subcommand("trial", "Closed-loop trials: simulated walkers wearing the device walk the scenario");
+  cmd->add_option("scenario", args->scenario, "Scenario YAML (default: the built-in default scenario)");
+  cmd->add_option("--walkers,-n", args->walkers, "Walkers (default: the scenario's walker.count)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--profile", args->profile, "Walker profile (assets/walkers): sighted, vi_cane_only, trained_vi_user, novice_vi_user");
+  cmd->add_flag("--no-device", args->no_device, "Walk without the device (the profile's own senses only)");
+  cmd->add_option("--encoding", args->encoding, "Encoding: a built-in name (assets/encodings) or a YAML file");
+  cmd->add_option("--detector", args->detector, "Detector name");
+  cmd->add_option("--seed", args->seed, "Seed of the trial")->check(CLI::Range(int64_t(0), int64_t(1) << 53));
+  cmd->add_option("--compute-time", args->compute_time, "Detector compute time on the device, s (default 0.2: a laptop at 5 Hz)")
+      ->check(CLI::Range(0.0, 10.0));
+  cmd->add_flag("--vga", args->vga, "Render 640x480 frames instead of the Kinect's 320x240 mode (4x slower)");
+  cmd->add_option("--jobs,-j", args->jobs, "Threads (results do not depend on it)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--out,-o", args->out, "Output folder")->required();
+  cmd->add_flag("--quiet,-q", args->quiet, "No progress or table");
+  cmd->callback([args] { Trial(*args); });
+}
+
+}  // namespace etasim

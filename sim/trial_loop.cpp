@@ -1,0 +1,261 @@
+#include "sim/trial_loop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+#include "scenes/yaml_reader.h"
+#include "sensors/counter_rng.h"
+#include "sensors/kinect_v1.h"
+#include "sim/detection_overlay.h"
+#include "trials/body_probe.h"
+#include "trials/walker_agent.h"
+
+namespace etasim {
+namespace {
+
+constexpr double kNearMiss = 0.3;     // m of clearance (DESIGN.md section 6)
+constexpr double kCaneRt = 0.3;       // s: a cane contact is felt at once, the step takes a moment
+constexpr double kSampleEvery = 0.1;  // s between path samples
+
+// The person of this trial: the profile with their own speed and reaction time.
+WalkerProfile DrawIndividual(const WalkerProfile& p, uint64_t seed) {
+  const CounterRng r(seed, HashString("individual"), 0);
+  WalkerProfile w = p;
+  w.preferred_speed = std::clamp(p.preferred_speed + p.speed_sd * r.Gaussian(0), 0.5 * p.preferred_speed, 1.5 * p.preferred_speed);
+  w.reaction_time = std::max(0.1, p.reaction_time + p.reaction_sd * r.Gaussian(1));
+  w.stairs_speed = std::min(p.stairs_speed, w.preferred_speed);
+  return w;
+}
+
+// The device's output side: which code plays now, under the encoding's update policy.
+class Encoder {
+ public:
+  explicit Encoder(const Encoding& e) : e_(e) {}
+  // A new warning from the detector at t. Returns the stimulus started now, if any.
+  std::optional<Stimulus> OnWarning(const Warning& w, double t) {
+    wanted_ = w;
+    const std::string code = e_.CodeOf(w);
+    if (active_) {
+      const auto& pol = e_.policy();
+      const bool change = code != active_code_;
+      const bool urgent = e_.Urgency(w) > e_.Urgency(active_warning_);
+      if (code.empty() || !change) return std::nullopt;
+      if (pol.interrupt == UpdatePolicy::Interrupt::kOnChange || (pol.interrupt == UpdatePolicy::Interrupt::kOnMoreUrgent && urgent))
+        return Start(w, code, t);
+      return std::nullopt;
+    }
+    if (code.empty() || t < last_end_ + e_.policy().gap) return std::nullopt;
+    if (code == last_code_ && !e_.policy().repeat) return std::nullopt;
+    return Start(w, code, t);
+  }
+  // Advances to t; returns the stimulus finished at or before t, if any (and restarts a
+  // repeating code while its warning persists).
+  std::optional<std::pair<Stimulus, double>> Update(double t, std::optional<Stimulus>* restarted) {
+    if (!active_ || t < end_) return std::nullopt;
+    active_ = false;
+    last_end_ = end_;
+    auto done = std::make_pair(current_, start_);
+    const std::string code = e_.CodeOf(wanted_);
+    if (!code.empty() && e_.policy().repeat && code == last_code_ && t >= last_end_ + e_.policy().gap)
+      *restarted = Start(wanted_, code, t);
+    return done;
+  }
+  double last_end() const { return last_end_; }
+
+ private:
+  Stimulus Start(const Warning& w, const std::string& code, double t) {
+    current_ = e_.Encode(w);
+    active_ = true, active_code_ = code, active_warning_ = w, start_ = t, end_ = t + current_.duration;
+    last_code_ = code;
+    return current_;
+  }
+  const Encoding& e_;
+  bool active_ = false;
+  Stimulus current_;
+  std::string active_code_, last_code_;
+  Warning active_warning_, wanted_;
+  double start_ = 0, end_ = 0, last_end_ = -1e9;
+};
+
+}  // namespace
+
+uint64_t WalkerSeed(uint64_t seed, const std::string& scenario_sha, const std::string& device, int index) {
+  return HashWords(seed, HashString(scenario_sha.c_str()), HashString(device.c_str()), uint64_t(index));
+}
+
+TrialOutcome RunTrial(const TrialSetup& s, int index, uint64_t seed) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  TrialOutcome out;
+  TrialRecord& rec = out.record;
+  rec.walker = index;
+  rec.seed = seed;
+  rec.profile = s.profile.name;
+  const WalkerProfile ind = DrawIndividual(s.profile, seed);
+  rec.preferred_speed = ind.preferred_speed;
+  const Scenario& sc = *s.scenario;
+  const Eigen::Vector2d start(sc.walker.start[0], sc.walker.start[1]), goal(sc.walker.goal[0], sc.walker.goal[1]);
+  const double straight = (goal - start).norm();
+  const double limit = s.time_limit > 0 ? s.time_limit : 3 * straight / ind.preferred_speed + 30;
+
+  RayCaster caster(s.geometry);
+  BodyProbe probe(caster, ind);
+  WalkerAgent agent(ind, *s.scene, start, goal, seed, &probe);
+  std::unique_ptr<KinectV1> sensor;
+  std::unique_ptr<Detector> detector;
+  std::unique_ptr<Encoder> encoder;
+  std::unique_ptr<PerceptionModel> perception;
+  const bool device = s.device && s.encoding;
+  if (device) {
+    sensor = std::make_unique<KinectV1>(s.kinect, seed);
+    std::optional<YamlMap> opts;
+    if (s.detector_options) opts.emplace(s.detector_options, s.detector_file, "device.detector_options");
+    detector = MakeDetector(s.detector, opts ? &*opts : nullptr, {s.mount.height}, s.detector_file);
+    encoder = std::make_unique<Encoder>(*s.encoding);
+    PerceptionOptions po = s.perception;
+    po.reaction_time = ind.reaction_time;
+    po.reaction_sd = 0;  // the individual's own, drawn above
+    po.error_scale = ind.error_scale;
+    perception = std::make_unique<PerceptionModel>(*s.encoding, po);
+  }
+
+  std::multimap<double, Percept> due;  // percepts by the time the walker acts on them
+  std::set<InstanceId> touched;
+  std::map<InstanceId, double> cane_last;  // when the cane last met each thing (stairs: 0)
+  std::map<InstanceId, double> clearance;
+  std::optional<std::pair<double, Detections>> pending;  // warning ready at .first
+  double next_capture = 0, next_cane = 0, next_sight = 0, next_sample = 0;
+  uint64_t frame = 0, perceive_counter = 0;
+  Warning last_snapshot_warning;
+  const CounterRng perception_stream(seed, HashString("perception"), 0);
+  double t = 0;
+  int step = 0;
+  for (; t <= limit && !agent.done(); t = ++step * s.dt) {
+    caster.SetTime(t);
+    if (device) {
+      // 1. The sensor: a frame whenever the pipeline is free.
+      if (!pending && t >= next_capture - 1e-9) {
+        const MountedCamera cam = MountCamera(s.mount, agent.X_WB(), agent.gait_phase(), agent.stride_hz());
+        const Frame f = sensor->Capture(caster, cam, agent.X_WB(), t, frame++);
+        Detections d = detector->Detect(f.observed);
+        out.detection.push_back(Evaluate(d, f.truth, *s.scene, f.observed.intrinsics));
+        if (int(rec.snapshots.size()) < s.snapshots && !(d.warning == last_snapshot_warning)) {
+          rec.snapshots.push_back({t, DetectionOverlay(f.observed, d, s.kinect.min_range, s.kinect.max_range), d.warning});
+          last_snapshot_warning = d.warning;
+        }
+        pending.emplace(t + s.compute_time, std::move(d));
+        next_capture = std::max(t + 1.0 / s.rate, t + s.compute_time);
+      }
+      // 2. The warning exists once the detector is done; the encoder may start a code.
+      if (pending && t >= pending->first - 1e-9) {
+        if (auto st = encoder->OnWarning(pending->second.warning, t)) {
+          ++rec.metrics.warnings_sent;
+          rec.events.push_back({t, TrialEvent::Type::kWarningSent, agent.position().x(), agent.position().y(), 0, st->code});
+        }
+        pending.reset();
+      }
+      // 3. A code fully delivered is perceived (or misread, or missed); the walker acts after
+      // its reaction time.
+      std::optional<Stimulus> restarted;
+      const double previous_end = encoder->last_end();
+      if (auto finished = encoder->Update(t, &restarted)) {
+        const auto& [stimulus, started] = *finished;
+        const auto pc = perception->Perceive(stimulus, started, previous_end, perception_stream, perceive_counter++);
+        if (pc.perceived) {
+          ++rec.metrics.warnings_perceived;
+          rec.events.push_back({pc.t, TrialEvent::Type::kWarningPerceived, agent.position().x(), agent.position().y(), 0, pc.code});
+          if (pc.misread) {
+            ++rec.metrics.warnings_misread;
+            rec.events.push_back({pc.t, TrialEvent::Type::kMisread, agent.position().x(), agent.position().y(), 0,
+                                  stimulus.code + "->" + pc.code});
+          }
+          Percept p;
+          p.meaning = pc.meaning;
+          p.t = pc.t;
+          p.knows_distance = s.encoding->ConveysDistance();
+          p.knows_direction = s.encoding->ConveysDirection();
+          due.emplace(pc.t, p);
+        }
+      }
+      if (restarted) {
+        ++rec.metrics.warnings_sent;
+        rec.events.push_back({t, TrialEvent::Type::kWarningSent, agent.position().x(), agent.position().y(), 0, restarted->code});
+      }
+    }
+    // The person's own senses.
+    if (ind.cane && t >= next_cane) {
+      next_cane = t + 0.25;  // about two sweeps per second
+      if (auto pc = probe.Cane(agent.position(), agent.heading(), agent.floor_height(), t)) {
+        pc->t = t + kCaneRt;
+        due.emplace(pc->t, *pc);
+        // One event per thing met, not one per sweep: a new contact after 3 s without one.
+        auto [it, fresh] = cane_last.try_emplace(pc->instance, t);
+        if (fresh || t - it->second > 3.0)
+          rec.events.push_back({t, TrialEvent::Type::kCaneContact, agent.position().x(), agent.position().y(),
+                                int(pc->instance), std::string(ToString(pc->meaning.cls))});
+        it->second = t;
+      }
+    }
+    if (ind.sighted && t >= next_sight) {
+      next_sight = t + 0.1;
+      if (auto pc = probe.Sight(agent.position(), agent.heading(), agent.floor_height(), t)) {
+        pc->t = t + ind.reaction_time;
+        due.emplace(pc->t, *pc);
+      }
+    }
+    while (!due.empty() && due.begin()->first <= t + 1e-9) {
+      agent.Perceive(due.begin()->second);
+      due.erase(due.begin());
+    }
+    // 4. Motion, then what the body touches.
+    agent.Step(t, s.dt, rec.events);
+    for (const auto& [id, c] : probe.Surroundings(agent.position(), agent.heading(), agent.floor_height(), kNearMiss)) {
+      auto [it, fresh] = clearance.try_emplace(id, c.clearance);
+      if (!fresh) it->second = std::min(it->second, c.clearance);
+      if (c.clearance < 0 && touched.insert(id).second) {
+        ++rec.metrics.collisions;
+        rec.metrics.head_collisions += c.head;
+        rec.events.push_back({t, TrialEvent::Type::kCollision, agent.position().x(), agent.position().y(), int(id),
+                              std::string(ClassName(s.scene->instances.at(id).cls)) + (c.head ? " (head)" : "")});
+        // A bump is felt at once: stop, then step around it.
+        Percept bump;
+        bump.t = t;
+        bump.source = Percept::Source::kTouch;
+        bump.instance = id;
+        bump.knows_distance = true;
+        bump.meaning.cls = Warning::Class::kStationary;
+        bump.meaning.level = Warning::Level::kNear;
+        bump.meaning.distance = 0.1;
+        agent.Perceive(bump);
+      }
+    }
+    if (t >= next_sample) {
+      next_sample = t + kSampleEvery;
+      rec.path.push_back({t, agent.position().x(), agent.position().y(), agent.heading(), agent.speed()});
+    }
+  }
+  for (const auto& [id, c] : clearance)
+    if (c < kNearMiss && !touched.count(id)) ++rec.metrics.near_misses;
+  if (!agent.done()) rec.events.push_back({t, TrialEvent::Type::kTimeout, agent.position().x(), agent.position().y(), 0, ""});
+  TrialMetrics& m = rec.metrics;
+  m.time = t;
+  m.falls = agent.fallen();
+  m.reached_goal = agent.reached_goal();
+  m.turned_back = agent.turned_back();
+  m.distance = agent.distance_walked();
+  for (const auto& e : rec.events) m.stops += e.type == TrialEvent::Type::kStop;
+  // Speed is progress towards the goal per second (a detour or a stop costs speed).
+  const double progress = straight - (goal - agent.position()).norm();
+  m.walking_speed = t > 0 ? std::max(0.0, progress) / t : 0;
+  m.ppws = 100 * m.walking_speed / ind.preferred_speed;
+  m.path_efficiency = m.distance > 0 ? std::min(1.0, std::max(0.0, progress) / m.distance) : 0;
+  std::stable_sort(rec.events.begin(), rec.events.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
+  out.simulated_s = t;
+  out.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return out;
+}
+
+}  // namespace etasim

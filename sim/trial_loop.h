@@ -1,0 +1,67 @@
+#pragma once
+// The closed loop of one simulated walker (DESIGN.md sections 1 and 6): a fixed-step world
+// (people and the walker move), sensor frames taken when the device's pipeline is free,
+// detector compute time before a warning exists, the code's delivery time, the person's
+// reaction time, then motion. That chain of delays is what makes collisions happen or not,
+// so every link of it is explicit here:
+//
+//   t_capture -> (+compute_time) warning -> encoder starts a code (its update policy)
+//             -> (+code duration) delivered -> perception draw -> (+reaction time) the walker acts
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "detectors/detector.h"
+#include "detectors/evaluation.h"
+#include "scenes/scenario.h"
+#include "scenes/scene.h"
+#include "sensors/body_mount.h"
+#include "sensors/kinect_options.h"
+#include "sensors/ray_caster.h"
+#include "trials/encoding.h"
+#include "trials/perception.h"
+#include "trials/trial_record.h"
+#include "trials/walker_profile.h"
+
+namespace etasim {
+
+struct TrialSetup {
+  const Scenario* scenario = nullptr;
+  std::shared_ptr<const Scene> scene;
+  std::shared_ptr<const SceneGeometry> geometry;
+  WalkerProfile profile;
+  bool device = true;              ///< wear the device (false: the profile's own senses only)
+  KinectOptions kinect;            ///< the sensor as the trial runs it (QVGA by default)
+  BodyMountOptions mount;
+  double rate = 10;                ///< Hz the sensor streams at
+  /** s from a frame's capture to its warning: the detector's compute time on the device
+      (seed 000: 4-5 Hz on a laptop, 0.2 s; a Raspberry Pi at 1 Hz, 1.0 s). The pipeline takes
+      the next frame only when free. */
+  double compute_time = 0.2;
+  std::string detector = "plane_segmentation";
+  YAML::Node detector_options;     ///< may be null
+  std::string detector_file;       ///< for messages
+  std::shared_ptr<const Encoding> encoding;
+  PerceptionOptions perception;
+  double dt = 0.05;                ///< s world step
+  double time_limit = 0;           ///< s; 0 = 3 x the straight walk at the profile's speed + 30 s
+  int snapshots = 0;               ///< sensor frames to keep for the report
+};
+
+struct TrialOutcome {
+  TrialRecord record;
+  std::vector<FrameEvaluation> detection;  ///< one per processed frame
+  double simulated_s = 0, compute_s = 0;   ///< simulated time, and wall time spent on it
+};
+
+/// Individual `index` of the trial with `seed`: draws the person from the profile and runs the
+/// loop. Pure function of (setup, index, seed) apart from compute_s.
+TrialOutcome RunTrial(const TrialSetup& setup, int index, uint64_t seed);
+
+/// The walker's seed: a hash of the suite seed, scenario, device and walker index, so a walker
+/// is the same person whatever --jobs or sharding (DESIGN.md section 8).
+uint64_t WalkerSeed(uint64_t seed, const std::string& scenario_sha, const std::string& device, int index);
+
+}  // namespace etasim

@@ -1,0 +1,43 @@
+#pragma once
+// Trials of many walkers: building the setup from a scenario and overrides, running the
+// walkers in parallel (deterministic whatever the thread count), and summarising them into the
+// results.json contract (DESIGN.md section 7).
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/trial_loop.h"
+
+namespace etasim {
+
+struct TrialOverrides {
+  std::optional<std::string> profile, encoding, detector;
+  std::optional<int> walkers;
+  std::optional<uint64_t> seed;
+  bool no_device = false;
+  std::optional<double> compute_time;
+  bool full_resolution = false;  ///< VGA frames instead of the Kinect's QVGA mode
+};
+
+struct TrialPlan {
+  Scenario scenario;
+  TrialSetup setup;
+  int walkers = 20;
+  uint64_t seed = 1;
+  std::string device_name;  ///< "kinect_v1+plane_segmentation+tongue_matrix" or "none"
+};
+
+/// Validates everything (InputError on bad names, files, options, an impossible goal) before
+/// any walker runs.
+TrialPlan MakeTrialPlan(Scenario scenario, const TrialOverrides& overrides);
+
+/// Runs every walker of the plan (TBB; results in walker order). `progress` may be null.
+class Progress;
+std::vector<TrialOutcome> RunTrials(const TrialPlan& plan, Progress* progress);
+
+/// The results.json document of a finished trial; `wall_s` is the run's wall time.
+nlohmann::json ResultsJson(const TrialPlan& plan, const std::vector<TrialOutcome>& outcomes, double wall_s);
+
+}  // namespace etasim

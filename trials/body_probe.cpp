@@ -1,0 +1,172 @@
+#include "trials/body_probe.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace etasim {
+namespace {
+
+Eigen::Vector2d Dir(double heading) { return {-std::sin(heading), std::cos(heading)}; }
+
+}  // namespace
+
+BodyProbe::BodyProbe(const RayCaster& caster, const WalkerProfile& profile) : caster_(caster), w_(profile) {}
+
+bool BodyProbe::Ignored(InstanceId id) const {
+  const SemanticClass c = caster_.scene().instances.at(id).cls;
+  return c == SemanticClass::kFloor || c == SemanticClass::kCeiling || c == SemanticClass::kStairs ||
+         c == SemanticClass::kHandrail || c == SemanticClass::kNone;
+}
+
+std::map<InstanceId, Contact> BodyProbe::Surroundings(const Eigen::Vector2d& p, double heading, double floor_z,
+                                                      double margin) const {
+  // Rays out of the body axis at knee, hip, chest, shoulder and head height; the body is a
+  // vertical cylinder of body_radius, the head one of 0.10 m.
+  std::map<InstanceId, Contact> out;
+  std::map<InstanceId, double> body;  // clearance below the head, per instance
+  const double heights[] = {0.15, 0.5, 0.9, 1.3, w_.height - 0.12};
+  constexpr int kDirections = 16;
+  for (double h : heights) {
+    const bool head = h > w_.height - 0.3;
+    const double radius = head ? 0.10 : w_.body_radius;
+    for (int k = 0; k < kDirections; ++k) {
+      const double a = heading + 2 * std::numbers::pi * k / kDirections;
+      const Eigen::Vector2d d = Dir(a);
+      const Eigen::Vector3f o(float(p.x()), float(p.y()), float(floor_z + h));
+      const HitRecord hit = caster_.Cast(o, Eigen::Vector3f(float(d.x()), float(d.y()), 0), 0, float(radius + margin));
+      if (!hit.hit || Ignored(hit.instance)) continue;
+      const double clearance = hit.t - radius;
+      auto [it, fresh] = out.try_emplace(hit.instance, Contact{hit.instance, clearance, head});
+      if (!fresh && clearance < it->second.clearance) it->second.clearance = clearance;
+      if (!head) {
+        auto [b, first] = body.try_emplace(hit.instance, clearance);
+        if (!first) b->second = std::min(b->second, clearance);
+      }
+    }
+  }
+  // A head contact is one the body below does not share (a sign, a shelf): what a cane misses.
+  for (auto& [id, c] : out) {
+    const auto b = body.find(id);
+    c.head = b == body.end() || b->second >= 0;
+  }
+  return out;
+}
+
+std::optional<Percept> BodyProbe::Cane(const Eigen::Vector2d& p, double heading, double floor_z, double t) const {
+  // The tip sweeps an arc of about +-40 degrees, 1 m ahead, low: what reaches below the knee.
+  double best = 1e9;
+  InstanceId what = 0;
+  int side = 0;
+  for (double h : {0.05, 0.2, w_.cane_height - 0.05})
+    for (int k = -2; k <= 2; ++k) {
+      const double a = heading + k * 0.35;
+      const Eigen::Vector2d d = Dir(a);
+      const Eigen::Vector3f o(float(p.x()), float(p.y()), float(floor_z + h));
+      const HitRecord hit = caster_.Cast(o, Eigen::Vector3f(float(d.x()), float(d.y()), 0), 0.05f, float(w_.cane_reach));
+      if (!hit.hit || Ignored(hit.instance)) continue;
+      // Sliding along a wall (shorelining) is how cane users keep their line, not an obstacle.
+      if (caster_.scene().instances.at(hit.instance).cls == SemanticClass::kWall && k != 0) continue;
+      if (hit.t < best) best = hit.t, what = hit.instance, side = k;
+    }
+  Percept pc;
+  pc.t = t;
+  pc.source = Percept::Source::kCane;
+  pc.knows_distance = true;
+  // The floor dropping within reach (the cane tip falls off the edge).
+  const Eigen::Vector2d tip = p + w_.cane_reach * Dir(heading);
+  const double drop = caster_.scene().floor.HeightAt(tip.y()) - floor_z;
+  if (drop < -0.05 || drop > 0.05) {
+    pc.meaning.cls = drop < 0 ? Warning::Class::kStairsDown : Warning::Class::kStairsUp;
+    pc.meaning.distance = w_.cane_reach;
+    pc.meaning.level = Warning::Level::kNear;
+    return pc;
+  }
+  if (!what) return std::nullopt;
+  pc.instance = what;
+  const SemanticClass met = caster_.scene().instances.at(what).cls;
+  pc.meaning.cls = met == SemanticClass::kPerson ? Warning::Class::kMoving
+                   : met == SemanticClass::kWall ? Warning::Class::kBlocked
+                                                 : Warning::Class::kStationary;
+  pc.meaning.direction = side < 0 ? Warning::Direction::kRight : side > 0 ? Warning::Direction::kLeft : Warning::Direction::kFront;
+  pc.meaning.level = Warning::Level::kNear;
+  pc.meaning.distance = best;
+  return pc;
+}
+
+std::optional<Percept> BodyProbe::Sight(const Eigen::Vector2d& p, double heading, double floor_z, double t) const {
+  // Nearest thing in the walking lane (body width plus a margin) ahead, at every height.
+  double best = 1e9;
+  InstanceId what = 0;
+  double lateral = 0;
+  for (double h : {0.1, 0.5, 1.0, 1.5, w_.height - 0.1})
+    for (int k = -6; k <= 6; ++k) {
+      const double a = heading + k * 0.07;
+      const Eigen::Vector2d d = Dir(a);
+      const Eigen::Vector3f o(float(p.x()), float(p.y()), float(floor_z + h));
+      const HitRecord hit = caster_.Cast(o, Eigen::Vector3f(float(d.x()), float(d.y()), 0), 0.05f, float(w_.sight_range));
+      if (!hit.hit || Ignored(hit.instance)) continue;
+      const double lat = hit.t * std::sin(k * 0.07);
+      if (std::abs(lat) > w_.body_radius + 0.25) continue;
+      if (hit.t < best) best = hit.t, what = hit.instance, lateral = lat;
+    }
+  Percept pc;
+  pc.t = t;
+  pc.source = Percept::Source::kSight;
+  pc.knows_distance = true;
+  for (double s = 0.3; s <= std::min(3.0, w_.sight_range); s += 0.1) {
+    const double dz = caster_.scene().floor.HeightAt((p + s * Dir(heading)).y()) - floor_z;
+    if (std::abs(dz) > 0.05) {
+      pc.meaning.cls = dz < 0 ? Warning::Class::kStairsDown : Warning::Class::kStairsUp;
+      pc.meaning.distance = s;
+      pc.meaning.level = s < 1.0 ? Warning::Level::kNear : s < 2.0 ? Warning::Level::kMedium : Warning::Level::kFar;
+      if (s < best) return pc;
+      break;
+    }
+  }
+  if (!what) return std::nullopt;
+  pc.instance = what;
+  const SemanticClass c = caster_.scene().instances.at(what).cls;
+  pc.meaning.cls = c == SemanticClass::kPerson ? Warning::Class::kMoving
+                   : c == SemanticClass::kWall ? Warning::Class::kBlocked
+                                               : Warning::Class::kStationary;
+  pc.meaning.direction = lateral > 0.1 ? Warning::Direction::kLeft : lateral < -0.1 ? Warning::Direction::kRight
+                                                                                    : Warning::Direction::kFront;
+  pc.meaning.distance = best;
+  pc.meaning.level = best < 1.0 ? Warning::Level::kNear : best < 2.0 ? Warning::Level::kMedium : Warning::Level::kFar;
+  return pc;
+}
+
+std::optional<double> BodyProbe::FindOpening(const Eigen::Vector2d& p, double floor_z, const Scan& scan) const {
+  std::vector<double> heights;
+  for (double h : {0.05, 0.2, 0.45, 0.9, 1.3, w_.height - 0.1})
+    if (h <= scan.max_height + 1e-9) heights.push_back(h);
+  const float r = float(w_.body_radius + 0.05);  // the lane is the body plus a hand's width
+  auto blocked = [&](const Eigen::Vector3f& o, const Eigen::Vector3f& d, float length) {
+    const HitRecord hit = caster_.Cast(o, d, 0, length);
+    return hit.hit && !Ignored(hit.instance);
+  };
+  auto lane_free = [&](double x) {
+    const double slide = x - p.x();
+    const Eigen::Vector3f side(slide >= 0 ? 1.f : -1.f, 0, 0), ahead(0, 1, 0);
+    for (double h : heights) {
+      const float z = float(floor_z + h);
+      // Sliding sideways: the leading shoulder sweeps the front, middle and back of the body.
+      if (std::abs(slide) > 1e-3)
+        for (float dy : {-0.5f * r, 0.f, r})
+          if (blocked({float(p.x()), float(p.y()) + dy, z}, side, float(std::abs(slide)) + r)) return false;
+      // Then straight ahead across the lane's width.
+      for (float dx : {-r, -0.5f * r, 0.f, 0.5f * r, r})
+        if (blocked({float(x) + dx, float(p.y()) - 0.1f, z}, ahead, float(scan.range) + 0.1f)) return false;
+    }
+    return true;
+  };
+  const int side = scan.prefer_side >= 0 ? 1 : -1;
+  for (double o = 0; o <= scan.max_offset + 1e-9; o += 0.1)
+    for (int s : {side, -side}) {
+      if (lane_free(p.x() + s * o)) return p.x() + s * o;
+      if (o == 0) break;
+    }
+  return std::nullopt;
+}
+
+}  // namespace etasim

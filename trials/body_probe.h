@@ -1,0 +1,54 @@
+#pragma once
+// What the walker's body, cane and eyes touch or see, by ray casting the same scene the sensor
+// sees (moving people included): body and head contacts (collisions), clearances (near
+// misses), the long cane's floor-level sweep, and a sighted person's view.
+
+#include <Eigen/Core>
+#include <map>
+#include <optional>
+
+#include "sensors/ray_caster.h"
+#include "trials/percept.h"
+#include "trials/walker_profile.h"
+
+namespace etasim {
+
+struct Contact {
+  InstanceId instance = 0;
+  double clearance = 0;  ///< m from the body surface (negative: overlap)
+  bool head = false;     ///< only the head touches (the body below is clear): a sign, a shelf
+};
+
+class BodyProbe {
+ public:
+  BodyProbe(const RayCaster& caster, const WalkerProfile& profile);
+
+  /// Nearest surface of every instance within `margin` of the body (floor, ceiling, stairs,
+  /// handrails excluded: walking on and holding them is not a collision).
+  std::map<InstanceId, Contact> Surroundings(const Eigen::Vector2d& p, double heading, double floor_z,
+                                             double margin) const;
+  /// The cane's sweep: the nearest thing below cane_height within cane_reach ahead, and
+  /// whether the floor drops within reach.
+  std::optional<Percept> Cane(const Eigen::Vector2d& p, double heading, double floor_z, double t) const;
+  /// A sighted person's view: the nearest obstacle, wall or stairs ahead within sight range.
+  std::optional<Percept> Sight(const Eigen::Vector2d& p, double heading, double floor_z, double t) const;
+
+  /// How the person explores a way round what is in front of them (DESIGN.md section 6).
+  struct Scan {
+    double max_height = 0.5;  ///< m: the cane finds what reaches below its height; touch and eyes everything
+    double range = 1.3;       ///< m ahead the new lane must be free
+    int prefer_side = 1;      ///< +1 right (+x), -1 left: tried first at every offset
+    double max_offset = 1.2;  ///< m: the widest step considered
+  };
+  /// The world x of the nearest free walking lane (+y) from p: the body can slide sideways to
+  /// it and then walk `range` ahead without touching anything below `max_height`. nullopt: no
+  /// such lane within max_offset (blocked). The walking direction is +y (DESIGN.md section 3).
+  std::optional<double> FindOpening(const Eigen::Vector2d& p, double floor_z, const Scan& scan) const;
+
+ private:
+  bool Ignored(InstanceId id) const;
+  const RayCaster& caster_;
+  WalkerProfile w_;
+};
+
+}  // namespace etasim

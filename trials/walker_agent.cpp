@@ -1,0 +1,246 @@
+#include "trials/walker_agent.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "scenes/person.h"
+
+namespace etasim {
+namespace {
+
+constexpr double kAccel = 0.7;      // m/s^2 speeding up (a comfortable gait start)
+constexpr double kDecel = 2.0;      // m/s^2 stopping (a deliberate stop in ~2 steps)
+constexpr double kTurnRate = 1.2;   // rad/s
+constexpr double kSideSpeed = 0.35; // m/s sliding sideways round an obstacle (short side steps)
+constexpr double kLookAhead = 1.0;  // m: the walker steers towards its line this far ahead
+constexpr double kGoalRadius = 0.4;
+constexpr int kGiveUpScans = 3;        // explorations finding no way round before turning back
+constexpr int kGiveUpBlindStops = 8;  // device-only stops without getting forward
+
+// Where an obstacle is, from a percept: its distance if told, else the middle of its level
+// (WarningOptions: near < 1 m, medium < 2 m, far < 4 m).
+double DistanceOf(const Percept& p) {
+  if (p.knows_distance && p.meaning.distance > 0) return p.meaning.distance;
+  switch (p.meaning.level) {
+    case Warning::Level::kNear: return 0.8;
+    case Warning::Level::kMedium: return 1.5;
+    default: return 3.0;
+  }
+}
+
+}  // namespace
+
+WalkerAgent::WalkerAgent(const WalkerProfile& individual, const Scene& scene, const Eigen::Vector2d& start,
+                         const Eigen::Vector2d& goal, uint64_t seed, const BodyProbe* probe)
+    : w_(individual), scene_(scene), probe_(probe), p_(start), start_(start), goal_(goal),
+      rng_(seed, HashString("walker"), 0) {
+  const Eigen::Vector2d d = goal - start;
+  heading_ = std::atan2(-d.x(), d.y());
+  lateral_target_ = start.x();
+  floor_z_ = scene.floor.HeightAt(start.y());
+}
+
+Eigen::Isometry3d WalkerAgent::X_WB() const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(p_.x(), p_.y(), floor_z_);
+  X.rotate(Eigen::AngleAxisd(heading_, Eigen::Vector3d::UnitZ()));
+  return X;
+}
+
+double WalkerAgent::stride_hz() const { return v_ > 0.05 ? v_ / StrideLength(v_, w_.height) : 0.0; }
+
+double WalkerAgent::HalfWidth() const {
+  return scene_.corridor_width > 0 ? scene_.corridor_width / 2 - w_.body_radius - 0.05 : 1e9;
+}
+
+int WalkerAgent::FreeSide() {
+  if (avoid_side_ != 0) return avoid_side_;  // already going round on that side: keep it
+  if (scene_.corridor_width > 0 && std::abs(p_.x()) > 0.25 * HalfWidth()) return p_.x() > 0 ? -1 : 1;
+  return rng_.Uniform(coins_++, 2) < 0.5 ? -1 : 1;  // nothing tells which side is free
+}
+
+void WalkerAgent::Avoid(int side, double obstacle_y, How how, double max_height, bool sidestep_now, bool moving) {
+  // A new stop (not one while already standing, not for a person who will pass) counts
+  // towards turning back unless the walker got forward since the first.
+  const bool counts = sidestep_now && !busy_ && !moving;
+  if (counts && p_.y() - episode_y_ > 0.5) episode_y_ = p_.y(), futile_scans_ = 0, blind_stops_ = 0;
+  std::optional<double> opening;
+  bool explored = false;
+  if (how != How::kBlind && probe_) {
+    BodyProbe::Scan scan;
+    scan.prefer_side = side;
+    scan.max_height = max_height;
+    scan.range = w_.sighted ? std::clamp(obstacle_y - p_.y() + 0.5, 1.0, 3.0) : w_.cane_reach + 0.3;
+    scan.max_offset = std::min(1.5, 2 * HalfWidth());
+    opening = probe_->FindOpening(p_, floor_z_, scan);
+    explored = true;
+    // The device said "in front, near" but the cane finds the way clear: the thing is higher
+    // than the cane reaches, so step aside anyway.
+    if (how == How::kVerify && opening && std::abs(*opening - p_.x()) < 0.05) opening.reset(), explored = false;
+  }
+  if (explored && !opening) {
+    if (counts) ++futile_scans_;  // no way round within reach
+  } else if (opening) {
+    lateral_target_ = *opening;
+    if (std::abs(*opening - p_.x()) > 0.05) avoid_side_ = *opening > p_.x() ? 1 : -1;
+  } else {
+    if (counts) ++blind_stops_;
+    const bool continuing = avoid_side_ == side && p_.y() < avoid_until_y_;
+    const double base = continuing ? lateral_target_ : p_.x();
+    const double limit = HalfWidth() - 0.1;  // not brushing the wall
+    lateral_target_ = std::clamp(base + side * w_.sidestep * (continuing ? 0.5 : 1.0), -limit, limit);
+    avoid_side_ = side;
+  }
+  avoid_until_y_ = std::max(avoid_until_y_, obstacle_y + 0.8);
+  sidestep_ = sidestep_ || (sidestep_now && std::abs(lateral_target_ - p_.x()) > 0.05);
+  if (futile_scans_ >= kGiveUpScans || blind_stops_ >= kGiveUpBlindStops) turned_back_ = true;
+}
+
+void WalkerAgent::Perceive(const Percept& pc) {
+  if (done()) return;
+  const Warning& m = pc.meaning;
+  const double t = pc.t;
+  const double d = DistanceOf(pc);
+  // What lies beyond the goal (the corridor's end wall) does not matter to the walker.
+  if (p_.y() + d > goal_.y() + 0.3 && m.cls != Warning::Class::kNone) return;
+  const bool front = !pc.knows_direction || m.direction == Warning::Direction::kFront;
+  const int away = m.direction == Warning::Direction::kLeft    ? 1
+                   : m.direction == Warning::Direction::kRight ? -1
+                                                               : 0;
+  const double obstacle_y = p_.y() + d;
+  const bool device = pc.source == Percept::Source::kDevice;
+  busy_ = t < stop_until_ || sidestep_;  // already standing to find a way round
+  auto stop_for = [&](double s) { stop_until_ = std::max(stop_until_, t + s); };
+  switch (m.cls) {
+    case Warning::Class::kNone:
+      return;
+    case Warning::Class::kStairsDown:
+    case Warning::Class::kDrop:
+    case Warning::Class::kStairsUp:
+      // Stop at the edge, then go on slowly, knowing the stairs are there.
+      if (!stairs_known_) stop_for(0.8);
+      stairs_known_ = true;
+      stairs_known_until_y_ = std::max(stairs_known_until_y_, obstacle_y + 4.0);
+      return;
+    case Warning::Class::kBlocked:
+      if (d <= 1.5) {
+        stop_for(w_.scan_time);
+        Avoid(away ? away : FreeSide(), obstacle_y, !device ? How::kExplore : w_.cane ? How::kVerify : How::kBlind,
+              device ? w_.cane_height : 2.5, true, false);
+      }
+      return;
+    case Warning::Class::kStationary:
+    case Warning::Class::kMoving:
+      break;
+  }
+  switch (pc.source) {
+    case Percept::Source::kSight:
+      // Eyes: adjust the line well before, without stopping.
+      if (d < 3.0) Avoid(away ? away : FreeSide(), obstacle_y, How::kExplore, 2.5, d < 0.8, false);
+      return;
+    case Percept::Source::kTouch:
+      // Bumped into it. A person moves on: step aside and let them pass; a thing: feel round it.
+      stop_for(1.0);
+      if (pc.instance) known_[pc.instance] = obstacle_y + 1.0;
+      Avoid(away ? away : FreeSide(), obstacle_y, m.cls == Warning::Class::kMoving ? How::kBlind : How::kExplore, 2.5, true,
+            m.cls == Warning::Class::kMoving);
+      return;
+    case Percept::Source::kCane:
+      // The tip met something in reach: stop, explore its extent with the cane, step round.
+      // While standing or stepping sideways the person is exploring already.
+      // A thing already explored is passed by, not explored again.
+      if (t < stop_until_ || sidestep_) return;
+      if (auto k = known_.find(pc.instance); k != known_.end() && p_.y() < k->second) return;
+      if (pc.instance) known_[pc.instance] = obstacle_y + 1.0;
+      stop_for(w_.scan_time);
+      Avoid(away ? away : FreeSide(), obstacle_y, m.cls == Warning::Class::kMoving ? How::kBlind : How::kExplore,
+            w_.cane_height, true, m.cls == Warning::Class::kMoving);
+      return;
+    case Percept::Source::kDevice:
+      break;
+  }
+  // A device code: the person knows only what it conveys.
+  const int side = away ? away : FreeSide();
+  // Already off the line on the side away from it: stay off until past it.
+  if (away != 0 && away == avoid_side_) avoid_until_y_ = std::max(avoid_until_y_, obstacle_y + 0.8);
+  if (m.head_height || (front && (m.level == Warning::Level::kNear || (pc.knows_distance && d < 1.0)))) {
+    if (t >= stop_until_) stop_for(w_.scan_time);
+    // Trust the device, check with the cane where there is one.
+    Avoid(side, obstacle_y, w_.cane && m.cls != Warning::Class::kMoving ? How::kVerify : How::kBlind, w_.cane_height, true,
+          m.cls == Warning::Class::kMoving);
+  } else if (m.level == Warning::Level::kMedium || (pc.knows_distance && d < 2.0)) {
+    speed_factor_ = std::min(speed_factor_, w_.slow_factor), factor_until_ = t + w_.memory;
+    if (front || m.cls == Warning::Class::kMoving)
+      Avoid(side, obstacle_y, How::kBlind, 0, false, false);
+    else if (avoid_side_ == 0 && std::abs(p_.x() - lateral_target_) < 0.1)
+      Avoid(side, obstacle_y, How::kBlind, 0, false, false);  // edge away from it
+  } else if (front && avoid_side_ == 0) {
+    // Far ahead: veer off the line early, without slowing (seed 003's users turned on the
+    // belt's cue well before the obstacle). The belt mounted camera loses a head-height sign
+    // from view as the walker closes in, so this early veer is all the warning it gets.
+    Avoid(side, obstacle_y, How::kBlind, 0, false, false);
+  }
+}
+
+void WalkerAgent::Step(double t, double dt, std::vector<TrialEvent>& events) {
+  if (done()) return;
+  ++steps_;
+  if (turned_back_) {
+    mode_ = Mode::kDone;
+    events.push_back({t, TrialEvent::Type::kTurnedBack, p_.x(), p_.y(), 0, ""});
+    return;
+  }
+  if (t > factor_until_) speed_factor_ = 1.0;
+  if (avoid_side_ != 0 && p_.y() > avoid_until_y_) lateral_target_ = goal_.x(), avoid_side_ = 0, sidestep_ = false;
+  double v_want = w_.preferred_speed * speed_factor_;
+  if (stairs_known_) v_want = std::min(v_want, w_.stairs_speed);
+  const bool stopping = t < stop_until_;
+  if (stopping || sidestep_) v_want = 0;
+  if (stopping) {
+    if (mode_ != Mode::kStopped && v_ > 0.05) events.push_back({t, TrialEvent::Type::kStop, p_.x(), p_.y(), 0, ""});
+    mode_ = Mode::kStopped;
+  } else {
+    mode_ = sidestep_ ? Mode::kSidestepping : Mode::kWalking;
+  }
+  Eigen::Vector2d next = p_;
+  if (mode_ == Mode::kSidestepping && v_ < 0.05) {
+    // Standing: slide sideways to the new line in short side steps.
+    const double dx = lateral_target_ - p_.x();
+    const double step = std::clamp(dx, -kSideSpeed * dt, kSideSpeed * dt);
+    next.x() += step;
+    if (std::abs(dx - step) < 0.01) sidestep_ = false;
+  } else {
+    // Steer towards the line ahead, with a little heading wander (walkers without sight
+    // drift; the cane and the walls bring them back).
+    const Eigen::Vector2d aim(lateral_target_, p_.y() + kLookAhead);
+    const Eigen::Vector2d to = aim - p_;
+    const double want = std::atan2(-to.x(), to.y());
+    double turn = std::remainder(want - heading_, 2 * std::numbers::pi);
+    if (!w_.sighted) turn += 0.02 * rng_.Gaussian(steps_, 1);
+    heading_ += std::clamp(turn, -kTurnRate * dt, kTurnRate * dt);
+    v_ += std::clamp(v_want - v_, -kDecel * dt, kAccel * dt);
+    next += v_ * dt * Eigen::Vector2d(-std::sin(heading_), std::cos(heading_));
+  }
+  // The floor under the next step: a step down nobody warned about is a fall.
+  const double z_next = scene_.floor.HeightAt(next.y());
+  if (z_next < floor_z_ - 0.05 && !stairs_known_) {
+    fallen_ = true;
+    mode_ = Mode::kDone;
+    events.push_back({t, TrialEvent::Type::kFall, next.x(), next.y(), 0, "drop"});
+    return;
+  }
+  if (stairs_known_ && next.y() > stairs_known_until_y_) stairs_known_ = false;
+  walked_ += (next - p_).norm();
+  phase_ += 2 * std::numbers::pi * v_ * dt / StrideLength(std::max(v_, 0.1), w_.height);
+  p_ = next;
+  floor_z_ = z_next;
+  if ((p_ - goal_).norm() < kGoalRadius || p_.y() > goal_.y()) {
+    reached_ = true;
+    mode_ = Mode::kDone;
+    events.push_back({t, TrialEvent::Type::kGoal, p_.x(), p_.y(), 0, ""});
+  }
+}
+
+}  // namespace etasim
+

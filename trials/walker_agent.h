@@ -1,0 +1,96 @@
+#pragma once
+// A scripted person walking to a goal (DESIGN.md section 6): preferred speed, body, gait, and
+// response rules to what they perceive — slow down, veer away from the indicated side, stop and
+// scan, step around, turn back when blocked, and take stairs slowly once they know of them.
+// Stepping down a stair or a drop they did not know of is a fall.
+//
+// The agent walks corridors along +y (DESIGN.md section 3): its walking line is the goal's x,
+// and stepping around an obstacle means moving that line sideways until past it.
+
+#include <Eigen/Geometry>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "scenes/scene.h"
+#include "sensors/counter_rng.h"
+#include "trials/body_probe.h"
+#include "trials/percept.h"
+#include "trials/trial_record.h"
+#include "trials/walker_profile.h"
+
+namespace etasim {
+
+class WalkerAgent {
+ public:
+  enum class Mode { kWalking, kStopped, kSidestepping, kDone };
+
+  /// `individual` is the profile with this person's own speed and reaction time drawn.
+  /// `probe` (may be null: no exploring) is how the person's cane, hands and eyes find a way
+  /// round; it must outlive the agent.
+  WalkerAgent(const WalkerProfile& individual, const Scene& scene, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+              uint64_t seed, const BodyProbe* probe = nullptr);
+
+  /// Acts on a percept now (reaction time already spent by the caller).
+  void Perceive(const Percept& p);
+  /// Advances the walker by dt; appends stop, fall and goal events.
+  void Step(double t, double dt, std::vector<TrialEvent>& events);
+
+  Mode mode() const { return mode_; }
+  bool done() const { return mode_ == Mode::kDone; }
+  bool fallen() const { return fallen_; }
+  bool reached_goal() const { return reached_; }
+  bool turned_back() const { return turned_back_; }
+  const Eigen::Vector2d& position() const { return p_; }
+  double heading() const { return heading_; }
+  double speed() const { return v_; }
+  double floor_height() const { return floor_z_; }
+  double distance_walked() const { return walked_; }
+  /// The x the walker is heading for (the walking line, or a way round an obstacle).
+  double lateral_target() const { return lateral_target_; }
+  /// Body pose X_WB: on the floor, facing along the heading.
+  Eigen::Isometry3d X_WB() const;
+  /// Gait phase (rad) and stride frequency (Hz, 0 standing) for the sensor mount.
+  double gait_phase() const { return phase_; }
+  double stride_hz() const;
+  /// Stairs ahead are known (a warning or the cane): no fall on them.
+  bool knows_stairs() const { return stairs_known_; }
+
+ private:
+  /// How the person finds a way round: by exploring below max_height (cane, hands, eyes), by
+  /// checking a device warning with the cane (and stepping aside blindly when the cane finds
+  /// nothing: the thing is higher), or blindly by the profile's sidestep.
+  enum class How { kExplore, kVerify, kBlind };
+  /// Moves the walking line round an obstacle ending at obstacle_y, preferring `side` (+1
+  /// right); `sidestep_now`: slide sideways before walking on. A `moving` obstacle (a person)
+  /// passes by itself: stopping for it never counts towards turning back.
+  void Avoid(int side, double obstacle_y, How how, double max_height, bool sidestep_now, bool moving);
+  /// Side to step to when the percept says "in front": away from the nearer wall, else a coin.
+  int FreeSide();
+  double HalfWidth() const;
+
+  WalkerProfile w_;
+  const Scene& scene_;
+  const BodyProbe* probe_;
+  Eigen::Vector2d p_, start_, goal_;
+  double heading_ = 0, v_ = 0, phase_ = 0, walked_ = 0, floor_z_ = 0;
+  Mode mode_ = Mode::kWalking;
+  bool fallen_ = false, reached_ = false, turned_back_ = false;
+  // Response state.
+  double stop_until_ = -1, speed_factor_ = 1, factor_until_ = -1;
+  double lateral_target_ = 0;
+  int avoid_side_ = 0;            ///< side of the current avoidance (0: none)
+  double avoid_until_y_ = -1e9;   ///< back to the walking line past this y
+  bool sidestep_ = false;         ///< slide sideways to lateral_target_ before walking on
+  double episode_y_ = -1e9;       ///< y where the current run of scans started
+  int futile_scans_ = 0;          ///< explorations that found no way round, since episode_y_
+  int blind_stops_ = 0;           ///< device-only stops since episode_y_
+  bool busy_ = false;             ///< the percept came while standing or stepping aside
+  std::map<InstanceId, double> known_;  ///< explored things, and the y until which they are known
+  bool stairs_known_ = false;
+  double stairs_known_until_y_ = -1e9;
+  CounterRng rng_;
+  uint64_t steps_ = 0, coins_ = 0;
+};
+
+}  // namespace etasim
