@@ -68,6 +68,9 @@ class Encoder {
 
  private:
   Stimulus Start(const Warning& w, const std::string& code, double t) {
+    // A code cutting another one follows it as closely as if the cut one had played out: the
+    // perception model's too-close effect sees a gap up to the cut code's intended end.
+    if (active_) last_end_ = end_;
     current_ = e_.Encode(w);
     active_ = true, active_code_ = code, active_warning_ = w, start_ = t, end_ = t + current_.duration;
     last_code_ = code;
@@ -136,7 +139,15 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, uint64_t seed) {
   for (; t <= limit && !agent.done(); t = ++step * s.dt) {
     caster.SetTime(t);
     if (device) {
-      // 1. The sensor: a frame whenever the pipeline is free.
+      // 1. The warning exists once the detector is done; the encoder may start a code.
+      if (pending && t >= pending->first - 1e-9) {
+        if (auto st = encoder->OnWarning(pending->second.warning, t)) {
+          ++rec.metrics.warnings_sent;
+          rec.events.push_back({t, TrialEvent::Type::kWarningSent, agent.position().x(), agent.position().y(), 0, st->code});
+        }
+        pending.reset();
+      }
+      // 2. The sensor: a frame whenever the pipeline is free (a frame finished now frees it now).
       if (!pending && t >= next_capture - 1e-9) {
         const MountedCamera cam = MountCamera(s.mount, agent.X_WB(), agent.gait_phase(), agent.stride_hz());
         const Frame f = sensor->Capture(caster, cam, agent.X_WB(), t, frame++);
@@ -148,14 +159,6 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, uint64_t seed) {
         }
         pending.emplace(t + s.compute_time, std::move(d));
         next_capture = std::max(t + 1.0 / s.rate, t + s.compute_time);
-      }
-      // 2. The warning exists once the detector is done; the encoder may start a code.
-      if (pending && t >= pending->first - 1e-9) {
-        if (auto st = encoder->OnWarning(pending->second.warning, t)) {
-          ++rec.metrics.warnings_sent;
-          rec.events.push_back({t, TrialEvent::Type::kWarningSent, agent.position().x(), agent.position().y(), 0, st->code});
-        }
-        pending.reset();
       }
       // 3. A code fully delivered is perceived (or misread, or missed); the walker acts after
       // its reaction time.

@@ -58,9 +58,16 @@ TrialPlan MakeTrialPlan(Scenario s, const TrialOverrides& ov) {
     bad_goal("is outside the corridor (allowed: |x| <= width/2 - body radius, y <= length)");
   {
     RayCaster caster(t.geometry);
-    BodyProbe probe(caster, t.profile);
-    for (const auto& [id, c] : probe.Surroundings(goal, 0, scene->floor.HeightAt(goal.y()), 0.0))
-      if (c.clearance < 0) bad_goal("is inside '" + scene->instances.at(id).name + "' (allowed: a goal a walker can stand on)");
+    const BodyProbe probe(caster, t.profile);
+    if (const InstanceId id = probe.Overlap(goal, scene->floor.HeightAt(goal.y())))
+      bad_goal("is inside '" + scene->instances.at(id).name + "' (allowed: a goal a walker can stand on)");
+    const Eigen::Vector2d start(s.walker.start[0], s.walker.start[1]);
+    if (const InstanceId id = probe.Overlap(start, scene->floor.HeightAt(start.y()))) {
+      std::string value = "[";
+      value.append(FormatValue(start.x())).append(", ").append(FormatValue(start.y())).append("] is inside '");
+      value.append(scene->instances.at(id).name).append("' (allowed: a place a walker can stand on)");
+      ThrowInputError(s.file, 0, "walker.start", value);
+    }
   }
   plan.device_name = t.device ? "kinect_v1+" + t.detector + "+" + t.encoding->name() : "none";
   plan.scenario = std::move(s);

@@ -52,6 +52,19 @@ std::map<InstanceId, Contact> BodyProbe::Surroundings(const Eigen::Vector2d& p, 
   return out;
 }
 
+InstanceId BodyProbe::Overlap(const Eigen::Vector2d& p, double floor_z) const {
+  for (const auto& [id, c] : Surroundings(p, 0, floor_z, 0.0))
+    if (c.clearance < 0) return id;
+  const double r = w_.body_radius;
+  for (const Eigen::Vector2d& d : {Eigen::Vector2d(0, 0), Eigen::Vector2d(r, 0), Eigen::Vector2d(-r, 0), Eigen::Vector2d(0, r),
+                                   Eigen::Vector2d(0, -r)}) {
+    const Eigen::Vector3f o(float(p.x() + d.x()), float(p.y() + d.y()), float(floor_z + w_.height));
+    const HitRecord hit = caster_.Cast(o, Eigen::Vector3f(0, 0, -1), 0, float(w_.height - 0.02));
+    if (hit.hit && !Ignored(hit.instance)) return hit.instance;
+  }
+  return 0;
+}
+
 std::optional<Percept> BodyProbe::Cane(const Eigen::Vector2d& p, double heading, double floor_z, double t) const {
   // The tip sweeps an arc of about +-40 degrees, 1 m ahead, low: what reaches below the knee.
   double best = 1e9;

@@ -27,6 +27,10 @@ class BodyProbe {
   /// handrails excluded: walking on and holding them is not a collision).
   std::map<InstanceId, Contact> Surroundings(const Eigen::Vector2d& p, double heading, double floor_z,
                                              double margin) const;
+  /// Something the body standing at p would be inside of or overlap (0: nothing): a walker's
+  /// start and goal must be free. Vertical rays through the body's cylinder catch the inside of
+  /// large things that the outward rays of Surroundings never reach.
+  InstanceId Overlap(const Eigen::Vector2d& p, double floor_z) const;
   /// The cane's sweep: the nearest thing below cane_height within cane_reach ahead, and
   /// whether the floor drops within reach.
   std::optional<Percept> Cane(const Eigen::Vector2d& p, double heading, double floor_z, double t) const;

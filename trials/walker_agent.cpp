@@ -169,7 +169,7 @@ void WalkerAgent::Perceive(const Percept& pc) {
     // Trust the device, check with the cane where there is one.
     Avoid(side, obstacle_y, w_.cane && m.cls != Warning::Class::kMoving ? How::kVerify : How::kBlind, w_.cane_height, true,
           m.cls == Warning::Class::kMoving);
-  } else if (m.level == Warning::Level::kMedium || (pc.knows_distance && d < 2.0)) {
+  } else if (m.level != Warning::Level::kFar || (pc.knows_distance && d < 2.0)) {
     speed_factor_ = std::min(speed_factor_, w_.slow_factor), factor_until_ = t + w_.memory;
     if (front || m.cls == Warning::Class::kMoving)
       Avoid(side, obstacle_y, How::kBlind, 0, false, false);

@@ -1,0 +1,128 @@
+// The closed loop against answers known by construction: who hits what, whether the device
+// helps, the timing chain from capture to action, the gait's speed, and determinism.
+#include "sim/trial_loop.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+
+#include "scenes/scenario_loader.h"
+#include "sim/trial_runner.h"
+#include "trials/trial_summary.h"
+
+namespace etasim {
+namespace {
+
+std::string Data(const std::string& name) { return std::string(ETASIM_SOURCE_DIR) + "/tests/data/trials/" + name; }
+
+TrialPlan Plan(const std::string& file, TrialOverrides ov = {}) { return MakeTrialPlan(LoadScenario(Data(file)), ov); }
+
+TEST(TrialLoop, CaneOnlyWalkerMeetsTheHeadHeightSignAndNotTheLowBox) {
+  TrialOverrides ov;
+  ov.no_device = true;
+  const TrialPlan plan = Plan("cane_sign_box.yaml", ov);
+  ASSERT_EQ(plan.setup.profile.name, "vi_cane_only");
+  const auto outcomes = RunTrials(plan, nullptr);
+  ASSERT_EQ(outcomes.size(), 6u);
+  for (const auto& o : outcomes) {
+    const TrialRecord& r = o.record;
+    EXPECT_TRUE(r.metrics.reached_goal) << r.walker;
+    EXPECT_EQ(r.metrics.collisions, 1) << r.walker;
+    EXPECT_EQ(r.metrics.head_collisions, 1) << r.walker;
+    int box_found = 0;
+    for (const auto& e : r.events) {
+      if (e.type == TrialEvent::Type::kCollision) {
+        EXPECT_EQ(e.what, "sign (head)") << r.walker;
+      }
+      box_found += e.type == TrialEvent::Type::kCaneContact && e.what == "stationary";
+    }
+    EXPECT_GE(box_found, 1) << "the cane finds the box, walker " << r.walker;
+  }
+}
+
+TEST(TrialLoop, TheDeviceCutsCollisionsWithHeadHeightSigns) {
+  TrialOverrides none;
+  none.no_device = true;
+  const auto without = RunTrials(Plan("head_height_signs.yaml", none), nullptr);
+  const auto with = RunTrials(Plan("head_height_signs.yaml"), nullptr);
+  int hits_without = 0, hits_with = 0, sent = 0;
+  for (const auto& o : without) hits_without += o.record.metrics.collisions;
+  for (const auto& o : with) hits_with += o.record.metrics.collisions, sent += o.record.metrics.warnings_sent;
+  EXPECT_GE(hits_without, 2 * int(without.size())) << "a cane user meets the signs";
+  EXPECT_LE(hits_with, hits_without / 3) << "the belt's head-height alert makes them step aside";
+  EXPECT_GT(sent, 0);
+}
+
+TEST(TrialLoop, TimingChainIsCaptureComputeDeliveryReaction) {
+  for (double compute : {0.2, 1.0}) {
+    TrialOverrides ov;
+    ov.walkers = 1;
+    ov.compute_time = compute;
+    TrialPlan plan = Plan("head_height_signs.yaml", ov);
+    plan.setup.profile.reaction_sd = 0;
+    plan.setup.profile.reaction_time = 0.5;
+    const auto out = RunTrials(plan, nullptr);
+    const TrialOutcome& o = out.at(0);
+    // The pipeline takes a frame only when free: max(1 / rate, compute time) apart.
+    const double period = std::max(1.0 / plan.setup.rate, compute);
+    EXPECT_NEAR(double(o.detection.size()), std::ceil(o.simulated_s / period), 2.0) << compute;
+    const Encoding& enc = *plan.setup.encoding;
+    std::vector<const TrialEvent*> sent;
+    for (const auto& e : o.record.events)
+      if (e.type == TrialEvent::Type::kWarningSent) sent.push_back(&e);
+    ASSERT_FALSE(sent.empty());
+    EXPECT_GE(sent.front()->t, compute - 1e-9) << "no warning before the first frame is processed";
+    int matched = 0;
+    for (const auto& e : o.record.events) {
+      if (e.type != TrialEvent::Type::kWarningPerceived) continue;
+      // Understood when the code it was delivered as ends, plus the reaction time.
+      bool found = false;
+      for (const TrialEvent* s : sent)
+        found = found || std::abs(s->t + enc.EncodeCode(s->what).duration + 0.5 - e.t) < 1e-6;
+      EXPECT_TRUE(found) << e.what << " at " << e.t;
+      matched += found;
+    }
+    EXPECT_GT(matched, 0);
+  }
+}
+
+TEST(TrialLoop, StraightWalkSpeedAndPpwsFollowTheGait) {
+  const TrialPlan plan = Plan("straight_walk.yaml");
+  ASSERT_FALSE(plan.setup.device);
+  for (const auto& o : RunTrials(plan, nullptr)) {
+    const TrialRecord& r = o.record;
+    ASSERT_TRUE(r.metrics.reached_goal);
+    const double v = r.preferred_speed, d = 20.0 - 0.4;  // the goal counts as reached 0.4 m before it
+    const double t = v / 0.7 + (d - v * v / 1.4) / v;    // 0.7 m/s^2 up to speed, then steady
+    EXPECT_NEAR(r.metrics.time, t, 0.12);
+    EXPECT_NEAR(r.metrics.walking_speed, d / r.metrics.time, 0.01);
+    EXPECT_NEAR(r.metrics.ppws, 100 * r.metrics.walking_speed / v, 1e-9);
+    EXPECT_GT(r.metrics.ppws, 90.0);
+    EXPECT_LT(r.metrics.ppws, 100.0);
+    EXPECT_EQ(r.metrics.collisions, 0);
+    EXPECT_NEAR(r.metrics.path_efficiency, 1.0, 1e-3);
+  }
+}
+
+TEST(TrialLoop, SameSeedSameTrialsWhateverTheThreadCount) {
+  TrialOverrides ov;
+  ov.walkers = 3;
+  const TrialPlan plan = Plan("cane_sign_box.yaml", ov);
+  auto dump = [&](int threads) {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, threads);
+    std::string s;
+    for (const auto& o : RunTrials(plan, nullptr)) s += TrialJson(o.record).dump() + "\n";
+    return s;
+  };
+  const std::string one = dump(1), two = dump(2);
+  EXPECT_EQ(one, two);
+  ov.seed = plan.seed + 1;
+  const TrialPlan other = Plan("cane_sign_box.yaml", ov);
+  std::string s;
+  for (const auto& o : RunTrials(other, nullptr)) s += TrialJson(o.record).dump() + "\n";
+  EXPECT_NE(s, one) << "another seed, other people";
+}
+
+}  // namespace
+}  // namespace etasim

@@ -1,0 +1,229 @@
+// The walker on its own: gait kinematics, falls, and how the cane, the hands and the eyes find
+// a way round, against scenes whose answers are known by construction.
+#include "trials/walker_agent.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scenes/scenario_loader.h"
+#include "sensors/ray_caster.h"
+#include "trials/body_probe.h"
+#include "trials/walker_profile.h"
+
+namespace etasim {
+namespace {
+
+struct World {
+  explicit World(const std::string& yaml)
+      : scenario(ParseScenario(yaml, "test.yaml")),
+        scene(std::make_shared<Scene>(BuildScene(scenario))),
+        geometry(std::make_shared<SceneGeometry>(scene)),
+        caster(geometry) {}
+  Scenario scenario;
+  std::shared_ptr<Scene> scene;
+  std::shared_ptr<SceneGeometry> geometry;
+  RayCaster caster;
+};
+
+const char* kEmpty = R"(
+name: empty
+world: {corridor: {length: 30, width: 2.2}}
+)";
+
+WalkerProfile Steady(const std::string& name) {
+  WalkerProfile p = LoadWalkerProfile(name);
+  p.speed_sd = 0, p.reaction_sd = 0;
+  return p;
+}
+
+// Walks until done or t_max; returns the time of the last step taken.
+double Walk(WalkerAgent& a, std::vector<TrialEvent>& ev, double t_max = 120, double dt = 0.05) {
+  double t = 0;
+  for (int k = 0; t < t_max && !a.done(); t = ++k * dt) a.Step(t, dt, ev);
+  return t;
+}
+
+TEST(WalkerAgent, StraightWalkFollowsTheGaitKinematics) {
+  World w(kEmpty);
+  const WalkerProfile p = Steady("sighted");
+  WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 20.5}, 1);
+  std::vector<TrialEvent> ev;
+  const double t = Walk(a, ev);
+  ASSERT_TRUE(a.reached_goal());
+  // Accelerating at 0.7 m/s^2 to the preferred speed, then steady, until 0.4 m from the goal.
+  const double v = p.preferred_speed, d = 20.0 - 0.4;
+  const double expected = v / 0.7 + (d - v * v / 1.4) / v;
+  EXPECT_NEAR(t, expected, 0.1);
+  EXPECT_NEAR(a.distance_walked(), d, 0.05);
+  EXPECT_NEAR(a.position().x(), 0.0, 1e-9) << "a sighted walker does not drift";
+  ASSERT_FALSE(ev.empty());
+  EXPECT_EQ(ev.back().type, TrialEvent::Type::kGoal);
+}
+
+TEST(WalkerAgent, UnwarnedStepDownIsAFallAndAWarnedOneIsWalkedSlowly) {
+  const char* stairs = R"(
+name: stairs
+world:
+  corridor: {length: 20, width: 2.2}
+  stairs: [{at: 5.0, direction: down, steps: 6, rise: 0.16, run: 0.30}]
+)";
+  World w(stairs);
+  const WalkerProfile p = Steady("vi_cane_only");
+  {
+    WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 15}, 1);
+    std::vector<TrialEvent> ev;
+    Walk(a, ev);
+    ASSERT_TRUE(a.fallen());
+    EXPECT_EQ(ev.back().type, TrialEvent::Type::kFall);
+    EXPECT_NEAR(ev.back().y, 5.0, 0.1) << "at the first nosing";
+  }
+  {
+    WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 15}, 1);
+    Percept stairs_ahead;
+    stairs_ahead.meaning.cls = Warning::Class::kStairsDown;
+    stairs_ahead.meaning.level = Warning::Level::kNear;
+    stairs_ahead.meaning.distance = 0.9;
+    stairs_ahead.knows_distance = true;
+    std::vector<TrialEvent> ev;
+    double t = 0;
+    for (int k = 0; t < 120 && !a.done(); t = ++k * 0.05) {
+      if (a.position().y() > 4.0 && !a.knows_stairs() && a.position().y() < 4.2) {
+        stairs_ahead.t = t;
+        a.Perceive(stairs_ahead);
+      }
+      a.Step(t, 0.05, ev);
+      if (a.position().y() > 5.2 && a.position().y() < 6.5) {
+        EXPECT_LE(a.speed(), p.stairs_speed + 1e-9);
+      }
+    }
+    EXPECT_FALSE(a.fallen());
+    EXPECT_TRUE(a.reached_goal());
+  }
+}
+
+const char* kBoxAndSign = R"(
+name: box-and-sign
+world:
+  corridor: {length: 20, width: 2.2}
+  obstacles:
+    - {kind: box, size: [0.5, 0.4, 0.5], at: [0.0, 1.7]}
+    - {kind: sign, at: [0.0, 8.0], bottom: 1.55}
+)";
+
+TEST(BodyProbe, TheCaneFindsTheLowBoxNotTheHeadHeightSign) {
+  World w(kBoxAndSign);
+  const WalkerProfile p = Steady("vi_cane_only");
+  BodyProbe probe(w.caster, p);
+  const auto box = probe.Cane({0, 0.6}, 0, 0, 0);
+  ASSERT_TRUE(box.has_value());
+  EXPECT_EQ(box->meaning.cls, Warning::Class::kStationary);
+  EXPECT_NEAR(box->meaning.distance, 1.5 - 0.6, 0.02) << "the box's near face is at y = 1.5";
+  EXPECT_EQ(w.scene->instances.at(box->instance).name.find("box"), 0u) << w.scene->instances.at(box->instance).name;
+  EXPECT_FALSE(probe.Cane({0, 7.3}, 0, 0, 0).has_value()) << "the sign is 1.55 m up";
+  // Standing under the sign, the head touches it and the body below does not.
+  const auto contacts = probe.Surroundings({0, 8.0}, 0, 0, 0.0);
+  bool head = false;
+  for (const auto& [id, c] : contacts)
+    if (w.scene->instances.at(id).cls == SemanticClass::kSign) head = c.clearance < 0 && c.head;
+  EXPECT_TRUE(head);
+}
+
+TEST(BodyProbe, OpeningIsTheNearestLaneClearOfTheBoxOnThePreferredSide) {
+  World w(kBoxAndSign);
+  const WalkerProfile p = Steady("vi_cane_only");
+  BodyProbe probe(w.caster, p);
+  BodyProbe::Scan scan;
+  scan.max_height = p.cane_height;
+  scan.range = 1.3;
+  // The box spans |x| <= 0.25; the lane is the body plus 5 cm (0.27 m) each side: the first
+  // clear centre on the 0.1 m lattice is 0.6.
+  for (int side : {1, -1}) {
+    scan.prefer_side = side;
+    const auto x = probe.FindOpening({0, 0.6}, 0, scan);
+    ASSERT_TRUE(x.has_value());
+    EXPECT_NEAR(*x, 0.6 * side, 1e-9);
+  }
+  // Off to the side already: the lane straight ahead is clear.
+  const auto here = probe.FindOpening({0.7, 0.6}, 0, scan);
+  ASSERT_TRUE(here.has_value());
+  EXPECT_NEAR(*here, 0.7, 1e-9);
+  // The cane's exploration does not find the sign; hands and eyes (any height) do.
+  EXPECT_NEAR(*probe.FindOpening({0, 7.0}, 0, scan), 0.0, 1e-9);
+  scan.max_height = 2.5;
+  EXPECT_GT(std::abs(*probe.FindOpening({0, 7.0}, 0, scan)), 0.3);
+}
+
+TEST(WalkerAgent, CaneUserStepsRoundTheBoxAndWalksIntoTheSign) {
+  World w(kBoxAndSign);
+  const WalkerProfile p = Steady("vi_cane_only");
+  BodyProbe probe(w.caster, p);
+  WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 12}, 3, &probe);
+  std::vector<TrialEvent> ev;
+  bool box_hit = false, sign_hit = false;
+  double t = 0, next_cane = 0;
+  for (int k = 0; t < 120 && !a.done(); t = ++k * 0.05) {
+    if (t >= next_cane) {
+      next_cane = t + 0.25;
+      if (auto pc = probe.Cane(a.position(), a.heading(), a.floor_height(), t)) a.Perceive(*pc);
+    }
+    a.Step(t, 0.05, ev);
+    for (const auto& [id, c] : probe.Surroundings(a.position(), a.heading(), a.floor_height(), 0)) {
+      if (c.clearance >= 0) continue;
+      const SemanticClass cls = w.scene->instances.at(id).cls;
+      if (cls == SemanticClass::kSign) sign_hit = true;
+      else box_hit = true, ADD_FAILURE() << w.scene->instances.at(id).name << " at " << a.position().transpose() << " t " << t;
+    }
+  }
+  EXPECT_TRUE(a.reached_goal());
+  EXPECT_FALSE(box_hit);
+  EXPECT_TRUE(sign_hit);
+}
+
+// A device user (no probe: nothing to explore with) 3 s into a walk perceives one code.
+struct Response {
+  double speed_before = 0, speed_after = 0, x = 0, target = 0;
+  int stops = 0;
+};
+Response RespondTo(Warning::Direction dir, Warning::Level level) {
+  World w(kEmpty);
+  const WalkerProfile p = Steady("trained_vi_user");
+  WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 25}, 7);
+  std::vector<TrialEvent> ev;
+  double t = 0;
+  int k = 0;
+  for (; t < 3; t = ++k * 0.05) a.Step(t, 0.05, ev);
+  Response r;
+  r.speed_before = a.speed();
+  Percept pc;
+  pc.t = t;
+  pc.meaning.cls = Warning::Class::kStationary;
+  pc.meaning.direction = dir;
+  pc.meaning.level = level;
+  a.Perceive(pc);
+  for (int j = 0; j < 10; ++j, t = ++k * 0.05) a.Step(t, 0.05, ev);
+  r.speed_after = a.speed(), r.x = a.position().x(), r.target = a.lateral_target();
+  for (const auto& e : ev) r.stops += e.type == TrialEvent::Type::kStop;
+  return r;
+}
+
+TEST(WalkerAgent, NearFrontStopsAndSidestepsSideWarningsSlowAndEdgeAwayFarOnesVeer) {
+  const double sidestep = LoadWalkerProfile("trained_vi_user").sidestep;
+  const Response front = RespondTo(Warning::Direction::kFront, Warning::Level::kNear);
+  EXPECT_EQ(front.stops, 1);
+  EXPECT_LT(front.speed_after, 0.05);
+  EXPECT_NEAR(std::abs(front.target - 0.0), sidestep, 0.05) << "one sidestep, to either side";
+  const Response left = RespondTo(Warning::Direction::kLeft, Warning::Level::kNear);
+  EXPECT_EQ(left.stops, 0);
+  EXPECT_LT(left.speed_after, 0.9 * left.speed_before) << "slows down";
+  EXPECT_GT(left.target, 0.5 * sidestep) << "edges away to the right";
+  const Response right = RespondTo(Warning::Direction::kRight, Warning::Level::kMedium);
+  EXPECT_LT(right.target, -0.5 * sidestep) << "edges away to the left";
+  const Response far = RespondTo(Warning::Direction::kFront, Warning::Level::kFar);
+  EXPECT_EQ(far.stops, 0);
+  EXPECT_NEAR(far.speed_after, far.speed_before, 1e-9) << "no slowing for a far warning";
+  EXPECT_NEAR(std::abs(far.target), sidestep, 0.05) << "but an early veer";
+}
+
+}  // namespace
+}  // namespace etasim
