@@ -29,6 +29,7 @@ struct BenchArgs {
   std::string scenario;
   int reps = 20;
   bool json = false;
+  bool qvga = false;  ///< render: the 320x240 mode
   double time = 5.0;
 };
 
@@ -70,7 +71,8 @@ class Interleaved {
 
 void BenchRender(const BenchArgs& a) {
   const Scenario s = a.scenario.empty() ? DefaultScenario() : LoadScenario(a.scenario);
-  const DeviceRig rig = MakeDeviceRig(s);
+  DeviceRig rig = MakeDeviceRig(s);
+  if (a.qvga) rig.kinect = rig.kinect.Qvga();  // the mode trials run in
   auto scene = std::make_shared<Scene>(BuildScene(s));
   nlohmann::json out;
   // One core: the figure the issue asks for, and comparable from machine to machine.
@@ -246,6 +248,7 @@ void AddBenchCommand(CLI::App& app) {
   render->add_option("--reps", args->reps, "Timed repetitions (median reported)")->check(CLI::Range(1, 10000));
   render->add_option("--time", args->time, "Scene time of the frame, s")->check(CLI::Range(0.0, 1e6));
   render->add_flag("--json", args->json, "Print JSON");
+  render->add_flag("--qvga", args->qvga, "Render the Kinect's 320x240 mode (what `etasim trial` runs)");
   render->callback([args] { BenchRender(*args); });
   CLI::App* detect = bench->add_subcommand("detect", "plane_segmentation at 320x240 vs PCL's normals + OMPS alone on the same frame");
   detect->add_option("--scenario", args->scenario, "Scenario YAML (default: built-in default)");

@@ -86,18 +86,23 @@ class Encoder {
 
 }  // namespace
 
-uint64_t WalkerSeed(uint64_t seed, const std::string& scenario_sha, const std::string& device, int index) {
-  return HashWords(seed, HashString(scenario_sha.c_str()), HashString(device.c_str()), uint64_t(index));
+WalkerSeeds SeedsOf(uint64_t seed, const std::string& scenario_sha, const std::string& device, int index) {
+  WalkerSeeds w;
+  w.person = HashWords(seed, HashString(scenario_sha.c_str()), HashString("person"), uint64_t(index));
+  w.device = HashWords(seed, HashString(scenario_sha.c_str()), HashString(device.c_str()), uint64_t(index));
+  return w;
 }
 
-TrialOutcome RunTrial(const TrialSetup& s, int index, uint64_t seed) {
+TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) {
+  const uint64_t seed = seeds.device;
   const auto wall0 = std::chrono::steady_clock::now();
   TrialOutcome out;
   TrialRecord& rec = out.record;
   rec.walker = index;
-  rec.seed = seed;
+  rec.seed = seeds.person;
+  rec.device_seed = seeds.device;
   rec.profile = s.profile.name;
-  const WalkerProfile ind = DrawIndividual(s.profile, seed);
+  const WalkerProfile ind = DrawIndividual(s.profile, seeds.person);
   rec.preferred_speed = ind.preferred_speed;
   const Scenario& sc = *s.scenario;
   const Eigen::Vector2d start(sc.walker.start[0], sc.walker.start[1]), goal(sc.walker.goal[0], sc.walker.goal[1]);
@@ -106,7 +111,7 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, uint64_t seed) {
 
   RayCaster caster(s.geometry);
   BodyProbe probe(caster, ind);
-  WalkerAgent agent(ind, *s.scene, start, goal, seed, &probe);
+  WalkerAgent agent(ind, *s.scene, start, goal, seeds.person, &probe);
   std::unique_ptr<KinectV1> sensor;
   std::unique_ptr<Detector> detector;
   std::unique_ptr<Encoder> encoder;

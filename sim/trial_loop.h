@@ -56,12 +56,18 @@ struct TrialOutcome {
   double simulated_s = 0, compute_s = 0;   ///< simulated time, and wall time spent on it
 };
 
-/// Individual `index` of the trial with `seed`: draws the person from the profile and runs the
-/// loop. Pure function of (setup, index, seed) apart from compute_s.
-TrialOutcome RunTrial(const TrialSetup& setup, int index, uint64_t seed);
+/// The random streams of one walker's trial (DESIGN.md section 8). `person` (their speed,
+/// reaction time, drift, coin tosses) hashes the suite seed, scenario and walker index only: the
+/// same people walk with every device and without one, so comparing devices compares like with
+/// like (common random numbers). `device` (sensor noise, what they perceive of each code) also
+/// hashes the device. Neither depends on --jobs or sharding.
+struct WalkerSeeds {
+  uint64_t person = 0, device = 0;
+};
+WalkerSeeds SeedsOf(uint64_t seed, const std::string& scenario_sha, const std::string& device, int index);
 
-/// The walker's seed: a hash of the suite seed, scenario, device and walker index, so a walker
-/// is the same person whatever --jobs or sharding (DESIGN.md section 8).
-uint64_t WalkerSeed(uint64_t seed, const std::string& scenario_sha, const std::string& device, int index);
+/// Individual `index` of the trial: draws the person from the profile and runs the loop. Pure
+/// function of (setup, index, seeds) apart from compute_s.
+TrialOutcome RunTrial(const TrialSetup& setup, int index, const WalkerSeeds& seeds);
 
 }  // namespace etasim

@@ -82,7 +82,7 @@ std::vector<TrialOutcome> RunTrials(const TrialPlan& plan, Progress* progress) {
   tbb::parallel_for(0, plan.walkers, [&](int i) {
     TrialSetup s = setup;
     if (i == 0) s.snapshots = 6;
-    out[size_t(i)] = RunTrial(s, i, WalkerSeed(plan.seed, plan.scenario.sha256, plan.device_name, i));
+    out[size_t(i)] = RunTrial(s, i, SeedsOf(plan.seed, plan.scenario.sha256, plan.device_name, i));
     if (progress) progress->Advance();
   });
   return out;

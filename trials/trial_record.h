@@ -69,7 +69,8 @@ struct FrameSnapshot {
 
 struct TrialRecord {
   int walker = 0;
-  uint64_t seed = 0;
+  uint64_t seed = 0;         ///< the person's seed (the same person with every device)
+  uint64_t device_seed = 0;  ///< the device's streams: sensor noise, perception
   std::string profile;
   double preferred_speed = 0;  ///< m/s of this individual
   std::vector<PathSample> path;

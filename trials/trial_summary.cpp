@@ -73,6 +73,7 @@ nlohmann::json TrialJson(const TrialRecord& r) {
   const TrialMetrics& m = r.metrics;
   nlohmann::json j = {{"walker", r.walker},
                       {"seed", r.seed},
+                      {"device_seed", r.device_seed},
                       {"profile", r.profile},
                       {"preferred_speed", R(r.preferred_speed)},
                       {"metrics",
