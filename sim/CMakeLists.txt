@@ -5,8 +5,11 @@ add_library(etasim_sim STATIC
   bench_command.cpp
   detect_command.cpp
   detection_overlay.cpp
+  encoding_comparison.cpp
+  encodings_command.cpp
   device_rig.cpp
   frame_source.cpp
+  html_text.cpp
   image_previews.cpp
   output_dir.cpp
   pcd_export.cpp
@@ -15,6 +18,7 @@ add_library(etasim_sim STATIC
   reproduce_command.cpp
   scene_command.cpp
   trial_command.cpp
+  trial_replication.cpp
   trial_loop.cpp
   trial_outputs.cpp
   trial_runner.cpp

@@ -11,6 +11,7 @@
 #include "scenes/input_error.h"
 #include "sim/bench_command.h"
 #include "sim/detect_command.h"
+#include "sim/encodings_command.h"
 #include "sim/render_command.h"
 #include "sim/reproduce_command.h"
 #include "sim/scene_command.h"
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   etasim::AddSceneCommand(app);
   etasim::AddReproduceCommand(app);
   etasim::AddTrialCommand(app);
+  etasim::AddEncodingsCommand(app);
   etasim::AddBenchCommand(app);
   try {
     app.parse(argc, argv);

@@ -16,6 +16,7 @@
 #include "sim/frame_source.h"
 #include "sim/output_dir.h"
 #include "sim/progress.h"
+#include "sim/trial_replication.h"
 #include "sim/version.h"
 
 namespace etasim {
@@ -172,6 +173,37 @@ void AddReproduceCommand(CLI::App& app) {
   det->add_option("--json", args->json, "Also write the tables as JSON to this file");
   det->add_flag("--quiet,-q", args->quiet, "No progress output");
   det->callback([args] { Reproduce(*args); });
+
+  struct TrialsArgs {
+    TrialReplicationOptions o;
+    int jobs = 0;
+    std::string json;
+    bool quiet = false;
+  };
+  auto targs = std::make_shared<TrialsArgs>();
+  CLI::App* tr = rep->add_subcommand("trials",
+                                     "Seed 003 section V (belt vs cane, 0/2/5 obstacles), seed 004 Table II (smart walker vs "
+                                     "walker and cane) and seed 002 section 3.9 (cane vs cane + voice) with simulated walkers");
+  tr->add_option("--walkers,-n", targs->o.walkers, "Walkers per condition (default 10)")->check(CLI::Range(1, 100000));
+  tr->add_option("--only", targs->o.only, "Run only these experiments: seed003, seed004, seed002");
+  tr->add_option("--jobs,-j", targs->jobs, "Threads (results do not depend on it)")->check(CLI::Range(1, 1024));
+  tr->add_option("--json", targs->json, "Also write the tables as JSON to this file");
+  tr->add_flag("--quiet,-q", targs->quiet, "No progress output");
+  tr->callback([targs] {
+    targs->o.Validate();
+    std::unique_ptr<tbb::global_control> threads;
+    if (targs->jobs > 0)
+      threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, targs->jobs);
+    std::string text;
+    nlohmann::json j;
+    {
+      Progress progress("reproduce", size_t(targs->o.TotalWalkers()), targs->quiet);
+      j = ReplicateTrials(targs->o, &progress, &text);
+    }
+    j["etasim_version"] = kEtasimVersion;
+    std::fputs(text.c_str(), stdout);
+    if (!targs->json.empty()) WriteFileAtomic(targs->json, j.dump(2) + "\n");
+  });
 }
 
 }  // namespace etasim

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "scenes/semantic_class.h"
+#include "sim/html_text.h"
 #include "sim/output_dir.h"
 
 namespace etasim {
@@ -22,59 +23,6 @@ constexpr int kMaxSnapshots = 12;        // sensor frames of the first walker
 constexpr int kSnapshotWidth = 320;      // px
 constexpr int kPathPointBudget = 20000;  // map polyline points over all walkers
 constexpr double kHeadHeight = 1.0;      // m: obstacles whose bottom is higher are drawn dashed
-
-// ---------------------------------------------------------------------------------------------
-// Text helpers.
-
-__attribute__((format(printf, 1, 2))) std::string Printf(const char* fmt, ...) {
-  char buf[512];
-  va_list args;
-  va_start(args, fmt);
-  const int n = std::vsnprintf(buf, sizeof buf, fmt, args);
-  va_end(args);
-  if (n < 0) return {};
-  if (static_cast<size_t>(n) < sizeof buf) return std::string(buf, n);
-  std::string big(n + 1, '\0');
-  va_start(args, fmt);
-  std::vsnprintf(big.data(), big.size(), fmt, args);
-  va_end(args);
-  big.resize(n);
-  return big;
-}
-
-/// Text for HTML content and attribute values.
-std::string Esc(std::string_view s) {
-  std::string out;
-  out.reserve(s.size());
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-/// A number for people; "–" when it is not finite.
-std::string Fmt(double v, int decimals) {
-  if (!std::isfinite(v)) return "\u2013";
-  return Printf("%.*f", decimals, v);
-}
 
 /// An SVG coordinate.
 std::string C(double v) {

@@ -21,7 +21,7 @@ double R(double v, double step = 1e-4) {
 
 }  // namespace
 
-MeanCi Summarise(const std::vector<double>& v) {
+MeanCi Summarise(const std::vector<double>& v, bool non_negative) {
   MeanCi m;
   m.n = int(v.size());
   if (v.empty()) return m;
@@ -35,7 +35,7 @@ MeanCi Summarise(const std::vector<double>& v) {
   const double half = m.n > 1 ? T95(m.n - 1) * m.sd / std::sqrt(double(m.n)) : 0.0;
   // Every trial metric is non-negative: the interval is clipped there (counts of a few rare
   // events would otherwise show impossible negative bounds).
-  m.lo = std::max(0.0, m.mean - half), m.hi = m.mean + half;
+  m.lo = non_negative ? std::max(0.0, m.mean - half) : m.mean - half, m.hi = m.mean + half;
   return m;
 }
 

@@ -14,8 +14,9 @@ struct MeanCi {
   double mean = 0, sd = 0, lo = 0, hi = 0;  ///< 95 % CI of the mean; lo = hi = mean for n < 2
 };
 
-/// Mean, sd and Student-t 95 % interval (clipped at 0: trial metrics are non-negative).
-MeanCi Summarise(const std::vector<double>& values);
+/// Mean, sd and Student-t 95 % interval, clipped at 0 when `non_negative` (trial metrics are;
+/// differences between two devices are not).
+MeanCi Summarise(const std::vector<double>& values, bool non_negative = true);
 nlohmann::json ToJson(const MeanCi& m);
 
 /// {"collisions", "head_collisions", "falls", "near_misses", "stops", "warnings_sent",

@@ -100,7 +100,7 @@ TEST_P(TrialBadInput, ExitsTwoWithOneLineAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     Trials, TrialBadInput,
     ::testing::Values(
-        BadTrial{"profile", "default --profile astronaut", "unknown profile 'astronaut' (allowed: novice_vi_user, sighted"},
+        BadTrial{"profile", "default --profile astronaut", "unknown profile 'astronaut' (allowed: blindfolded_sighted, novice_vi_user"},
         BadTrial{"encoding", "default --encoding smell", "unknown encoding 'smell' (allowed: tongue_matrix"},
         BadTrial{"encoding_yaml", "default --encoding $D/broken_encoding.yaml", "broken_encoding.yaml:"},
         BadTrial{"goal_inside", "$D/goal_in_box.yaml", "walker.goal: [0, 6] is inside 'box"},

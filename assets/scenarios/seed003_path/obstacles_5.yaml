@@ -1,0 +1,26 @@
+# Seed 003 section V: a 30 m road, 15 ft (4.57 m) wide, with 5 stationary obstacles between
+# knee and head height in the walker's way (the seed's Fig. 9 layout is not in its text: ours
+# stands them staggered across the walking line). Outdoors in the seed, under a stereo camera;
+# here the Kinect v1 model under an overcast sky (no sun: the Kinect is blind in full sun).
+name: seed003-obstacles-5
+seed: 315
+world:
+  corridor: {length: 32, width: 4.57, height: 3.0, left_side: open, right_side: open, end: open}
+  materials: {floor: concrete}
+  obstacles:
+    - {kind: box, size: [0.6, 0.5, 0.9], at: [0.15, 6.0]}
+    - {kind: trash_bin, at: [-0.25, 11.0]}
+    - {kind: chair, at: [0.2, 16.0]}
+    - {kind: column, at: [-0.2, 21.0]}
+    - {kind: sign, at: [0.1, 26.0], bottom: 1.2}
+lighting:
+  sun: {irradiance: 0}
+device:
+  sensor: {model: kinect_v1, mount: belt, height: 1.0, pitch_deg: -10, rate: 10}
+  detector: plane_segmentation
+  encoding: vibration_belt
+walker:
+  profile: trained_vi_user
+  count: 10
+  start: [0.0, 0.5]
+  goal: [0.0, 30.5]

@@ -1,0 +1,19 @@
+# Seed 004 Table II: blindfolded sighted subjects walk a hallway with the smart walker (Kinect in
+# the walker's basket, vibration in the handles) or with a walker and a cane. The seed gives
+# neither the hallway's size nor the obstacles; ours: 30 m x 1.8 m, nothing in it (only the walls to avoid).
+name: seed004-hallway-empty
+seed: 420
+world:
+  corridor: {length: 31, width: 1.8, height: 2.6, end: wall}
+  materials: {floor: vinyl_grey, walls: paint_white}
+lighting:
+  sun: {irradiance: 0}
+device:
+  sensor: {model: kinect_v1, mount: walker, rate: 10}
+  detector: plane_segmentation
+  encoding: walker_handles
+walker:
+  profile: blindfolded_sighted
+  count: 10
+  start: [0.0, 0.5]
+  goal: [0.0, 29.5]

@@ -1,0 +1,24 @@
+# Seed 004 Table II: blindfolded sighted subjects walk a hallway with the smart walker (Kinect in
+# the walker's basket, vibration in the handles) or with a walker and a cane. The seed gives
+# neither the hallway's size nor the obstacles; ours: 30 m x 1.8 m, four items in the way.
+name: seed004-hallway-obstacles
+seed: 421
+world:
+  corridor: {length: 31, width: 1.8, height: 2.6, end: wall}
+  materials: {floor: vinyl_grey, walls: paint_white}
+  obstacles:
+    - {kind: box, size: [0.5, 0.4, 0.6], at: [0.2, 7.0]}
+    - {kind: chair, at: [-0.3, 13.0]}
+    - {kind: trash_bin, at: [0.3, 19.0]}
+    - {kind: plant_pot, at: [-0.3, 25.0]}
+lighting:
+  sun: {irradiance: 0}
+device:
+  sensor: {model: kinect_v1, mount: walker, rate: 10}
+  detector: plane_segmentation
+  encoding: walker_handles
+walker:
+  profile: blindfolded_sighted
+  count: 10
+  start: [0.0, 0.5]
+  goal: [0.0, 29.5]

@@ -1,0 +1,16 @@
+name: blindfolded_sighted
+# A sighted person with the eyes covered, given a cane for the test: the subjects of seed 004
+# Table II ("sighted individuals ... eyesight blocked") and 38 of the 41 of seed 002 section 3.9.
+# No cane or device training (novice perception, twice the errors), slow and cautious: the
+# preferred speed is our assumption (sighted 1.3 m/s cut by about half for walking blind in an
+# unfamiliar hallway; seed 004's times are of that order), as is the slower reaction.
+source: "seed 004 section IV (Table II), seed 002 section 3.9; speed and reaction assumed"
+preferred_speed: 0.7
+speed_sd: 0.1
+cane: true
+cane_reach: 0.9
+cane_height: 0.5
+reaction_time: 0.8
+reaction_sd: 0.2
+error_scale: 2.0
+scan_time: 3.0

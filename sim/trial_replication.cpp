@@ -1,0 +1,238 @@
+#include "sim/trial_replication.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "scenes/asset_paths.h"
+#include "scenes/input_error.h"
+#include "scenes/scenario_loader.h"
+#include "scenes/semantic_class.h"
+#include "sim/html_text.h"
+#include "sim/trial_runner.h"
+#include "trials/trial_summary.h"
+
+namespace etasim {
+namespace {
+
+// One arm of an experiment: a scenario walked by one kind of person with or without the device.
+struct Condition {
+  std::string label;
+  std::string scenario;  ///< relative to assets/
+  std::string profile;
+  bool device = true;
+};
+
+struct Arm {
+  Condition c;
+  TrialPlan plan;
+  std::vector<TrialRecord> records;
+  nlohmann::json summary;
+};
+
+// Obstacles the walker met: collisions with anything but walls, people and the floor.
+bool IsObstacleHit(const TrialEvent& e) {
+  if (e.type != TrialEvent::Type::kCollision) return false;
+  const std::string w = e.what.substr(0, e.what.find(' '));
+  return w != "wall" && w != "person" && w != "window" && w != "floor" && w != "ceiling" &&
+         w != "stairs";
+}
+
+Arm Run(const Condition& c, int walkers, Progress* progress) {
+  Arm a;
+  a.c = c;
+  TrialOverrides ov;
+  ov.walkers = walkers;
+  ov.profile = c.profile;
+  ov.no_device = !c.device;
+  a.plan = MakeTrialPlan(LoadScenario(AssetPath(c.scenario)), ov);
+  const auto outcomes = RunTrials(a.plan, progress);
+  for (const auto& o : outcomes) a.records.push_back(o.record);
+  a.summary = SummaryJson(a.records);
+  return a;
+}
+
+int CountObstacles(const Arm& a) {
+  return int(a.plan.scenario.obstacles.size());
+}
+
+// 1 - obstacles hit / obstacles met, over all walkers (the seed's "accuracy of avoiding").
+double AvoidanceRate(const Arm& a) {
+  const int n = CountObstacles(a);
+  if (n == 0 || a.records.empty()) return std::nan("");
+  int hit = 0;
+  for (const auto& r : a.records) {
+    std::set<int> ids;
+    for (const auto& e : r.events)
+      if (IsObstacleHit(e)) ids.insert(e.instance);
+    hit += int(ids.size());
+  }
+  return 1.0 - double(hit) / double(n * a.records.size());
+}
+
+std::string MeanCiText(const nlohmann::json& m, int decimals) {
+  return Fmt(m["mean"].get<double>(), decimals) + " [" + Fmt(m["ci95"][0].get<double>(), decimals) +
+         ", " + Fmt(m["ci95"][1].get<double>(), decimals) + "]";
+}
+
+std::string MinSec(double s) {
+  const int t = int(std::lround(s));
+  return Printf("%d:%02d", t / 60, t % 60);
+}
+
+nlohmann::json Seed003(int walkers, Progress* p, std::string& out) {
+  nlohmann::json j = {
+      {"title", "seed 003 section V: 30 m path, 0 / 2 / 5 obstacles"},
+      {"seed_reports",
+       "with the belt: 0.60-0.63 m/s, ~95% of obstacles avoided; 63% faster and 72% better "
+       "avoidance than the white cane (so the cane: ~0.37 m/s, ~55%)"}};
+  out += "\nSeed 003 section V (replicated): 30 m path, " + std::to_string(walkers) +
+         " walkers per cell\n";
+  out += Printf("%-10s %-30s %-22s %-12s %s\n", "obstacles", "aid", "speed m/s [95% CI]", "avoided",
+                "collisions/walker");
+  for (int n : {0, 2, 5}) {
+    const std::string file = "scenarios/seed003_path/obstacles_" + std::to_string(n) + ".yaml";
+    for (const auto& c :
+         {Condition{"white cane (vi_cane_only)", file, "vi_cane_only", false},
+          Condition{"belt + cane (trained_vi_user)", file, "trained_vi_user", true}}) {
+      const Arm a = Run(c, walkers, p);
+      const double av = AvoidanceRate(a);
+      out += Printf("%-10d %-30s %-22s %-12s %s\n", n, c.label.c_str(),
+                    MeanCiText(a.summary["walking_speed"], 2).c_str(),
+                    std::isfinite(av) ? Printf("%.0f%%", 100 * av).c_str() : "-",
+                    MeanCiText(a.summary["collisions"], 2).c_str());
+      j["cells"].push_back(
+          {{"obstacles", n},
+           {"aid", c.label},
+           {"profile", c.profile},
+           {"device", c.device},
+           {"walking_speed", a.summary["walking_speed"]},
+           {"collisions", a.summary["collisions"]},
+           {"avoidance",
+            std::isfinite(av) ? nlohmann::json(std::round(av * 1e4) / 1e4) : nlohmann::json()},
+           {"reached_goal", a.summary["reached_goal"]}});
+    }
+  }
+  out +=
+      "Seed 003: belt 0.6 m/s, ~95% avoided; cane ~0.37 m/s and ~55% (derived from its +63% / "
+      "+72%).\n";
+  return j;
+}
+
+nlohmann::json Seed004(int walkers, Progress* p, std::string& out) {
+  nlohmann::json j = {{"title", "seed 004 Table II: hallway, smart walker vs walker and cane"},
+                      {"seed_reports",
+                       {{"smart_walker_empty", "2:47, 5 hits"},
+                        {"smart_walker_obstacles", "3:37, 2 hits"},
+                        {"walker_cane_empty", "3:02, 3 hits"},
+                        {"walker_cane_obstacles", "1:53, 0 hits"}}}};
+  out += "\nSeed 004 Table II (replicated): blindfolded sighted walkers, 30 m hallway, " +
+         std::to_string(walkers) + " per cell\n";
+  out += Printf("%-34s %-20s %-10s %-22s %-10s %s\n", "aid", "environment", "avg time",
+                "time s [95% CI]", "avg hits", "seed 004");
+  const std::pair<const char*, const char*> envs[] = {{"empty", "Empty Hallway"},
+                                                      {"obstacles", "Hallway w/ Obstacles"}};
+  const std::map<std::string, std::string> seed = {{"1empty", "2:47, 5"},
+                                                   {"1obstacles", "3:37, 2"},
+                                                   {"0empty", "3:02, 3"},
+                                                   {"0obstacles", "1:53, 0"}};
+  for (bool device : {true, false})
+    for (const auto& [env, label] : envs) {
+      const std::string file = std::string("scenarios/seed004_table2/hallway_") + env + ".yaml";
+      const Condition c{device ? "Smart Walker (walker_handles)" : "Walker/Cane", file,
+                        "blindfolded_sighted", device};
+      const Arm a = Run(c, walkers, p);
+      const double t = a.summary["time"]["mean"].get<double>();
+      out += Printf("%-34s %-20s %-10s %-22s %-10s %s\n", c.label.c_str(), label, MinSec(t).c_str(),
+                    MeanCiText(a.summary["time"], 0).c_str(),
+                    Fmt(a.summary["collisions"]["mean"].get<double>(), 1).c_str(),
+                    seed.at(std::to_string(device) + env).c_str());
+      j["cells"].push_back({{"aid", c.label},
+                            {"environment", label},
+                            {"device", device},
+                            {"time", a.summary["time"]},
+                            {"hits", a.summary["collisions"]},
+                            {"reached_goal", a.summary["reached_goal"]}});
+    }
+  return j;
+}
+
+nlohmann::json Seed002(int walkers, Progress* p, std::string& out) {
+  const std::string file = "scenarios/seed002_path/stairs_and_obstacles.yaml";
+  const Arm cane = Run({"cane", file, "blindfolded_sighted", false}, walkers, p);
+  const Arm both = Run({"cane + system (voice)", file, "blindfolded_sighted", true}, walkers, p);
+  std::vector<double> d;
+  for (size_t i = 0; i < std::min(cane.records.size(), both.records.size()); ++i)
+    d.push_back(both.records[i].metrics.time - cane.records[i].metrics.time);
+  const MeanCi diff = Summarise(d, /*non_negative=*/false);
+  nlohmann::json j = {
+      {"title",
+       "seed 002 section 3.9: cane vs cane + system, stairs up and down, static and moving "
+       "obstacles"},
+      {"seed_reports",
+       "time 176.5 s (cane) vs 164.4 s (cane + system), paired, p = 0.0015 (two-tailed)"},
+      {"cane",
+       {{"time", cane.summary["time"]},
+        {"collisions", cane.summary["collisions"]},
+        {"falls", cane.summary["falls"]}}},
+      {"cane_and_system",
+       {{"time", both.summary["time"]},
+        {"collisions", both.summary["collisions"]},
+        {"falls", both.summary["falls"]}}},
+      {"paired_time_difference_s",
+       {{"mean", std::round(diff.mean * 100) / 100},
+        {"ci95", {std::round(diff.lo * 100) / 100, std::round(diff.hi * 100) / 100}}}}};
+  out +=
+      "\nSeed 002 section 3.9 (replicated): blindfolded walkers, stairs up and down, obstacles, a "
+      "person; " +
+      std::to_string(walkers) + " walkers\n";
+  out += Printf("%-24s %-24s %-22s %s\n", "aid", "time s [95% CI]", "collisions/walker",
+                "falls/walker");
+  for (const Arm* a : {&cane, &both})
+    out += Printf("%-24s %-24s %-22s %s\n", a->c.label.c_str(),
+                  MeanCiText(a->summary["time"], 1).c_str(),
+                  MeanCiText(a->summary["collisions"], 2).c_str(),
+                  MeanCiText(a->summary["falls"], 2).c_str());
+  out += Printf("paired (same walkers): system - cane time %+.1f s [%+.1f, %+.1f]\n", diff.mean,
+                diff.lo, diff.hi);
+  out += "Seed 002: 176.5 s vs 164.4 s (-12.1 s, -7%), paired t-test p = 0.0015.\n";
+  return j;
+}
+
+}  // namespace
+
+std::vector<std::string> TrialReplicationOptions::ExperimentIds() {
+  return {"seed003", "seed004", "seed002"};
+}
+
+void TrialReplicationOptions::Validate() const {
+  if (walkers < 1) ThrowInputError("--walkers", 0, std::to_string(walkers), "must be >= 1");
+  const auto ids = ExperimentIds();
+  for (const auto& o : only)
+    if (std::find(ids.begin(), ids.end(), o) == ids.end())
+      ThrowInputError("--only", 0, o, "allowed: seed003, seed004, seed002");
+}
+
+int TrialReplicationOptions::TotalWalkers() const {
+  auto on = [&](const char* id) {
+    return only.empty() || std::find(only.begin(), only.end(), id) != only.end();
+  };
+  return walkers * ((on("seed003") ? 6 : 0) + (on("seed004") ? 4 : 0) + (on("seed002") ? 2 : 0));
+}
+
+nlohmann::json ReplicateTrials(const TrialReplicationOptions& o, Progress* progress,
+                               std::string* text) {
+  o.Validate();
+  auto on = [&](const char* id) {
+    return o.only.empty() || std::find(o.only.begin(), o.only.end(), id) != o.only.end();
+  };
+  std::string out;
+  nlohmann::json j = {{"walkers_per_condition", o.walkers}};
+  if (on("seed003")) j["seed003"] = Seed003(o.walkers, progress, out);
+  if (on("seed004")) j["seed004"] = Seed004(o.walkers, progress, out);
+  if (on("seed002")) j["seed002"] = Seed002(o.walkers, progress, out);
+  if (text) *text = out;
+  return j;
+}
+
+}  // namespace etasim

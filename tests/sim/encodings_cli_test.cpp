@@ -1,0 +1,145 @@
+// `etasim encodings list | show | compare` and `etasim reproduce trials` as a user runs them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_support.h"
+
+namespace etasim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int Lines(const std::string& text) {
+  return int(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(EncodingsCli, ListShowsEveryBuiltinWithItsBits) {
+  std::string out;
+  ASSERT_EQ(test::RunEtasim("encodings list", &out), 0) << out;
+  for (const char* name : {"tongue_matrix", "vibration_belt", "walker_handles", "voice"})
+    EXPECT_NE(out.find(name), std::string::npos) << name << "\n" << out;
+  EXPECT_NE(out.find("4.91"), std::string::npos) << "log2(30 tongue codes)\n" << out;
+}
+
+TEST(EncodingsCli, ComparePredictionWritesJsonCsvAndHtml) {
+  const std::string dir = test::TempDir("enc_compare") + "/out";
+  std::string out;
+  ASSERT_EQ(test::RunEtasim(
+                "encodings compare tongue_matrix vibration_belt --walkers 0 --out " + dir, &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("bits per code"), std::string::npos) << out;
+  const auto j = nlohmann::json::parse(Slurp(dir + "/compare.json"));
+  ASSERT_EQ(j["encodings"].size(), 2u);
+  const auto& tongue = j["encodings"][0];
+  const auto& belt = j["encodings"][1];
+  EXPECT_NEAR(tongue["bits_per_code"].get<double>(), std::log2(30.0), 1e-3);
+  EXPECT_NEAR(belt["bits_per_code"].get<double>(), 2.0, 1e-9);
+  // Information transmitted never exceeds the code's bits, and training helps.
+  for (const auto* e : {&tongue, &belt}) {
+    const double trained = (*e)["mutual_information_bits"]["trained"],
+                 novice = (*e)["mutual_information_bits"]["novice"];
+    EXPECT_LT(trained, (*e)["bits_per_code"].get<double>());
+    EXPECT_LT(novice, trained);
+  }
+  // A tongue code occupies its OBP (1.2-1.4 s, seed 000 Table 1); a belt code its 0.5 s pulse.
+  EXPECT_NEAR(tongue["delivery_s"]["mean"].get<double>(), 1.3, 0.1);
+  EXPECT_GE(tongue["delivery_s"]["min"].get<double>(), 1.2);
+  EXPECT_LE(tongue["delivery_s"]["max"].get<double>(), 1.4);
+  EXPECT_LT(belt["delivery_s"]["max"].get<double>(), tongue["delivery_s"]["min"].get<double>());
+  // Seed 000 section 4.6: S-front is most often read as M-front (they share the front electrodes).
+  EXPECT_EQ(tongue["top_confusions"][0]["delivered"].get<std::string>().substr(0, 7), "S-front");
+  EXPECT_EQ(tongue["top_confusions"][0]["perceived"].get<std::string>().substr(0, 7), "M-front");
+  // Full matrices: one row per code, rows summing to 1.
+  for (const auto& row : belt["confusion"]["trained"]) {
+    double sum = 0;
+    for (const auto& p : row) sum += p.get<double>();
+    EXPECT_NEAR(sum, 1.0, 1e-3);
+  }
+  EXPECT_EQ(Lines(Slurp(dir + "/confusion_tongue_matrix.csv")), 31);
+  EXPECT_EQ(Lines(Slurp(dir + "/confusion_vibration_belt.csv")), 5);
+  const std::string html = Slurp(dir + "/compare.html");
+  EXPECT_NE(html.find("tongue_matrix: predicted confusion"), std::string::npos);
+  EXPECT_NE(html.find("vibration_belt: predicted confusion"), std::string::npos);
+}
+
+TEST(EncodingsCli, CompareClosedLoopBeltCutsHeadHeightCollisionsOfTheSameWalkers) {
+  std::string out;
+  const std::string scenario =
+      std::string(ETASIM_SOURCE_DIR) + "/tests/data/trials/head_height_signs.yaml";
+  const std::string dir = test::TempDir("enc_closed") + "/out";
+  ASSERT_EQ(test::RunEtasim("encodings compare vibration_belt none --scenario " + scenario +
+                                " --walkers 2 -q --out " + dir,
+                            &out),
+            0)
+      << out;
+  const auto j = nlohmann::json::parse(Slurp(dir + "/compare.json"));
+  const auto& belt = j["encodings"][0]["trial"]["summary"];
+  const auto& none = j["encodings"][1]["trial"]["summary"];
+  // Three signs at 1.55 m: the cane walks into them, the belt's head-height code stops it.
+  EXPECT_GE(none["head_collisions"]["mean"].get<double>(), 2.0);
+  EXPECT_LT(belt["head_collisions"]["mean"].get<double>(),
+            none["head_collisions"]["mean"].get<double>());
+  // The same people walk both: the paired difference is their own.
+  const auto& paired = j["paired"][0];
+  EXPECT_EQ(paired["a"], "vibration_belt");
+  EXPECT_EQ(paired["b"], "none");
+  EXPECT_NEAR(paired["collisions"]["mean"].get<double>(),
+              none["collisions"]["mean"].get<double>() - belt["collisions"]["mean"].get<double>(),
+              1e-6);
+  EXPECT_NE(out.find("paired, same walkers"), std::string::npos) << out;
+}
+
+TEST(EncodingsCli, BadEncodingsExitTwoWithOneLineAndNoOutput) {
+  const std::string base = test::TempDir("enc_bad");
+  std::ofstream(base + "/broken.yaml") << "name: broken\nmodality: vibrotactile\nactuators: [\n";
+  for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
+           {"encodings compare tongue_matrix smell --walkers 0 --out $O",
+            "unknown encoding 'smell' (allowed: tongue_matrix"},
+           {"encodings compare tongue_matrix " + base + "/broken.yaml --walkers 0 --out $O",
+            "broken.yaml:"},
+           {"encodings compare tongue_matrix none --walkers 1 --profile astronaut --out $O",
+            "unknown profile 'astronaut'"},
+           {"encodings show smell", "unknown encoding 'smell'"},
+           {"reproduce trials --only seed999 --json $O", "--only: seed999"}}) {
+    std::string out, a = args;
+    if (const size_t at = a.find("$O"); at != std::string::npos) a.replace(at, 2, base + "/out");
+    EXPECT_EQ(test::RunEtasim(a, &out), 2) << args << "\n" << out;
+    EXPECT_NE(out.find(expect), std::string::npos) << args << "\n" << out;
+    EXPECT_EQ(Lines(out), 1) << args << "\n" << out;
+    EXPECT_FALSE(fs::exists(base + "/out")) << args;
+  }
+}
+
+TEST(ReproduceTrials, Seed002CaneAgainstCaneAndVoiceOnTheSameWalkers) {
+  const std::string json = test::TempDir("rep_trials") + "/r.json";
+  std::string out;
+  ASSERT_EQ(test::RunEtasim("reproduce trials --only seed002 --walkers 2 -q --json " + json, &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("Seed 002 section 3.9"), std::string::npos) << out;
+  const auto j = nlohmann::json::parse(Slurp(json));
+  ASSERT_TRUE(j.contains("seed002"));
+  EXPECT_FALSE(j.contains("seed003"));
+  const auto& s = j["seed002"];
+  const double cane = s["cane"]["time"]["mean"], both = s["cane_and_system"]["time"]["mean"];
+  // 30 m at 0.2-1 m/s.
+  EXPECT_GT(cane, 30.0);
+  EXPECT_LT(cane, 150.0);
+  EXPECT_NEAR(s["paired_time_difference_s"]["mean"].get<double>(), both - cane, 0.02);
+}
+
+}  // namespace
+}  // namespace etasim
