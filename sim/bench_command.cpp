@@ -20,6 +20,8 @@
 #include "sensors/player_mask.h"
 #include "sensors/rgb_shader.h"
 #include "sim/device_rig.h"
+#include "sim/trial_runner.h"
+#include "detectors/evaluation.h"
 #include "sim/version.h"
 
 namespace etasim {
@@ -172,6 +174,74 @@ void BenchRender(const BenchArgs& a) {
   for (const auto& [k, v] : out["fastest"].items()) std::printf("  fastest %-26s %8.3f\n", k.c_str(), v.get<double>());
 }
 
+// The closed loop's cost per sensor frame: what bounds `etasim trial`'s realtime factor. The
+// frames are taken along the walk (a frame every 0.8 s over the first 24 s) so the scene's
+// content varies as in a trial; the figure of merit is the realtime factor that per-frame cost
+// implies at the trial's frame rate, max(1/rate, compute_time) apart.
+void BenchTrial(const BenchArgs& a) {
+  Scenario s = a.scenario.empty() ? DefaultScenario() : LoadScenario(a.scenario);
+  TrialOverrides ov;
+  ov.walkers = 1;
+  const TrialPlan plan = MakeTrialPlan(s, ov);
+  const TrialSetup& setup = plan.setup;
+  if (!setup.device) throw std::invalid_argument("bench trial: the scenario has no device");
+  nlohmann::json out;
+  tbb::task_arena arena(1);
+  arena.execute([&] {
+    RayCaster caster(setup.geometry);
+    const KinectV1 sensor(setup.kinect, plan.seed);
+    auto detector = MakeTrialDetector(setup);
+    const StraightWalk body(plan.scenario, *setup.scene, 1.0, true);
+    constexpr int kPoses = 30;
+    std::vector<Frame> frames;
+    std::vector<Detections> dets;
+    for (int k = 0; k < kPoses; ++k) {
+      const double t = 0.8 * k;
+      caster.SetTime(t);
+      frames.push_back(sensor.Capture(caster, body.Camera(setup.mount, t), body.X_WB(t), t, k));
+      dets.push_back(detector->Detect(frames.back().observed));
+    }
+    int ci = 0, di = 0, ei = 0;
+    Interleaved st;
+    st.Add("capture_ms", [&] {
+      const double t = 0.8 * (ci % kPoses);
+      caster.SetTime(t);
+      (void)sensor.Capture(caster, body.Camera(setup.mount, t), body.X_WB(t), t, ci++ % kPoses);
+    });
+    st.Add("detect_ms", [&] { (void)detector->Detect(frames[di++ % kPoses].observed); });
+    st.Add("evaluate_ms", [&] {
+      const int k = ei++ % kPoses;
+      (void)Evaluate(dets[k], frames[k].truth, *setup.scene, frames[k].observed.intrinsics);
+    });
+    st.Run(std::max(a.reps, kPoses));
+    const double frame_ms = st.Median("capture_ms") + st.Median("detect_ms") + st.Median("evaluate_ms");
+    const double period = std::max(1.0 / setup.rate, setup.compute_time);
+    out = {{"scenario", s.name},
+           {"etasim_version", kEtasimVersion},
+           {"threads", 1},
+           {"resolution", {setup.kinect.intrinsics.width, setup.kinect.intrinsics.height}},
+           {"detector", setup.detector},
+           {"capture_ms", st.Median("capture_ms")},
+           {"detect_ms", st.Median("detect_ms")},
+           {"evaluate_ms", st.Median("evaluate_ms")},
+           {"frame_ms", frame_ms},
+           {"frame_period_s", period},
+           {"implied_realtime_factor", 1000.0 * period / frame_ms},
+           {"fastest", {{"capture_ms", st.Min("capture_ms")}, {"detect_ms", st.Min("detect_ms")}, {"evaluate_ms", st.Min("evaluate_ms")}}},
+           {"target", {{"realtime_factor_min", 20.0}}}};
+  });
+  if (a.json) {
+    std::printf("%s\n", out.dump(2).c_str());
+    return;
+  }
+  std::printf("etasim bench trial  (%s, %dx%d, %s, 1 thread, median over %d frames of the walk)\n", s.name.c_str(),
+              out["resolution"][0].get<int>(), out["resolution"][1].get<int>(), out["detector"].get<std::string>().c_str(),
+              std::max(a.reps, 30));
+  for (const char* k : {"capture_ms", "detect_ms", "evaluate_ms", "frame_ms", "frame_period_s", "implied_realtime_factor"})
+    std::printf("  %-34s %8.3f\n", k, out[k].get<double>());
+  for (const auto& [k, v] : out["fastest"].items()) std::printf("  fastest %-26s %8.3f\n", k.c_str(), v.get<double>());
+}
+
 void BenchDetect(const BenchArgs& a) {
   const Scenario s = a.scenario.empty() ? DefaultScenario() : LoadScenario(a.scenario);
   const DeviceRig rig = MakeDeviceRig(s);
@@ -256,6 +326,11 @@ void AddBenchCommand(CLI::App& app) {
   detect->add_option("--time", args->time, "Scene time of the frame, s")->check(CLI::Range(0.0, 1e6));
   detect->add_flag("--json", args->json, "Print JSON");
   detect->callback([args] { BenchDetect(*args); });
+  CLI::App* trial = bench->add_subcommand("trial", "One closed-loop sensor frame: capture, detect, evaluate; the realtime factor they imply");
+  trial->add_option("--scenario", args->scenario, "Scenario YAML (default: built-in default)");
+  trial->add_option("--reps", args->reps, "Timed repetitions (at least 30: one per frame of the walk)")->check(CLI::Range(1, 10000));
+  trial->add_flag("--json", args->json, "Print JSON");
+  trial->callback([args] { BenchTrial(*args); });
 }
 
 }  // namespace etasim

@@ -93,6 +93,12 @@ WalkerSeeds SeedsOf(uint64_t seed, const std::string& scenario_sha, const std::s
   return w;
 }
 
+std::unique_ptr<Detector> MakeTrialDetector(const TrialSetup& s) {
+  std::optional<YamlMap> opts;
+  if (s.detector_options) opts.emplace(s.detector_options, s.detector_file, "device.detector_options");
+  return MakeDetector(s.detector, opts ? &*opts : nullptr, {s.mount.height}, s.detector_file);
+}
+
 TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) {
   const uint64_t seed = seeds.device;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -119,9 +125,7 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
   const bool device = s.device && s.encoding;
   if (device) {
     sensor = std::make_unique<KinectV1>(s.kinect, seed);
-    std::optional<YamlMap> opts;
-    if (s.detector_options) opts.emplace(s.detector_options, s.detector_file, "device.detector_options");
-    detector = MakeDetector(s.detector, opts ? &*opts : nullptr, {s.mount.height}, s.detector_file);
+    detector = MakeTrialDetector(s);
     encoder = std::make_unique<Encoder>(*s.encoding);
     PerceptionOptions po = s.perception;
     po.reaction_time = ind.reaction_time;

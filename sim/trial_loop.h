@@ -70,4 +70,7 @@ WalkerSeeds SeedsOf(uint64_t seed, const std::string& scenario_sha, const std::s
 /// function of (setup, index, seeds) apart from compute_s.
 TrialOutcome RunTrial(const TrialSetup& setup, int index, const WalkerSeeds& seeds);
 
+/// The setup's detector with its options (InputError on bad names or options).
+std::unique_ptr<Detector> MakeTrialDetector(const TrialSetup& setup);
+
 }  // namespace etasim
