@@ -161,8 +161,15 @@ FrameEvaluation Evaluate(const Detections& det, const GroundTruth& gt, const Sce
   InstanceId last_id = 0;
   InstanceStats* last = nullptr;
 
+  // p_W = c_W + z (R_WC ray(u, v)), and ray(u, v) = (a_u, b_v, 1): the world offset of a pixel
+  // per metre of depth splits into a column part and a row part, computed once each.
+  std::vector<Eigen::Vector3d> col_part(w), row_part(h);
+  for (int u = 0; u < w; ++u) col_part[u] = R_WC.col(0) * K.Ray(u, 0).x();
+  for (int v = 0; v < h; ++v) row_part[v] = R_WC.col(1) * K.Ray(0, v).y() + R_WC.col(2);
+  const double cam_dz = gt.X_WC.translation().z() - floor_z;
   for (int v = 0; v < h; ++v) {
     const float* zr = gt.depth.ptr<float>(v);
+    const Eigen::Vector3d& rp = row_part[v];
     const uint16_t* ir = gt.instance.ptr<uint16_t>(v);
     const uint8_t* cr = gt.cls.ptr<uint8_t>(v);
     const uint8_t* dr = detected.ptr<uint8_t>(v);
@@ -177,8 +184,8 @@ FrameEvaluation Evaluate(const Detections& det, const GroundTruth& gt, const Sce
       fe.pixel_fp += hit && !obstacle;
       fe.pixel_fn += !hit && obstacle;
 
-      const Eigen::Vector3d p_W = gt.X_WC * K.Unproject(u, v, z);
-      const Eigen::Vector2d rel = (p_W - view.c_W).head<2>();
+      const Eigen::Vector3d off = z * (col_part[u] + rp);  // p_W - c_W
+      const Eigen::Vector2d rel = off.head<2>();
       const double dist = rel.norm();
       const double fwd = rel.dot(view.forward), lat = rel.dot(view.right);
       const bool ahead = fwd > 0 && std::abs(lat) <= half_width;
@@ -205,7 +212,7 @@ FrameEvaluation Evaluate(const Detections& det, const GroundTruth& gt, const Sce
       if (cls == SemanticClass::kStairs) {
         nearest_stairs = std::min(nearest_stairs, dist);
         if (near_ahead) {
-          const double dz = p_W.z() - floor_z;
+          const double dz = cam_dz + off.z();
           stairs_below += dz < -opt.stairs_tolerance;
           stairs_above += dz > opt.stairs_tolerance;
         }

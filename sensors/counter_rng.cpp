@@ -7,16 +7,16 @@
 namespace etasim {
 namespace {
 
-constexpr int kCells = 4096;
+constexpr int kCells = detail::kNormalCells;
 
 // Acklam's rational approximation of the normal quantile (relative error < 1.2e-9).
 double NormalQuantile(double p) {
-  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
-                             1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
+                             1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
   static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
                              6.680131188771972e+01, -1.328068155288572e+01};
   static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
-                             -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+                             -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
   static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
                              3.754408661907416e+00};
   const double lo = 0.02425;
@@ -31,20 +31,14 @@ double NormalQuantile(double p) {
          (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
 }
 
-struct Table {
+std::array<float, kCells + 1> MakeTable() {
   std::array<float, kCells + 1> v;
-  Table() {
-    // Cell edges at p = i / kCells, with the open ends pulled in by half a cell.
-    for (int i = 0; i <= kCells; ++i) {
-      const double p = std::clamp((i + 0.0) / kCells, 0.5 / kCells, 1.0 - 0.5 / kCells);
-      v[i] = static_cast<float>(NormalQuantile(p));
-    }
+  // Cell edges at p = i / kCells, with the open ends pulled in by half a cell.
+  for (int i = 0; i <= kCells; ++i) {
+    const double p = std::clamp((i + 0.0) / kCells, 0.5 / kCells, 1.0 - 0.5 / kCells);
+    v[i] = static_cast<float>(NormalQuantile(p));
   }
-};
-
-const Table& GetTable() {
-  static const Table t;
-  return t;
+  return v;
 }
 
 }  // namespace
@@ -55,11 +49,8 @@ uint64_t HashString(const char* s) {
   return Mix64(h);
 }
 
-float GaussianFromBits(uint64_t bits) {
-  const auto& t = GetTable().v;
-  const uint32_t cell = static_cast<uint32_t>(bits >> 52);                    // 12 bits
-  const float frac = static_cast<float>((bits >> 28) & 0xffffff) * (1.0f / 16777216.0f);  // 24 bits
-  return t[cell] + (t[cell + 1] - t[cell]) * frac;
-}
+namespace detail {
+const std::array<float, kNormalCells + 1> kNormalQuantileCells = MakeTable();
+}  // namespace detail
 
 }  // namespace etasim

@@ -115,15 +115,19 @@ class SunBatch {
   int n_ = 0;
 };
 
-void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isometry3d& X_WC, bool adaptive,
-             GeometryBuffer& g) {
+void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isometry3d& X_WC,
+             const GeometryPassOptions& opt, GeometryBuffer& g) {
+  const bool adaptive = opt.adaptive_sun;
+  const float zlo = opt.sun_min_depth, zhi = opt.sun_max_depth;
   const Scene& scene = caster.scene();
   const Eigen::Vector3f to_sun = scene.sun.to_sun.cast<float>();
   const float e = static_cast<float>(scene.sun.irradiance);
   const Eigen::Matrix3f R_WC = X_WC.linear().cast<float>();
   const Eigen::Vector3f o_W = X_WC.translation().cast<float>();
   const int w = g.width, h = g.height;
-  auto faces_sun = [&](size_t p) { return g.range[p] > 0 && g.sensed_normal_W[p].dot(to_sun) > 0; };
+  auto faces_sun = [&](size_t p) {
+    return g.range[p] > 0 && g.depth[p] >= zlo && g.depth[p] <= zhi && g.sensed_normal_W[p].dot(to_sun) > 0;
+  };
   if (!adaptive) {
     tbb::parallel_for(Rows(0, h), [&](const Rows& rows) {
       SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, nullptr);
@@ -339,7 +343,7 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
     }
   });
   if (opt.shadows == GeometryPassOptions::Shadows::kEpipolar) EpipolarShadows(K, opt.projector_C.x(), out);
-  if (opt.sunlight && scene.sun.irradiance > 0) SunPass(caster, rays, X_WC, opt.adaptive_sun, out);
+  if (opt.sunlight && scene.sun.irradiance > 0) SunPass(caster, rays, X_WC, opt, out);
 }
 
 void RunRawCast(const RayCaster& caster, const CameraRays& rays, const Eigen::Isometry3d& X_WC,

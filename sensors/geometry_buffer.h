@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "scenes/scene.h"
@@ -31,6 +32,10 @@ struct GeometryPassOptions {
       wherever a block or its neighbours disagree or change surface; false casts one ray per
       pixel (the reference). Shadows thinner than the sampling step can be missed. */
   bool adaptive_sun = true;
+  /** Sun rays are cast only for surfaces whose depth lies in this range, m. A device that
+      decodes depth only inside its range needs no sun visibility beyond it (the Kinect sets
+      its range when it renders no IR image); the default casts everywhere. */
+  float sun_min_depth = 0.0f, sun_max_depth = std::numeric_limits<float>::infinity();
 };
 
 struct GeometryBuffer {

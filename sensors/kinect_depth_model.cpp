@@ -57,6 +57,7 @@ void Dilate(std::vector<uint8_t>& flags, std::vector<uint64_t>& rows_bits, int w
 // cost more in page faults than the model itself.
 struct Scratch {
   std::vector<float> disp, disp2, sdisp, snr;
+  std::vector<uint64_t> bits;  ///< each returning pixel's hash, drawn in pass 1, reused in pass 3
   std::vector<uint8_t> band;
   std::vector<uint64_t> band_bits;
   std::vector<uint32_t> sat;  ///< summed-area table of returning pixels
@@ -85,7 +86,7 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
   const float steps = static_cast<float>(o.subpixel_steps);
   const float q2_12 = 1.0f / (steps * steps * 12.0f);  // variance of uniform quantisation
   Scratch& S = ThreadScratch();
-  S.disp.resize(n), S.sdisp.resize(n), S.snr.resize(n), S.band.resize(n);
+  S.disp.resize(n), S.sdisp.resize(n), S.snr.resize(n), S.band.resize(n), S.bits.resize(n);
 
   std::vector<float> rho(materials.size()), gloss(materials.size()), transparency(materials.size());
   for (size_t i = 0; i < materials.size(); ++i) {
@@ -132,6 +133,7 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
         float a;
         const float s = signal_of(p, theta, &a);
         const uint64_t bits = rng.Bits(p, kPixel);
+        S.bits[p] = bits;
         const float sm = s * std::max(0.05f, 1.0f + speckle_sigma * GaussianFromBits(bits));
         const float k = sm / std::sqrt(read2 + sm + a);
         S.snr[p] = k;
@@ -258,7 +260,7 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
                           norm[size_t(jy) * L + ix];
         // The white part reuses the pixel's hash: its low 28 bits are independent of the
         // speckle draw's high bits.
-        const uint64_t bits = rng.Bits(p, kPixel);
+        const uint64_t bits = S.bits[p];
         const float white = GaussianFromBits(bits << 36 | (bits >> 28 & 0xfffffffull));
         const float k = std::nearbyint((d + S.sdisp[p] * (cf * lat + wf * white)) * steps);
         const float z = k >= 1 ? fb * steps / k : kNaN;

@@ -20,6 +20,11 @@ KinectV1::KinectV1(KinectOptions options, uint64_t seed) : options_(std::move(op
 GeometryPassOptions KinectV1::geometry_options() const {
   GeometryPassOptions g;
   g.projector_C = Eigen::Vector3d(options_.baseline, 0, 0);
+  if (!options_.render_ir) {
+    // Without an IR image the sun matters only where depth can be decoded.
+    g.sun_min_depth = static_cast<float>(options_.min_range);
+    g.sun_max_depth = static_cast<float>(options_.max_range);
+  }
   return g;
 }
 
