@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 #include <opencv2/imgproc.hpp>
 
 namespace etasim {
@@ -44,18 +45,26 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr ToOrganizedCloud(const cv::Mat& depth, const
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(depth.cols, depth.rows);
   cloud->is_dense = false;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (int v = 0; v < depth.rows; ++v)
+  // The ray of a pixel is (x_u, y_v, 1): one division per column and per row, not per pixel
+  // (the same floats as dividing per pixel).
+  std::vector<float> xs(depth.cols), ys(depth.rows);
+  for (int u = 0; u < depth.cols; ++u) xs[u] = float((u - K.cx) / K.fx);
+  for (int v = 0; v < depth.rows; ++v) ys[v] = float((v - K.cy) / K.fy);
+  for (int v = 0; v < depth.rows; ++v) {
+    const float* zr = depth.ptr<float>(v);
+    pcl::PointXYZ* row = &cloud->at(0, v);
     for (int u = 0; u < depth.cols; ++u) {
-      const float z = depth.at<float>(v, u);
-      auto& p = cloud->at(u, v);
+      const float z = zr[u];
+      pcl::PointXYZ& p = row[u];
       if (!std::isfinite(z)) {
         p.x = p.y = p.z = nan;
         continue;
       }
-      p.x = float((u - K.cx) / K.fx) * z;
-      p.y = float((v - K.cy) / K.fy) * z;
+      p.x = xs[u] * z;
+      p.y = ys[v] * z;
       p.z = z;
     }
+  }
   return cloud;
 }
 
