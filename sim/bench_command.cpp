@@ -72,7 +72,7 @@ class Interleaved {
 };
 
 void BenchRender(const BenchArgs& a) {
-  const Scenario s = a.scenario.empty() ? DefaultScenario() : LoadScenario(a.scenario);
+  const Scenario s = a.scenario.empty() || a.scenario == "default" ? DefaultScenario() : LoadScenario(a.scenario);
   DeviceRig rig = MakeDeviceRig(s);
   if (a.qvga) rig.kinect = rig.kinect.Qvga();  // the mode trials run in
   auto scene = std::make_shared<Scene>(BuildScene(s));
@@ -179,7 +179,7 @@ void BenchRender(const BenchArgs& a) {
 // content varies as in a trial; the figure of merit is the realtime factor that per-frame cost
 // implies at the trial's frame rate, max(1/rate, compute_time) apart.
 void BenchTrial(const BenchArgs& a) {
-  Scenario s = a.scenario.empty() ? DefaultScenario() : LoadScenario(a.scenario);
+  Scenario s = a.scenario.empty() || a.scenario == "default" ? DefaultScenario() : LoadScenario(a.scenario);
   TrialOverrides ov;
   ov.walkers = 1;
   const TrialPlan plan = MakeTrialPlan(s, ov);
@@ -243,7 +243,7 @@ void BenchTrial(const BenchArgs& a) {
 }
 
 void BenchDetect(const BenchArgs& a) {
-  const Scenario s = a.scenario.empty() ? DefaultScenario() : LoadScenario(a.scenario);
+  const Scenario s = a.scenario.empty() || a.scenario == "default" ? DefaultScenario() : LoadScenario(a.scenario);
   const DeviceRig rig = MakeDeviceRig(s);
   auto scene = std::make_shared<Scene>(BuildScene(s));
   nlohmann::json out;

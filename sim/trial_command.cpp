@@ -4,7 +4,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 
+#include "scenes/input_error.h"
 #include "scenes/scenario_loader.h"
 #include "sim/output_dir.h"
 #include "sim/progress.h"
@@ -19,7 +21,7 @@ struct TrialArgs {
   std::string profile, encoding, detector;
   int64_t seed = -1;
   bool no_device = false;
-  double compute_time = -1;
+  std::string compute_time;
   bool vga = false;
   int jobs = 0;
   std::string out;
@@ -57,7 +59,15 @@ void Trial(const TrialArgs& a) {
   if (!a.detector.empty()) ov.detector = a.detector;
   if (a.walkers > 0) ov.walkers = a.walkers;
   if (a.seed >= 0) ov.seed = uint64_t(a.seed);
-  if (a.compute_time >= 0) ov.compute_time = a.compute_time;
+  if (a.compute_time == "measured") {
+    ov.measured_compute_time = true;
+  } else if (!a.compute_time.empty()) {
+    char* end = nullptr;
+    const double v = std::strtod(a.compute_time.c_str(), &end);
+    if (end == a.compute_time.c_str() || *end != '\0' || !(v >= 0 && v <= 10))
+      ThrowInputError("--compute-time", 0, a.compute_time, "a time in s from 0 to 10, or 'measured'");
+    ov.compute_time = v;
+  }
   ov.no_device = a.no_device;
   ov.full_resolution = a.vga;
   Scenario s = a.scenario.empty() || a.scenario == "default" ? DefaultScenario() : LoadScenario(a.scenario);
@@ -92,8 +102,9 @@ void AddTrialCommand(CLI::App& app) {
   cmd->add_option("--encoding", args->encoding, "Encoding: a built-in name (assets/encodings) or a YAML file");
   cmd->add_option("--detector", args->detector, "Detector name");
   cmd->add_option("--seed", args->seed, "Seed of the trial")->check(CLI::Range(int64_t(0), int64_t(1) << 53));
-  cmd->add_option("--compute-time", args->compute_time, "Detector compute time on the device, s (default 0.2: a laptop at 5 Hz)")
-      ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--compute-time", args->compute_time,
+                  "Detector compute time on the device, s (default 0.2: a laptop at 5 Hz; 1.0: a Raspberry Pi at 1 Hz), "
+                  "or 'measured': the detector's own time on this machine, frame by frame (then not reproducible)");
   cmd->add_flag("--vga", args->vga, "Render 640x480 frames instead of the Kinect's 320x240 mode (4x slower)");
   cmd->add_option("--jobs,-j", args->jobs, "Threads (results do not depend on it)")->check(CLI::Range(1, 1024));
   cmd->add_option("--out,-o", args->out, "Output folder")->required();

@@ -166,8 +166,9 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
           rec.snapshots.push_back({t, DetectionOverlay(f.observed, d, s.kinect.min_range, s.kinect.max_range), d.warning});
           last_snapshot_warning = d.warning;
         }
-        pending.emplace(t + s.compute_time, std::move(d));
-        next_capture = std::max(t + 1.0 / s.rate, t + s.compute_time);
+        const double latency = s.measured_compute_time ? d.total_ms / 1000 : s.compute_time;
+        pending.emplace(t + latency, std::move(d));
+        next_capture = std::max(t + 1.0 / s.rate, t + latency);
       }
       // 3. A code fully delivered is perceived (or misread, or missed); the walker acts after
       // its reaction time.

@@ -40,6 +40,10 @@ struct TrialSetup {
       (seed 000: 4-5 Hz on a laptop, 0.2 s; a Raspberry Pi at 1 Hz, 1.0 s). The pipeline takes
       the next frame only when free. */
   double compute_time = 0.2;
+  /** Use the detector's own compute time on this machine, frame by frame, instead of
+      compute_time: how the device would behave if it ran here. The trial then depends on the
+      machine's speed and load (its bytes are no longer a function of the seed alone). */
+  bool measured_compute_time = false;
   std::string detector = "plane_segmentation";
   YAML::Node detector_options;     ///< may be null
   std::string detector_file;       ///< for messages

@@ -28,6 +28,7 @@ TrialPlan MakeTrialPlan(Scenario s, const TrialOverrides& ov) {
   t.kinect.render_rgb = false;  // the detectors of the trial read depth, accelerometer and player mask
   t.kinect.render_ir = false;
   if (ov.compute_time) t.compute_time = *ov.compute_time;
+  t.measured_compute_time = ov.measured_compute_time;
   t.detector = ov.detector.value_or(s.device.detector);
   if (!ov.detector || *ov.detector == s.device.detector) t.detector_options = s.device.detector_options;
   t.detector_file = s.file;
@@ -110,7 +111,8 @@ nlohmann::json ResultsJson(const TrialPlan& plan, const std::vector<TrialOutcome
                    {"mount", s.device.sensor.mount},
                    {"detector", plan.setup.detector},
                    {"encoding", plan.setup.encoding->name()},
-                   {"compute_time_s", plan.setup.compute_time}};
+                   {"compute_time_s", plan.setup.measured_compute_time ? nlohmann::json("measured")
+                                                                       : nlohmann::json(plan.setup.compute_time)}};
   else
     j["device"] = nullptr;
   j["summary"] = SummaryJson(records);

@@ -87,6 +87,22 @@ TEST(TrialLoop, TimingChainIsCaptureComputeDeliveryReaction) {
   }
 }
 
+TEST(TrialLoop, MeasuredComputeTimeIsTheDetectorsOwnEachFrame) {
+  TrialOverrides ov;
+  ov.walkers = 1;
+  ov.measured_compute_time = true;
+  TrialPlan plan = Plan("head_height_signs.yaml", ov);
+  const auto out = RunTrials(plan, nullptr);
+  const TrialOutcome& o = out.at(0);
+  // The detector takes milliseconds here, far under the sensor's 0.1 s frame period: frames
+  // come at the sensor's 10 Hz, not at the default 0.2 s compute time's 5 Hz.
+  ASSERT_GT(o.simulated_s, 10.0);
+  EXPECT_NEAR(double(o.detection.size()), std::ceil(o.simulated_s * plan.setup.rate), 3.0);
+  double slowest = 0;
+  for (const auto& e : o.detection) slowest = std::max(slowest, e.total_ms / 1000);
+  EXPECT_LT(slowest, 1.0 / plan.setup.rate);
+}
+
 TEST(TrialLoop, StraightWalkSpeedAndPpwsFollowTheGait) {
   const TrialPlan plan = Plan("straight_walk.yaml");
   ASSERT_FALSE(plan.setup.device);
