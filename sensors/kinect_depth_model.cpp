@@ -108,16 +108,33 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
   const float graze0 = static_cast<float>(o.grazing_start), graze1 = static_cast<float>(o.grazing_end);
 
   // Returned speckle signal and sun pedestal of pixel p (electrons per window).
+  const float* const rho_m = rho.data();
+  const float* const gloss_m = gloss.data();
+  const float* const transparency_m = transparency.data();
+  const MaterialId* const material_g = g.material.data();
+  const MaterialId* const gt_material_g = g.gt_material.data();
+  const float* const sun_g = g.sun.data();
   auto signal_of = [&](size_t p, float theta, float* ambient) {
-    const MaterialId m = g.material[p];
+    const MaterialId m = material_g[p];
     const float c = std::min(1.0f, g.cos_incidence[p]);
-    const float tr = transparency[g.gt_material[p]];
-    float ret = (1 - gloss[m]) * c;
-    if (gloss[m] > 0 && theta < lobe_cut) ret += gloss[m] * std::exp(-theta * theta * inv_lobe2);
+    const float tr = transparency_m[gt_material_g[p]];
+    float ret = (1 - gloss_m[m]) * c;
+    if (gloss_m[m] > 0 && theta < lobe_cut) ret += gloss_m[m] * std::exp(-theta * theta * inv_lobe2);
     const float r = g.range[p];
-    *ambient = sun_gain * rho[m] * tr * g.sun[p];
-    return signal_1m * rho[m] * tr * tr * ret / (r * r);
+    *ambient = sun_gain * rho_m[m] * tr * sun_g[p];
+    return signal_1m * rho_m[m] * tr * tr * ret / (r * r);
   };
+
+  // Raw pointers: through the references the compiler reloads each vector's data pointer in
+  // the per-pixel loops.
+  float* const disp_p = S.disp.data();
+  float* const snr_p = S.snr.data();
+  float* const sdisp_p = S.sdisp.data();
+  uint64_t* const bits_p = S.bits.data();
+  const float* const depth_g = g.depth.data();
+  const float* const range_g = g.range.data();
+  const float* const cos_g = g.cos_incidence.data();
+  const uint8_t* const shadowed_g = g.shadowed.data();
 
   // Pass 1: which pixels return enough dots (range, projector shadow, speckle SNR with the
   // sun's shot noise), their clean disparity and their noise sigma.
@@ -125,25 +142,25 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
     for (int v = rows.begin(); v < rows.end(); ++v)
       for (int u = 0; u < w; ++u) {
         const size_t p = size_t(v) * w + u;
-        S.disp[p] = kNaN;
-        S.snr[p] = 0.0f;
-        const float z = g.depth[p];
-        if (g.range[p] <= 0 || ((g.shadowed[p] || !(z >= zmin && z <= zmax)) && !want_snr)) continue;
-        const float theta = FastAcos(std::min(1.0f, g.cos_incidence[p]));
+        disp_p[p] = kNaN;
+        snr_p[p] = 0.0f;
+        const float z = depth_g[p];
+        if (range_g[p] <= 0 || ((shadowed_g[p] || !(z >= zmin && z <= zmax)) && !want_snr)) continue;
+        const float theta = FastAcos(std::min(1.0f, cos_g[p]));
         float a;
         const float s = signal_of(p, theta, &a);
         const uint64_t bits = rng.Bits(p, kPixel);
-        S.bits[p] = bits;
+        bits_p[p] = bits;
         const float sm = s * std::max(0.05f, 1.0f + speckle_sigma * GaussianFromBits(bits));
         const float k = sm / std::sqrt(read2 + sm + a);
-        S.snr[p] = k;
-        if (g.shadowed[p] || k < snr_min || !(z >= zmin && z <= zmax)) continue;
+        snr_p[p] = k;
+        if (shadowed_g[p] || k < snr_min || !(z >= zmin && z <= zmax)) continue;
         if (theta > graze0) {
           const float x = std::min(1.0f, (theta - graze0) / (graze1 - graze0));
           if (rng.Uniform(p, kGrazing) < x * x * (3 - 2 * x)) continue;  // smoothstep
         }
         const float d = fb / z;
-        S.disp[p] = d;
+        disp_p[p] = d;
         // Nguyen et al. 2012 eq. 4 in disparity units, net of the quantisation's own variance.
         // The angular term is below 0.01 mm under 0.3 rad: skip its divisions there.
         const float zc = z - nc;
@@ -155,7 +172,7 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
         const float sd_total = sz * d * d * inv_fb;  // sigma_z f b / z^2
         float sd = std::sqrt(std::max(0.0f, sd_total * sd_total - q2_12));
         if (k < snr_ref) sd *= snr_ref / k;
-        S.sdisp[p] = sd;
+        sdisp_p[p] = sd;
       }
   });
 
@@ -240,6 +257,8 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
   const float cf = std::sqrt(static_cast<float>(o.correlated_fraction));
   const float wf = std::sqrt(1.0f - static_cast<float>(o.correlated_fraction));
   depth_out.create(h, w, CV_32F);
+  const float* const disp2_p = S.disp2.data();
+  const float* const lattice_p = S.lattice.data();
   tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
     for (int v = rows.begin(); v < rows.end(); ++v) {
       float* row = depth_out.ptr<float>(v);
@@ -247,22 +266,22 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
       const float fy = (jy + 0.5f) / L;
       for (int u = 0; u < w; ++u) {
         const size_t p = size_t(v) * w + u;
-        const float d = S.disp2[p];
+        const float d = disp2_p[p];
         if (std::isnan(d)) {
           row[u] = kNaN;
           continue;
         }
         const int lx = u / L, ix = u % L;
         const float fx = (ix + 0.5f) / L;
-        const float* l0 = &S.lattice[size_t(ly) * lw + lx];
+        const float* l0 = &lattice_p[size_t(ly) * lw + lx];
         const float* l1 = l0 + lw;
         const float lat = ((1 - fx) * (1 - fy) * l0[0] + fx * (1 - fy) * l0[1] + (1 - fx) * fy * l1[0] + fx * fy * l1[1]) *
                           norm[size_t(jy) * L + ix];
         // The white part reuses the pixel's hash: its low 28 bits are independent of the
         // speckle draw's high bits.
-        const uint64_t bits = S.bits[p];
+        const uint64_t bits = bits_p[p];
         const float white = GaussianFromBits(bits << 36 | (bits >> 28 & 0xfffffffull));
-        const float k = std::nearbyint((d + S.sdisp[p] * (cf * lat + wf * white)) * steps);
+        const float k = std::nearbyint((d + sdisp_p[p] * (cf * lat + wf * white)) * steps);
         const float z = k >= 1 ? fb * steps / k : kNaN;
         row[u] = z >= zmin && z <= zmax ? z : kNaN;
       }
