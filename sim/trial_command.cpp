@@ -21,6 +21,7 @@ struct TrialArgs {
   std::string profile, encoding, detector;
   int64_t seed = -1;
   bool no_device = false;
+  bool no_cane = false;
   std::string compute_time;
   bool vga = false;
   int jobs = 0;
@@ -69,6 +70,7 @@ void Trial(const TrialArgs& a) {
     ov.compute_time = v;
   }
   ov.no_device = a.no_device;
+  ov.no_cane = a.no_cane;
   ov.full_resolution = a.vga;
   Scenario s = a.scenario.empty() || a.scenario == "default" ? DefaultScenario() : LoadScenario(a.scenario);
   const TrialPlan plan = MakeTrialPlan(std::move(s), ov);
@@ -99,6 +101,7 @@ void AddTrialCommand(CLI::App& app) {
   cmd->add_option("--walkers,-n", args->walkers, "Walkers (default: the scenario's walker.count)")->check(CLI::Range(1, 100000));
   cmd->add_option("--profile", args->profile, "Walker profile (assets/walkers): sighted, vi_cane_only, trained_vi_user, novice_vi_user");
   cmd->add_flag("--no-device", args->no_device, "Walk without the device (the profile's own senses only)");
+  cmd->add_flag("--no-cane", args->no_cane, "The walker carries no white cane, whatever the profile says");
   cmd->add_option("--encoding", args->encoding, "Encoding: a built-in name (assets/encodings) or a YAML file");
   cmd->add_option("--detector", args->detector, "Detector name");
   cmd->add_option("--seed", args->seed, "Seed of the trial")->check(CLI::Range(int64_t(0), int64_t(1) << 53));

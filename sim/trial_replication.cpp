@@ -21,6 +21,7 @@ struct Condition {
   std::string scenario;  ///< relative to assets/
   std::string profile;
   bool device = true;
+  bool cane = true;  ///< false: the profile's cane is taken away
 };
 
 struct Arm {
@@ -45,6 +46,7 @@ Arm Run(const Condition& c, int walkers, Progress* progress) {
   ov.walkers = walkers;
   ov.profile = c.profile;
   ov.no_device = !c.device;
+  ov.no_cane = !c.cane;
   a.plan = MakeTrialPlan(LoadScenario(AssetPath(c.scenario)), ov);
   const auto outcomes = RunTrials(a.plan, progress);
   for (const auto& o : outcomes) a.records.push_back(o.record);

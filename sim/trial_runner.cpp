@@ -21,6 +21,7 @@ TrialPlan MakeTrialPlan(Scenario s, const TrialOverrides& ov) {
   plan.walkers = ov.walkers.value_or(s.walker.count);
   TrialSetup& t = plan.setup;
   t.profile = LoadWalkerProfile(ov.profile.value_or(s.walker.profile), ov.profile ? "--profile" : s.file);
+  if (ov.no_cane) t.profile.cane = false;
   const DeviceRig rig = MakeDeviceRig(s);
   t.mount = rig.mount;
   t.rate = rig.rate;

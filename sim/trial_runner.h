@@ -17,6 +17,7 @@ struct TrialOverrides {
   std::optional<int> walkers;
   std::optional<uint64_t> seed;
   bool no_device = false;
+  bool no_cane = false;  ///< the walker carries no white cane, whatever the profile says
   std::optional<double> compute_time;
   bool measured_compute_time = false;  ///< the detector's own time on this machine
   bool full_resolution = false;  ///< VGA frames instead of the Kinect's QVGA mode

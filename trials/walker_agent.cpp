@@ -140,6 +140,12 @@ void WalkerAgent::Perceive(const Percept& pc) {
       if (d < 3.0) Avoid(away ? away : FreeSide(), obstacle_y, How::kExplore, 2.5, d < 0.8, false);
       return;
     case Percept::Source::kTouch:
+      // A wall met while veering: now the walker knows where they are, and walks on along it.
+      if (pc.instance && pc.instance < scene_.instances.size() && scene_.instances[pc.instance].cls == SemanticClass::kWall) {
+        lat_err_ = 0;
+        stop_for(0.5);
+        return;
+      }
       // Bumped into it. A person moves on: step aside and let them pass; a thing: feel round it.
       stop_for(1.0);
       if (pc.instance) known_[pc.instance] = obstacle_y + 1.0;
@@ -192,6 +198,15 @@ void WalkerAgent::Step(double t, double dt, std::vector<TrialEvent>& events) {
     return;
   }
   if (t > factor_until_) speed_factor_ = 1.0;
+  if (w_.veer > 0 && !w_.sighted) {
+    // Veering: the believed lateral position drifts (Ornstein-Uhlenbeck) while walking; a side
+    // wall within the cane's sweep (+-40 deg at cane_reach) shows where the walker is.
+    if (v_ > 0.05) lat_err_ += -lat_err_ / w_.veer_time * dt + w_.veer * std::sqrt(dt) * rng_.Gaussian(steps_, 3);
+    constexpr double kSweepHalfAngle = 0.7;  // rad
+    if (w_.cane && scene_.corridor_width > 0 &&
+        scene_.corridor_width / 2 - std::abs(p_.x()) < w_.cane_reach * std::sin(kSweepHalfAngle))
+      lat_err_ = 0;
+  }
   if (avoid_side_ != 0 && p_.y() > avoid_until_y_) lateral_target_ = goal_.x(), avoid_side_ = 0, sidestep_ = false;
   double v_want = w_.preferred_speed * speed_factor_;
   if (stairs_known_) v_want = std::min(v_want, w_.stairs_speed);
@@ -206,15 +221,16 @@ void WalkerAgent::Step(double t, double dt, std::vector<TrialEvent>& events) {
   Eigen::Vector2d next = p_;
   if (mode_ == Mode::kSidestepping && v_ < 0.05) {
     // Standing: slide sideways to the new line in short side steps.
-    const double dx = lateral_target_ - p_.x();
+    const double dx = lateral_target_ - (p_.x() + lat_err_);
     const double step = std::clamp(dx, -kSideSpeed * dt, kSideSpeed * dt);
     next.x() += step;
     if (std::abs(dx - step) < 0.01) sidestep_ = false;
   } else {
     // Steer towards the line ahead, with a little heading wander (walkers without sight
     // drift; the cane and the walls bring them back).
+    // Steered by where the walker believes to be (veering: off by lat_err_).
     const Eigen::Vector2d aim(lateral_target_, p_.y() + kLookAhead);
-    const Eigen::Vector2d to = aim - p_;
+    const Eigen::Vector2d to = aim - Eigen::Vector2d(p_.x() + lat_err_, p_.y());
     const double want = std::atan2(-to.x(), to.y());
     double turn = std::remainder(want - heading_, 2 * std::numbers::pi);
     if (!w_.sighted) turn += 0.02 * rng_.Gaussian(steps_, 1);

@@ -53,6 +53,8 @@ class WalkerAgent {
   /// Gait phase (rad) and stride frequency (Hz, 0 standing) for the sensor mount.
   double gait_phase() const { return phase_; }
   double stride_hz() const;
+  /// m: where the walker believes to be, laterally, minus where they are (veering).
+  double lateral_error() const { return lat_err_; }
   /// Stairs ahead are known (a warning or the cane): no fall on them.
   bool knows_stairs() const { return stairs_known_; }
 
@@ -88,6 +90,7 @@ class WalkerAgent {
   bool busy_ = false;             ///< the percept came while standing or stepping aside
   std::map<InstanceId, double> known_;  ///< explored things, and the y until which they are known
   bool stairs_known_ = false;
+  double lat_err_ = 0;  ///< m: believed minus true lateral position (veering, WalkerProfile::veer)
   double stairs_known_until_y_ = -1e9;
   CounterRng rng_;
   uint64_t steps_ = 0, coins_ = 0;

@@ -32,6 +32,8 @@ void WalkerProfile::Validate() const {
   need(sidestep >= 0 && sidestep <= 3, "sidestep", sidestep, "0..3 m");
   need(stairs_speed > 0 && stairs_speed <= preferred_speed, "stairs_speed", stairs_speed, "0..preferred_speed");
   need(memory > 0 && memory <= 30, "memory", memory, "0..30 s");
+  need(veer >= 0 && veer <= 1, "veer", veer, "0..1 m/sqrt(s)");
+  need(veer_time > 0 && veer_time <= 120, "veer_time", veer_time, "0..120 s");
   if (bad.tellp() > 0) throw std::invalid_argument(bad.str());
 }
 
@@ -73,6 +75,8 @@ WalkerProfile LoadWalkerProfile(const std::string& name, const std::string& refe
   p.sidestep = m.Number("sidestep", p.sidestep, Range::Between(0, 3));
   p.stairs_speed = m.Number("stairs_speed", p.stairs_speed, Range::Positive());
   p.memory = m.Number("memory", p.memory, Range::Positive());
+  p.veer = m.Number("veer", p.veer, Range::Between(0, 1));
+  p.veer_time = m.Number("veer_time", p.veer_time, Range::Between(0.1, 120));
   m.Finish();
   try {
     p.Validate();

@@ -35,6 +35,13 @@ struct WalkerProfile {
   double sidestep = 0.6;         ///< m lateral step around an obstacle in front
   double stairs_speed = 0.35;    ///< m/s on stairs after a stairs warning
   double memory = 2.5;           ///< s a percept guides the walker without being refreshed
+  /** Veering without sight: where the walker believes to be drifts from where they are, as a
+      mean-reverting random walk of the lateral position error (m/sqrt(s), its stationary sd is
+      veer * sqrt(veer_time / 2)). Blind and blindfolded walkers veer off a straight line
+      (Guth & LaDuke 1994; Kallie, Schrater & Legge 2007); a wall felt with the cane or the
+      body resets the error. 0 = keeps the line (the default). */
+  double veer = 0.0;
+  double veer_time = 10.0;  ///< s, the correlation time of that drift
 
   void Validate() const;  ///< std::invalid_argument naming the field
 };

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "scenes/asset_paths.h"
 #include "scenes/scenario_loader.h"
 #include "sim/trial_runner.h"
 #include "trials/trial_summary.h"
@@ -14,9 +15,13 @@
 namespace etasim {
 namespace {
 
-std::string Data(const std::string& name) { return std::string(ETASIM_SOURCE_DIR) + "/tests/data/trials/" + name; }
+std::string Data(const std::string& name) {
+  return std::string(ETASIM_SOURCE_DIR) + "/tests/data/trials/" + name;
+}
 
-TrialPlan Plan(const std::string& file, TrialOverrides ov = {}) { return MakeTrialPlan(LoadScenario(Data(file)), ov); }
+TrialPlan Plan(const std::string& file, TrialOverrides ov = {}) {
+  return MakeTrialPlan(LoadScenario(Data(file)), ov);
+}
 
 TEST(TrialLoop, CaneOnlyWalkerMeetsTheHeadHeightSignAndNotTheLowBox) {
   TrialOverrides ov;
@@ -48,7 +53,8 @@ TEST(TrialLoop, TheDeviceCutsCollisionsWithHeadHeightSigns) {
   const auto with = RunTrials(Plan("head_height_signs.yaml"), nullptr);
   int hits_without = 0, hits_with = 0, sent = 0;
   for (const auto& o : without) hits_without += o.record.metrics.collisions;
-  for (const auto& o : with) hits_with += o.record.metrics.collisions, sent += o.record.metrics.warnings_sent;
+  for (const auto& o : with)
+    hits_with += o.record.metrics.collisions, sent += o.record.metrics.warnings_sent;
   EXPECT_GE(hits_without, 2 * int(without.size())) << "a cane user meets the signs";
   EXPECT_LE(hits_with, hits_without / 3) << "the belt's head-height alert makes them step aside";
   EXPECT_GT(sent, 0);
@@ -87,6 +93,29 @@ TEST(TrialLoop, TimingChainIsCaptureComputeDeliveryReaction) {
   }
 }
 
+TEST(TrialLoop, VeeringWalkersWithoutACaneMeetTheHallwayWallsAndWithOneDoNot) {
+  auto wall_hits = [](bool cane) {
+    TrialOverrides ov;
+    ov.walkers = 10;
+    ov.no_device = true;
+    ov.no_cane = !cane;
+    const TrialPlan plan =
+        MakeTrialPlan(LoadScenario(AssetPath("scenarios/seed004_table2/hallway_empty.yaml")), ov);
+    int hits = 0;
+    for (const auto& o : RunTrials(plan, nullptr))
+      for (const auto& e : o.record.events)
+        if (e.type == TrialEvent::Type::kCollision) {
+          EXPECT_EQ(e.what, "wall") << "an empty hallway has only walls to hit";
+          ++hits;
+        }
+    return hits;
+  };
+  // blindfolded_sighted veers (0.56 m sd) in a 1.8 m hallway: some walkers reach a wall.
+  EXPECT_GE(wall_hits(false), 3);
+  // The cane finds the wall first (shorelining) and the walker corrects.
+  EXPECT_EQ(wall_hits(true), 0);
+}
+
 TEST(TrialLoop, MeasuredComputeTimeIsTheDetectorsOwnEachFrame) {
   TrialOverrides ov;
   ov.walkers = 1;
@@ -109,8 +138,9 @@ TEST(TrialLoop, StraightWalkSpeedAndPpwsFollowTheGait) {
   for (const auto& o : RunTrials(plan, nullptr)) {
     const TrialRecord& r = o.record;
     ASSERT_TRUE(r.metrics.reached_goal);
-    const double v = r.preferred_speed, d = 20.0 - 0.4;  // the goal counts as reached 0.4 m before it
-    const double t = v / 0.7 + (d - v * v / 1.4) / v;    // 0.7 m/s^2 up to speed, then steady
+    const double v = r.preferred_speed,
+                 d = 20.0 - 0.4;                       // the goal counts as reached 0.4 m before it
+    const double t = v / 0.7 + (d - v * v / 1.4) / v;  // 0.7 m/s^2 up to speed, then steady
     EXPECT_NEAR(r.metrics.time, t, 0.12);
     EXPECT_NEAR(r.metrics.walking_speed, d / r.metrics.time, 0.01);
     EXPECT_NEAR(r.metrics.ppws, 100 * r.metrics.walking_speed / v, 1e-9);

@@ -61,6 +61,46 @@ TEST(WalkerAgent, StraightWalkFollowsTheGaitKinematics) {
   EXPECT_EQ(ev.back().type, TrialEvent::Type::kGoal);
 }
 
+// Veering: without sight the believed position drifts; the walker steers by belief, so the
+// true path wanders. The agent alone (no collisions here): walls are what the loop adds.
+TEST(WalkerAgent, VeeringWalkersDriftOffTheLineAndACaneAtTheWallResetsIt) {
+  World w(kEmpty);
+  auto spread = [&](WalkerProfile p, bool* reset_seen) {
+    double ss = 0;
+    for (uint64_t seed = 1; seed <= 12; ++seed) {
+      WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 25.5}, seed);
+      std::vector<TrialEvent> ev;
+      double worst = 0;
+      for (int k = 0; k < 400 && !a.done(); ++k) {
+        const double x = a.position().x();
+        a.Step(k * 0.05, 0.05, ev);
+        worst = std::max(worst, std::abs(a.position().x()));
+        // Within the cane's sideways sweep of a wall the walker knows where they are.
+        if (p.cane && 1.1 - std::abs(x) < p.cane_reach * std::sin(0.7)) {
+          EXPECT_EQ(a.lateral_error(), 0.0);
+          *reset_seen = true;
+        }
+      }
+      ss += worst * worst;
+    }
+    return std::sqrt(ss / 12);
+  };
+  bool reset = false;
+  WalkerProfile steady = Steady("blindfolded_sighted");
+  steady.cane = false;
+  WalkerProfile straight = steady;
+  straight.veer = 0;
+  const double drift = spread(steady, &reset), none = spread(straight, &reset);
+  // sd 0.25 sqrt(10 / 2) = 0.56 m once settled; after 20 s of walking well over 0.2 m.
+  EXPECT_GT(drift, 0.2);
+  EXPECT_LT(none, 0.1) << "without veer the walker keeps its line";
+  WalkerProfile with_cane = Steady("blindfolded_sighted");
+  with_cane.cane_reach = 1.2;  // sweeps to within 0.33 m of the walls
+  reset = false;
+  (void)spread(with_cane, &reset);
+  EXPECT_TRUE(reset) << "some walker drifts near enough to a wall for the cane to find it";
+}
+
 TEST(WalkerAgent, UnwarnedStepDownIsAFallAndAWarnedOneIsWalkedSlowly) {
   const char* stairs = R"(
 name: stairs
@@ -119,7 +159,8 @@ TEST(BodyProbe, TheCaneFindsTheLowBoxNotTheHeadHeightSign) {
   ASSERT_TRUE(box.has_value());
   EXPECT_EQ(box->meaning.cls, Warning::Class::kStationary);
   EXPECT_NEAR(box->meaning.distance, 1.5 - 0.6, 0.02) << "the box's near face is at y = 1.5";
-  EXPECT_EQ(w.scene->instances.at(box->instance).name.find("box"), 0u) << w.scene->instances.at(box->instance).name;
+  EXPECT_EQ(w.scene->instances.at(box->instance).name.find("box"), 0u)
+      << w.scene->instances.at(box->instance).name;
   EXPECT_FALSE(probe.Cane({0, 7.3}, 0, 0, 0).has_value()) << "the sign is 1.55 m up";
   // Standing under the sign, the head touches it and the body below does not.
   const auto contacts = probe.Surroundings({0, 8.0}, 0, 0, 0.0);
@@ -171,8 +212,11 @@ TEST(WalkerAgent, CaneUserStepsRoundTheBoxAndWalksIntoTheSign) {
     for (const auto& [id, c] : probe.Surroundings(a.position(), a.heading(), a.floor_height(), 0)) {
       if (c.clearance >= 0) continue;
       const SemanticClass cls = w.scene->instances.at(id).cls;
-      if (cls == SemanticClass::kSign) sign_hit = true;
-      else box_hit = true, ADD_FAILURE() << w.scene->instances.at(id).name << " at " << a.position().transpose() << " t " << t;
+      if (cls == SemanticClass::kSign)
+        sign_hit = true;
+      else
+        box_hit = true, ADD_FAILURE() << w.scene->instances.at(id).name << " at "
+                                      << a.position().transpose() << " t " << t;
     }
   }
   EXPECT_TRUE(a.reached_goal());
