@@ -261,6 +261,21 @@ std::string RenderComparisonHtml(const nlohmann::json& j) {
          std::to_string(j["walkers"].get<int>()) + " walkers (" +
          Esc(j["profile"].get<std::string>()) +
          ") per encoding, the same people with each (95% intervals).</p>";
+  if (j.contains("paired") && !j["paired"].empty()) {
+    h += "<h2>Paired differences (same walkers, b - a, 95% interval)</h2><table><tr><th class=l>a</th><th class=l>b</th>";
+    for (const auto& m : kMetrics) h += "<th>" + Esc(m.label) + "</th>";
+    h += "</tr>";
+    for (const auto& p : j["paired"]) {
+      h += "<tr><td class=l>" + Esc(p["a"].get<std::string>()) + "</td><td class=l>" + Esc(p["b"].get<std::string>()) + "</td>";
+      for (const auto& m : kMetrics) {
+        const auto& d = p[m.key];
+        h += "<td>" + Fmt(d["mean"].get<double>(), 2) + " [" + Fmt(d["ci95"][0].get<double>(), 2) + ", " +
+             Fmt(d["ci95"][1].get<double>(), 2) + "]</td>";
+      }
+      h += "</tr>";
+    }
+    h += "</table>";
+  }
   for (const auto& e : encs) {
     if (!e.contains("confusion")) continue;
     const auto& c = e["confusion"];

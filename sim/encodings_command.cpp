@@ -202,7 +202,7 @@ void AddEncodingsCommand(CLI::App& app) {
       "Encodings side by side: predicted confusion, bits per code, delivery time, and closed-loop "
       "collisions and speed of the same simulated people with each ('none' = no device)");
   cmp->add_option("encodings", args->encodings,
-                  "Two or more built-in names or YAML files ('none': walk without the device)")
+                  "One or more built-in names or YAML files ('none': walk without the device)")
       ->required()
       ->expected(1, -1);
   cmp->add_option("--scenario,-s", args->scenario,

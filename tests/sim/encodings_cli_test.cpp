@@ -100,6 +100,7 @@ TEST(EncodingsCli, CompareClosedLoopBeltCutsHeadHeightCollisionsOfTheSameWalkers
               none["collisions"]["mean"].get<double>() - belt["collisions"]["mean"].get<double>(),
               1e-6);
   EXPECT_NE(out.find("paired, same walkers"), std::string::npos) << out;
+  EXPECT_NE(Slurp(dir + "/compare.html").find("Paired differences"), std::string::npos);
 }
 
 TEST(EncodingsCli, BadEncodingsExitTwoWithOneLineAndNoOutput) {
