@@ -1,11 +1,14 @@
 #pragma once
 // Helpers shared by the tests: analytic scenes (a wall at a known distance, a box before a
-// wall, a sunlit floor), camera poses, and running the etasim binary.
+// wall, a sunlit floor), camera poses, running the etasim binary, and assertions on messages.
+
+#include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
 
+#include "scenes/input_error.h"
 #include "scenes/scene.h"
 #include "sensors/kinect_v1.h"
 #include "sensors/ray_caster.h"
@@ -35,3 +38,25 @@ int RunEtasim(const std::string& args, std::string* output);
 std::string TempDir(const std::string& name);
 
 }  // namespace etasim::test
+
+namespace etasim {
+
+/// Whether `text` contains `part`, with both shown on failure.
+inline ::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
+}
+
+/// Runs `f`, which must throw an InputError, and returns its message ("" when it did not throw).
+template <class F>
+std::string InputErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return "";
+}
+
+}  // namespace etasim

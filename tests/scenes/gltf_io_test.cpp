@@ -18,11 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
-
 std::string Model(const std::string& name) {
   return std::string(ETASIM_SOURCE_DIR) + "/assets/models/" + name;
 }

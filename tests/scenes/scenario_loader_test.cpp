@@ -19,11 +19,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
-
 // The message of the InputError that parsing `text` as "s.yaml" raises ("" when none). Every
 // message must be a single line.
 std::string ParseError(const std::string& text) {

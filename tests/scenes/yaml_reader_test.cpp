@@ -6,27 +6,10 @@
 #include <string>
 
 #include "scenes/input_error.h"
+#include "test_support.h"
 
 namespace etasim {
 namespace {
-
-// Whether `text` contains `part`, with both shown on failure.
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
-
-// Runs `f`, which must throw an InputError, and returns its message ("" when it did not throw).
-template <class F>
-std::string InputErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return "";
-}
 
 TEST(YamlMap, UnknownKeyNamesFileLineKeyPathAndAllowedKeys) {
   const std::string text =

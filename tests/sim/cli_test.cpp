@@ -26,11 +26,6 @@ namespace fs = std::filesystem;
 using test::RunEtasim;
 using test::TempDir;
 
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
-
 ::testing::AssertionResult IsOneLine(const std::string& text) {
   if (!text.empty() && text.back() == '\n' && std::count(text.begin(), text.end(), '\n') == 1)
     return ::testing::AssertionSuccess();
