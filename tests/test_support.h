@@ -18,8 +18,8 @@ namespace etasim::test {
 /// An empty scene with the shipped materials and the "none" instance.
 std::shared_ptr<Scene> EmptyScene();
 /// Adds an axis-aligned box (one instance) and returns its id.
-InstanceId AddBox(Scene& scene, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, SemanticClass cls,
-                  const std::string& material);
+InstanceId AddBox(Scene& scene, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
+                  SemanticClass cls, const std::string& material);
 /// A wall facing -y at y = distance, 20 m wide and 10 m high, of `material`.
 std::shared_ptr<Scene> WallScene(double distance, const std::string& material = "paint_white");
 
@@ -48,12 +48,15 @@ inline ::testing::AssertionResult Contains(const std::string& text, const std::s
 }
 
 /// Runs `f`, which must throw an InputError, and returns its message ("" when it did not throw).
+/// Every user-facing error is one line, and that is checked here too.
 template <class F>
 std::string InputErrorOf(F&& f) {
   try {
     f();
   } catch (const InputError& e) {
-    return e.what();
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    return msg;
   }
   ADD_FAILURE() << "expected an InputError";
   return "";

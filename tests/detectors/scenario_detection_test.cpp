@@ -2,10 +2,11 @@
 #include <gtest/gtest.h>
 
 #include "detectors/evaluation.h"
-#include "scenes/scenario_loader.h"
 #include "scenes/input_error.h"
+#include "scenes/scenario_loader.h"
 #include "scenes/yaml_reader.h"
 #include "sim/frame_source.h"
+#include "test_support.h"
 
 namespace etasim {
 namespace {
@@ -16,7 +17,8 @@ struct Outcome {
 };
 
 // Renders frame `k` of `yaml` and runs `detector` on it (clean: the true depth instead).
-Outcome DetectOn(const std::string& yaml, double t, bool clean, const std::string& detector = "plane_segmentation") {
+Outcome DetectOn(const std::string& yaml, double t, bool clean,
+                 const std::string& detector = "plane_segmentation") {
   FrameSourceOptions o;
   o.frames = 1, o.start = t, o.clean = clean;
   const auto src = OpenScenarioSource(ParseScenario(yaml, "test.yaml"), o);
@@ -36,7 +38,9 @@ std::string Corridor(const std::string& world, const std::string& extra = "") {
 class BothDepths : public ::testing::TestWithParam<bool> {};
 
 TEST_P(BothDepths, BoxAheadIsStationaryInFrontAtItsDistance) {
-  const Outcome r = DetectOn(Corridor("  obstacles:\n    - {kind: box, size: [0.5, 0.4, 0.9], at: [0.0, 2.5]}\n"), 0, GetParam());
+  const Outcome r =
+      DetectOn(Corridor("  obstacles:\n    - {kind: box, size: [0.5, 0.4, 0.9], at: [0.0, 2.5]}\n"),
+               0, GetParam());
   EXPECT_EQ(r.d.warning.cls, Warning::Class::kStationary);
   EXPECT_EQ(r.d.warning.direction, Warning::Direction::kFront);
   ASSERT_TRUE(r.e.distance.has_value());
@@ -46,7 +50,8 @@ TEST_P(BothDepths, BoxAheadIsStationaryInFrontAtItsDistance) {
 }
 
 TEST_P(BothDepths, BinOnTheLeftIsWarnedLeft) {
-  const Outcome r = DetectOn(Corridor("  obstacles:\n    - {kind: trash_bin, at: [-0.75, 2.4]}\n"), 0, GetParam());
+  const Outcome r = DetectOn(Corridor("  obstacles:\n    - {kind: trash_bin, at: [-0.75, 2.4]}\n"),
+                             0, GetParam());
   EXPECT_EQ(r.d.warning.cls, Warning::Class::kStationary);
   EXPECT_EQ(r.d.warning.direction, Warning::Direction::kLeft);
   ASSERT_TRUE(r.e.distance.has_value());
@@ -55,7 +60,8 @@ TEST_P(BothDepths, BinOnTheLeftIsWarnedLeft) {
 
 TEST_P(BothDepths, EmptyCorridorGivesNoWarning) {
   const Outcome r = DetectOn(Corridor(""), 0, GetParam());
-  EXPECT_EQ(r.d.warning.cls, Warning::Class::kNone) << ToString(r.d.warning.cls) << " at " << r.d.warning.distance;
+  EXPECT_EQ(r.d.warning.cls, Warning::Class::kNone)
+      << ToString(r.d.warning.cls) << " at " << r.d.warning.distance;
   EXPECT_TRUE(r.d.ground_found);
   int walls = 0;
   for (const auto& p : r.d.planes) walls += p.kind == DetectedPlane::Kind::kWall;
@@ -65,9 +71,10 @@ TEST_P(BothDepths, EmptyCorridorGivesNoWarning) {
 TEST_P(BothDepths, DescendingStairsAheadAreStairsDownOrADrop) {
   // A chest-worn camera looks down enough to see past the top step.
   const Outcome r = DetectOn(Corridor("  stairs: [{at: 3.0, direction: down, steps: 8}]\n",
-                                  "device: {sensor: {mount: chest}}\n"),
-                         0, GetParam());
-  EXPECT_TRUE(r.d.warning.cls == Warning::Class::kStairsDown || r.d.warning.cls == Warning::Class::kDrop)
+                                      "device: {sensor: {mount: chest}}\n"),
+                             0, GetParam());
+  EXPECT_TRUE(r.d.warning.cls == Warning::Class::kStairsDown ||
+              r.d.warning.cls == Warning::Class::kDrop)
       << ToString(r.d.warning.cls);
   EXPECT_NEAR(r.d.warning.distance, 3.0 - 0.62 + 0.03, 0.25) << "the top edge";
   EXPECT_EQ(r.e.truth, Situation::kDownstairs);
@@ -75,7 +82,9 @@ TEST_P(BothDepths, DescendingStairsAheadAreStairsDownOrADrop) {
 }
 
 TEST_P(BothDepths, ApproachingPersonIsMoving) {
-  const Outcome r = DetectOn(Corridor("  people: [{path: [[0.1, 6.0], [0.1, 1.0]], speed: 1.2, start: 0}]\n"), 2.0, GetParam());
+  const Outcome r =
+      DetectOn(Corridor("  people: [{path: [[0.1, 6.0], [0.1, 1.0]], speed: 1.2, start: 0}]\n"),
+               2.0, GetParam());
   EXPECT_EQ(r.d.warning.cls, Warning::Class::kMoving);
   EXPECT_EQ(r.d.warning.direction, Warning::Direction::kFront);
   ASSERT_TRUE(r.e.distance.has_value());
@@ -83,7 +92,9 @@ TEST_P(BothDepths, ApproachingPersonIsMoving) {
 }
 
 TEST_P(BothDepths, WallCloseAheadBlocksThePath) {
-  const Outcome r = DetectOn("world:\n  corridor: {length: 2.0, width: 2.2}\nwalker: {start: [0, 0.5], goal: [0, 1.9]}\n", 0, GetParam());
+  const Outcome r = DetectOn(
+      "world:\n  corridor: {length: 2.0, width: 2.2}\nwalker: {start: [0, 0.5], goal: [0, 1.9]}\n",
+      0, GetParam());
   EXPECT_EQ(r.d.warning.cls, Warning::Class::kBlocked) << ToString(r.d.warning.cls);
   EXPECT_NEAR(r.d.warning.distance, 2.0 - 0.62, 0.10);
 }
@@ -93,50 +104,40 @@ INSTANTIATE_TEST_SUITE_P(NoisyAndClean, BothDepths, ::testing::Values(false, tru
 
 TEST(PlaneSegmentation, KeepsDetectingWithoutGround) {
   // Sensor pitched up: no floor in view, a person close ahead (seed 000's dataset 2).
-  const Outcome r = DetectOn(Corridor("  obstacles:\n    - {kind: box, size: [0.6, 0.4, 1.6], at: [0.0, 2.2]}\n",
-                                  "device: {sensor: {pitch_deg: 15}}\n"),
-                         0, false);
+  const Outcome r =
+      DetectOn(Corridor("  obstacles:\n    - {kind: box, size: [0.6, 0.4, 1.6], at: [0.0, 2.2]}\n",
+                        "device: {sensor: {pitch_deg: 15}}\n"),
+               0, false);
   EXPECT_FALSE(r.d.ground_found);
   EXPECT_EQ(r.d.warning.cls, Warning::Class::kStationary);
   EXPECT_EQ(r.d.warning.direction, Warning::Direction::kFront);
 }
 
 TEST(RansacVlaminck, FindsTheBoxButNeedsTheGround) {
-  const std::string box = "  obstacles:\n    - {kind: box, size: [0.6, 0.4, 1.6], at: [0.0, 2.2]}\n";
+  const std::string box =
+      "  obstacles:\n    - {kind: box, size: [0.6, 0.4, 1.6], at: [0.0, 2.2]}\n";
   const Outcome with_ground = DetectOn(Corridor(box), 0, false, "ransac_vlaminck");
   EXPECT_TRUE(with_ground.d.ground_found);
   EXPECT_EQ(with_ground.d.warning.cls, Warning::Class::kStationary);
   ASSERT_TRUE(with_ground.e.distance.has_value());
   EXPECT_LT(std::abs(with_ground.e.distance->error), 0.10);
-  const Outcome up = DetectOn(Corridor(box, "device: {sensor: {pitch_deg: 15}}\n"), 0, false, "ransac_vlaminck");
+  const Outcome up =
+      DetectOn(Corridor(box, "device: {sensor: {pitch_deg: 15}}\n"), 0, false, "ransac_vlaminck");
   EXPECT_FALSE(up.d.ground_found);
   EXPECT_EQ(up.d.warning.cls, Warning::Class::kNone) << "no ground: the baseline reports nothing";
 }
 
 TEST(DetectorFactory, BadNamesAndOptionsListWhatIsAllowed) {
-  try {
-    MakeDetector("yolo", nullptr, {});
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("allowed: plane_segmentation, ransac_vlaminck"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(Contains(InputErrorOf([] { MakeDetector("yolo", nullptr, {}); }),
+                       "allowed: plane_segmentation, ransac_vlaminck"));
   YamlMap bad = YamlMap::LoadString("planes: gpu\n", "o.yaml");
-  try {
-    MakeDetector("plane_segmentation", &bad, {});
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("o.yaml:1: planes: 'gpu' is not allowed (allowed: fast, pcl)"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_TRUE(Contains(InputErrorOf([&] { MakeDetector("plane_segmentation", &bad, {}); }),
+                       "o.yaml:1: planes: 'gpu' is not allowed (allowed: fast, pcl)"));
   YamlMap unknown = YamlMap::LoadString("downsampel: 2\n", "o.yaml");
   EXPECT_THROW(MakeDetector("plane_segmentation", &unknown, {}), InputError);
   YamlMap range = YamlMap::LoadString("ground_height_min: 1.5\nground_height_max: 1.0\n", "o.yaml");
-  try {
-    MakeDetector("plane_segmentation", &range, {});
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("ground_height_max = 1"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(Contains(InputErrorOf([&] { MakeDetector("plane_segmentation", &range, {}); }),
+                       "ground_height_max = 1"));
 }
 
 }  // namespace

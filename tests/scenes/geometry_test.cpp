@@ -14,6 +14,7 @@
 #include "scenes/scenario_loader.h"
 #include "scenes/scene.h"
 #include "scenes/swinging_door.h"
+#include "test_support.h"
 
 namespace etasim {
 namespace {
@@ -202,16 +203,13 @@ TEST(FloorProfile, NoStairsIsFlat) {
 }
 
 TEST(FloorProfile, OverlapAndOverrunAreInputErrors) {
-  try {
+  const std::string overlap = InputErrorOf([] {
     FloorProfile::Build(30,
                         {Flight(5, StairsSpec::Direction::kDown, 10, 0.16, 0.3, 4),
                          Flight(7.0, StairsSpec::Direction::kUp, 3, 0.16, 0.3, 9)},
                         "f.yaml");
-    ADD_FAILURE() << "overlapping flights accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("f.yaml:9: world.stairs.at: flight at y = 7", 0), 0u)
-        << e.what();
-  }
+  });
+  EXPECT_EQ(overlap.rfind("f.yaml:9: world.stairs.at: flight at y = 7", 0), 0u) << overlap;
   EXPECT_THROW(
       FloorProfile::Build(10, {Flight(8, StairsSpec::Direction::kDown, 10, 0.16, 0.3)}, "f"),
       InputError);
@@ -373,15 +371,10 @@ TEST(Obstacles, SignHangsWithItsPanelBottomAtHeadHeight) {
 
 TEST(Obstacles, UnknownMaterialIsAnInputErrorAtBuildTime) {
   const Scenario s = ParseScenario(OneObstacle("box", "material: unobtainium"), "g.yaml");
-  try {
-    BuildScene(s);
-    ADD_FAILURE() << "unknown material accepted";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.rfind("g.yaml:4: world.obstacles[0].material: unknown material 'unobtainium'", 0),
-              0u)
-        << msg;
-  }
+  const std::string msg = InputErrorOf([&] { BuildScene(s); });
+  EXPECT_EQ(msg.rfind("g.yaml:4: world.obstacles[0].material: unknown material 'unobtainium'", 0),
+            0u)
+      << msg;
 }
 
 // The override is a scenario key, so its error must point into the scenario, not the model.
@@ -390,15 +383,10 @@ TEST(Obstacles, UnknownMaterialOfAMeshObstacleNamesTheScenarioKey) {
       "world:\n  corridor: {length: 10}\n  obstacles:\n"
       "    - {mesh: assets/models/water_cooler.glb, at: [0, 5], material: unobtainium}\n",
       "g.yaml");
-  try {
-    BuildScene(s);
-    ADD_FAILURE() << "unknown material accepted";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.rfind("g.yaml:4: world.obstacles[0].material: unknown material 'unobtainium'", 0),
-              0u)
-        << msg;
-  }
+  const std::string msg = InputErrorOf([&] { BuildScene(s); });
+  EXPECT_EQ(msg.rfind("g.yaml:4: world.obstacles[0].material: unknown material 'unobtainium'", 0),
+            0u)
+      << msg;
 }
 
 TEST(Obstacles, MeshObstacleStandsAtItsPlace) {
@@ -616,12 +604,8 @@ TEST(Labels, SunDirectionFromElevationAndAzimuth) {
 TEST(Labels, EmptyWorldIsAnInputError) {
   Scenario s = ParseScenario("seed: 1\n", "e.yaml");
   s.corridor.reset();
-  try {
-    BuildScene(s);
-    ADD_FAILURE() << "empty scene accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("e.yaml: world: the scene is empty", 0), 0u) << e.what();
-  }
+  const std::string msg = InputErrorOf([&] { BuildScene(s); });
+  EXPECT_EQ(msg.rfind("e.yaml: world: the scene is empty", 0), 0u) << msg;
 }
 
 }  // namespace

@@ -24,15 +24,7 @@ std::string Model(const std::string& name) {
 
 // The message of the InputError LoadGltf raises for `path` ("" when none).
 std::string LoadError(const std::string& path) {
-  try {
-    LoadGltf(path, SemanticClass::kObstacle, "plastic_grey");
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    return msg;
-  }
-  ADD_FAILURE() << "expected an InputError for " << path;
-  return "";
+  return InputErrorOf([&] { LoadGltf(path, SemanticClass::kObstacle, "plastic_grey"); });
 }
 
 Aabb BoundsOf(const std::vector<ImportedMesh>& meshes) {
@@ -257,12 +249,7 @@ TEST(GltfIo, ScenarioWithBrokenMeshFailsAtBuildTime) {
   std::ofstream(dir + "/broken.glb", std::ios::binary) << "glTF\x02";
   const Scenario s = ParseScenario("world:\n  obstacles:\n    - {mesh: broken.glb, at: [0, 3]}\n",
                                    dir + "/s.yaml");
-  try {
-    BuildScene(s);
-    ADD_FAILURE() << "broken mesh accepted";
-  } catch (const InputError& e) {
-    EXPECT_TRUE(Contains(e.what(), dir + "/broken.glb: broken glTF"));
-  }
+  EXPECT_TRUE(Contains(InputErrorOf([&] { BuildScene(s); }), dir + "/broken.glb: broken glTF"));
   fs::remove_all(dir);
 }
 

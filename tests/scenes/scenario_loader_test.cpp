@@ -22,28 +22,12 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // The message of the InputError that parsing `text` as "s.yaml" raises ("" when none). Every
 // message must be a single line.
 std::string ParseError(const std::string& text) {
-  try {
-    ParseScenario(text, "s.yaml");
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    return msg;
-  }
-  ADD_FAILURE() << "expected an InputError for:\n" << text;
-  return "";
+  return InputErrorOf([&] { ParseScenario(text, "s.yaml"); });
 }
 
 // Same, for errors found when the scene is built from the parsed scenario.
 std::string BuildError(const std::string& text) {
-  try {
-    BuildScene(ParseScenario(text, "s.yaml"));
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    return msg;
-  }
-  ADD_FAILURE() << "expected an InputError for:\n" << text;
-  return "";
+  return InputErrorOf([&] { BuildScene(ParseScenario(text, "s.yaml")); });
 }
 
 TEST(ScenarioLoader, DefaultScenarioHasTheDocumentedValues) {
@@ -264,12 +248,8 @@ TEST(ScenarioLoader, OverlappingStairs) {
   // Parsing rejects it already: the floor profile is checked with the scenario.
   EXPECT_TRUE(Contains(BuildError(text), "s.yaml:5: world.stairs[1].at: flight at y = 7.5"));
   EXPECT_TRUE(Contains(BuildError(text), "overlaps the previous flight"));
-  try {
-    (void)ParseScenario(text, "f.yaml");
-    ADD_FAILURE() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_TRUE(Contains(e.what(), "f.yaml:5: world.stairs[1].at:")) << e.what();
-  }
+  EXPECT_TRUE(Contains(InputErrorOf([&] { (void)ParseScenario(text, "f.yaml"); }),
+                       "f.yaml:5: world.stairs[1].at:"));
 }
 
 TEST(ScenarioLoader, StairsThatDoNotFit) {
@@ -292,8 +272,7 @@ TEST(ScenarioLoader, StairsNeedACorridor) {
 TEST(ScenarioLoader, WalkerStartOutsideTheCorridor) {
   const std::string msg =
       ParseError("world:\n  corridor: {length: 20, width: 2}\nwalker:\n  start: [1.5, 0.5]\n");
-  EXPECT_TRUE(
-      Contains(msg, "s.yaml:4: walker.start: [1.5, 0.5] is outside the corridor"));
+  EXPECT_TRUE(Contains(msg, "s.yaml:4: walker.start: [1.5, 0.5] is outside the corridor"));
   EXPECT_TRUE(Contains(ParseError("world:\n  corridor: {length: 20}\nwalker:\n  goal: [0, 25]\n"),
                        "s.yaml:4: walker.goal:"));
   EXPECT_TRUE(Contains(ParseError("walker:\n  start: [0, 3]\n  goal: [0, 3.2]\n"),
@@ -354,21 +333,13 @@ TEST(ScenarioLoader, MessagesStayOnOneLineWithMultiLineValues) {
 }
 
 TEST(ScenarioLoader, LoadScenarioNamesTheFile) {
-  try {
-    LoadScenario("/nonexistent/etasim/scenario.yaml");
-    ADD_FAILURE() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/etasim/scenario.yaml: no such scenario file");
-  }
+  EXPECT_EQ(InputErrorOf([] { LoadScenario("/nonexistent/etasim/scenario.yaml"); }),
+            "/nonexistent/etasim/scenario.yaml: no such scenario file");
   const std::string dir = test::TempDir("scenario_loader");
   const std::string path = dir + "/typo.yaml";
   std::ofstream(path) << "name: t\nworld:\n  corridor: {length: 10, colour: red}\n";
-  try {
-    LoadScenario(path);
-    ADD_FAILURE() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_TRUE(Contains(e.what(), path + ":3: world.corridor.colour: unknown key"));
-  }
+  EXPECT_TRUE(Contains(InputErrorOf([&] { LoadScenario(path); }),
+                       path + ":3: world.corridor.colour: unknown key"));
   std::filesystem::remove_all(dir);
 }
 
