@@ -4,3 +4,7 @@
 add_library(etasim_warnings INTERFACE)
 add_library(etasim::warnings ALIAS etasim_warnings)
 target_compile_options(etasim_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# sqrt never sets errno here and no code traps on FP exceptions: without the errno path and
+# with speculation allowed, the compiler keeps roots inline and vectorises branch-free pixel
+# loops with selects. Values are unchanged (no reassociation, no contraction: IEEE-exact).
+target_compile_options(etasim_warnings INTERFACE -fno-math-errno -fno-trapping-math)

@@ -20,6 +20,16 @@ enum Channel : uint32_t { kPixel = 1, kLattice = 2, kEdge = 4, kGrazing = 6 };
 
 using RowRange = tbb::blocked_range<int>;
 
+// Round to nearest, ties to even: std::nearbyint's value in the default rounding mode,
+// without its libm call (which saves and restores the FP environment, on every pixel).
+// Adding 1.5 * 2^23 leaves no fraction bits for |x| < 2^22, so the addition rounds; without
+// -ffast-math the compiler may not fold (x + m) - m back to x.
+inline float RoundNearestEven(float x) {
+  constexpr float kMagic = 12582912.0f;  // 1.5 * 2^23
+  if (!(std::abs(x) < 4194304.0f)) return std::nearbyint(x);
+  return (x + kMagic) - kMagic;
+}
+
 // acos to ~7e-5 rad (Abramowitz & Stegun 4.4.45), for x in [0, 1].
 inline float FastAcos(float x) {
   return std::sqrt(1.0f - x) * (1.5707288f + x * (-0.2121144f + x * (0.0742610f - 0.0187293f * x)));
@@ -137,43 +147,91 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
   const uint8_t* const shadowed_g = g.shadowed.data();
 
   // Pass 1: which pixels return enough dots (range, projector shadow, speckle SNR with the
-  // sun's shot noise), their clean disparity and their noise sigma.
-  tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
-    for (int v = rows.begin(); v < rows.end(); ++v)
+  // sun's shot noise), their clean disparity and their noise sigma. Per row, in four sweeps:
+  // table lookups and hashes (scalar, but without branches), the arithmetic for every pixel
+  // (branch-free, so the compiler vectorises it, roots and divisions included), the rare glossy
+  // lobe, then the decisions. The operations and their order are those of one pixel at a time,
+  // so the values are the same floats (the golden frame in tests/sensors/kinect_depth_test.cpp).
+  const struct {
+    float sun_gain, signal_1m, speckle_sigma, read2, fb, inv_fb, q2_12, snr_ref, na, nb, nc, nd;
+  } c0{sun_gain, signal_1m, speckle_sigma, read2, fb, inv_fb, q2_12, snr_ref, na, nb, nc, nd};
+  tbb::parallel_for(RowRange(0, h), [&, c0](const RowRange& rows) {
+    // Constants by value: through the closure's references every one would be a load that
+    // might alias the stores, and the loops would not vectorise.
+    const auto [sun_gain, signal_1m, speckle_sigma, read2, fb, inv_fb, q2_12, snr_ref, na, nb, nc, nd] = c0;
+    std::vector<float> buf(size_t(8) * w);
+    float* const rho_r = buf.data();
+    float* const tr_r = rho_r + w;
+    float* const gloss_r = tr_r + w;
+    float* const gauss_r = gloss_r + w;
+    float* const theta_r = gauss_r + w;
+    float* const ret_r = theta_r + w;
+    float* const k_r = ret_r + w;
+    float* const sd_r = k_r + w;
+    for (int v = rows.begin(); v < rows.end(); ++v) {
+      const size_t row = size_t(v) * w;
       for (int u = 0; u < w; ++u) {
-        const size_t p = size_t(v) * w + u;
-        disp_p[p] = kNaN;
-        snr_p[p] = 0.0f;
-        const float z = depth_g[p];
-        if (range_g[p] <= 0 || ((shadowed_g[p] || !(z >= zmin && z <= zmax)) && !want_snr)) continue;
-        const float theta = FastAcos(std::min(1.0f, cos_g[p]));
-        float a;
-        const float s = signal_of(p, theta, &a);
+        const size_t p = row + u;
+        const MaterialId m = material_g[p];
+        rho_r[u] = rho_m[m], gloss_r[u] = gloss_m[m], tr_r[u] = transparency_m[gt_material_g[p]];
         const uint64_t bits = rng.Bits(p, kPixel);
         bits_p[p] = bits;
-        const float sm = s * std::max(0.05f, 1.0f + speckle_sigma * GaussianFromBits(bits));
-        const float k = sm / std::sqrt(read2 + sm + a);
+        gauss_r[u] = GaussianFromBits(bits);
+      }
+      const float* const cos_r = cos_g + row;
+      for (int u = 0; u < w; ++u) {
+        const float c = std::min(1.0f, cos_r[u]);
+        theta_r[u] = FastAcos(c);
+        ret_r[u] = (1 - gloss_r[u]) * c;
+      }
+      for (int u = 0; u < w; ++u)
+        if (gloss_r[u] > 0 && theta_r[u] < lobe_cut)
+          ret_r[u] += gloss_r[u] * std::exp(-theta_r[u] * theta_r[u] * inv_lobe2);
+      const float* const range_r = range_g + row;
+      const float* const depth_r = depth_g + row;
+      const float* const sun_r = sun_g + row;
+      for (int u = 0; u < w; ++u) {
+        // Returned speckle signal and sun pedestal (electrons per window), and the SNR.
+        const float rho = rho_r[u], tr = tr_r[u], r = range_r[u];
+        const float a = sun_gain * rho * tr * sun_r[u];
+        const float sig = signal_1m * rho * tr * tr * ret_r[u] / (r * r);
+        const float sm = sig * std::max(0.05f, 1.0f + speckle_sigma * gauss_r[u]);
+        k_r[u] = sm / std::sqrt(read2 + sm + a);
+      }
+      // Nguyen et al. 2012 eq. 4 in disparity units, net of the quantisation's own variance;
+      // the angular term is below 0.01 mm under 0.3 rad and left out there. (Apart from the
+      // SNR loop: GCC 12 vectorises the two short loops, not the long one.)
+      for (int u = 0; u < w; ++u) {
+        const float z = depth_r[u], theta = theta_r[u], k = k_r[u];
+        const float d = fb / z;
+        const float zc = z - nc;
+        const float sz0 = na + nb * zc * zc;
+        const float th = std::min(theta, 1.55f), q = th / (1.5707963f - th);
+        const float sz_angular = sz0 + nd / std::sqrt(z) * q * q;
+        const float sz = theta > 0.3f ? sz_angular : sz0;
+        const float sd_total = sz * d * d * inv_fb;  // sigma_z f b / z^2
+        const float sd = std::sqrt(std::max(0.0f, sd_total * sd_total - q2_12));
+        const float sd_weak = sd * (snr_ref / k);
+        sd_r[u] = k < snr_ref ? sd_weak : sd;
+      }
+      for (int u = 0; u < w; ++u) {
+        const size_t p = row + u;
+        disp_p[p] = kNaN;
+        snr_p[p] = 0.0f;
+        const float z = depth_r[u];
+        const bool in_range = z >= zmin && z <= zmax;
+        if (range_r[u] <= 0 || ((shadowed_g[p] || !in_range) && !want_snr)) continue;
+        const float k = k_r[u], theta = theta_r[u];
         snr_p[p] = k;
-        if (shadowed_g[p] || k < snr_min || !(z >= zmin && z <= zmax)) continue;
+        if (shadowed_g[p] || k < snr_min || !in_range) continue;
         if (theta > graze0) {
           const float x = std::min(1.0f, (theta - graze0) / (graze1 - graze0));
           if (rng.Uniform(p, kGrazing) < x * x * (3 - 2 * x)) continue;  // smoothstep
         }
-        const float d = fb / z;
-        disp_p[p] = d;
-        // Nguyen et al. 2012 eq. 4 in disparity units, net of the quantisation's own variance.
-        // The angular term is below 0.01 mm under 0.3 rad: skip its divisions there.
-        const float zc = z - nc;
-        float sz = na + nb * zc * zc;
-        if (theta > 0.3f) {
-          const float th = std::min(theta, 1.55f), q = th / (1.5707963f - th);
-          sz += nd / std::sqrt(z) * q * q;
-        }
-        const float sd_total = sz * d * d * inv_fb;  // sigma_z f b / z^2
-        float sd = std::sqrt(std::max(0.0f, sd_total * sd_total - q2_12));
-        if (k < snr_ref) sd *= snr_ref / k;
-        sdisp_p[p] = sd;
+        disp_p[p] = fb / z;
+        sdisp_p[p] = sd_r[u];
       }
+    }
   });
 
   // Pass 2: the 9x9 matching window. (a) Holes: a pixel whose window holds too few returning
@@ -281,7 +339,7 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
         // speckle draw's high bits.
         const uint64_t bits = bits_p[p];
         const float white = GaussianFromBits(bits << 36 | (bits >> 28 & 0xfffffffull));
-        const float k = std::nearbyint((d + sdisp_p[p] * (cf * lat + wf * white)) * steps);
+        const float k = RoundNearestEven((d + sdisp_p[p] * (cf * lat + wf * white)) * steps);
         const float z = k >= 1 ? fb * steps / k : kNaN;
         row[u] = z >= zmin && z <= zmax ? z : kNaN;
       }
