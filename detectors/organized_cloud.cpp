@@ -12,6 +12,16 @@ cv::Mat DownsampleDepth(const cv::Mat& depth, int factor, int min_valid) {
   const int w = depth.cols / factor, h = depth.rows / factor;
   cv::Mat out(h, w, CV_32F);
   const float nan = std::numeric_limits<float>::quiet_NaN();
+  if (factor == 1 && min_valid <= 1) {
+    // A QVGA frame already: the mean of one sample is the sample (0 + z == z), non-finite
+    // values become NaN, as below.
+    for (int v = 0; v < h; ++v) {
+      const float* in = depth.ptr<float>(v);
+      float* o = out.ptr<float>(v);
+      for (int u = 0; u < w; ++u) o[u] = std::isfinite(in[u]) ? in[u] : nan;
+    }
+    return out;
+  }
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
       float sum = 0;
@@ -27,18 +37,25 @@ cv::Mat DownsampleDepth(const cv::Mat& depth, int factor, int min_valid) {
 }
 
 void FillIsolatedHoles(cv::Mat& depth) {
-  cv::Mat src = depth.clone();
-  for (int v = 1; v + 1 < depth.rows; ++v)
-    for (int u = 1; u + 1 < depth.cols; ++u) {
-      if (std::isfinite(src.at<float>(v, u))) continue;
+  // Reads the unfilled values only: the row above is kept as it was before this pass wrote
+  // into it (filled pixels are never neighbours' inputs).
+  const int w = depth.cols, h = depth.rows;
+  if (w < 3 || h < 3) return;
+  std::vector<float> above(depth.ptr<float>(0), depth.ptr<float>(0) + w), current(w);
+  for (int v = 1; v + 1 < h; ++v) {
+    float* row = depth.ptr<float>(v);
+    const float* below = depth.ptr<float>(v + 1);
+    std::copy(row, row + w, current.begin());
+    for (int u = 1; u + 1 < w; ++u) {
+      if (std::isfinite(current[u])) continue;
       float sum = 0;
       int n = 0;
-      for (const auto& [dv, du] : {std::pair{-1, 0}, {1, 0}, {0, -1}, {0, 1}}) {
-        const float z = src.at<float>(v + dv, u + du);
+      for (const float z : {above[u], below[u], current[u - 1], current[u + 1]})
         if (std::isfinite(z)) sum += z, ++n;
-      }
-      if (n >= 3) depth.at<float>(v, u) = sum / float(n);
+      if (n >= 3) row[u] = sum / float(n);
     }
+    above.swap(current);
+  }
 }
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr ToOrganizedCloud(const cv::Mat& depth, const PinholeIntrinsics& K) {

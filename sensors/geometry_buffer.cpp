@@ -311,7 +311,10 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
           instance[p] = h.instance;
           cls[p] = static_cast<uint8_t>(h.cls);
           gt_material[p] = h.material;
-          normal_C[p] = R_CW * h.normal_W;
+          const Eigen::Vector3f& n = h.normal_W;  // R_CW n, spelled out: Eigen's product is a call here
+          normal_C[p] = {R_CW(0, 0) * n.x() + R_CW(0, 1) * n.y() + R_CW(0, 2) * n.z(),
+                         R_CW(1, 0) * n.x() + R_CW(1, 1) * n.y() + R_CW(1, 2) * n.z(),
+                         R_CW(2, 0) * n.x() + R_CW(2, 1) * n.y() + R_CW(2, 2) * n.z()};
           if (is_glass[h.material]) {
             any_glass = true;  // the pattern passes the pane: what is behind it is measured
             glass_valid[i] = -1;

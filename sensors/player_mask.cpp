@@ -1,7 +1,7 @@
 #include "sensors/player_mask.h"
 
 #include <cmath>
-#include <map>
+#include <vector>
 
 namespace etasim {
 
@@ -10,21 +10,25 @@ void ComputePlayerMask(const GeometryBuffer& g, const Scene& scene, const cv::Ma
   constexpr uint32_t kChannel = 21;
   const int w = g.width, h = g.height;
   player = cv::Mat::zeros(h, w, CV_8U);
-  // Player index by order of the people in the scene: 1..6 as the SDK's six slots.
-  std::map<InstanceId, uint8_t> slot;
+  // Player index by order of the people in the scene: 1..6 as the SDK's six slots. Flat
+  // tables by instance id: this runs on every pixel of every frame.
+  std::vector<uint8_t> slot(scene.instances.size(), 0);
+  bool any = false;
   for (size_t i = 0, k = 0; i < scene.instances.size(); ++i)
-    if (scene.instances[i].cls == SemanticClass::kPerson) slot[InstanceId(i)] = uint8_t(k++ % 6 + 1);
-  if (slot.empty()) return;
-  auto person_at = [&](int u, int v) -> InstanceId {
-    const size_t p = size_t(v) * w + u;
-    const InstanceId id = g.sensed_instance[p];
-    return slot.count(id) && !std::isnan(depth.at<float>(v, u)) && depth.at<float>(v, u) <= o.max_range ? id : 0;
-  };
-  std::map<InstanceId, int> count;
+    if (scene.instances[i].cls == SemanticClass::kPerson) slot[i] = uint8_t(k++ % 6 + 1), any = true;
+  if (!any) return;
+  std::vector<int> count(slot.size(), 0);
   std::vector<InstanceId> ids(size_t(w) * h, 0);
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u)
-      if (const InstanceId id = person_at(u, v)) ids[size_t(v) * w + u] = id, ++count[id];
+  for (int v = 0; v < h; ++v) {
+    const float* z = depth.ptr<float>(v);
+    const InstanceId* sensed = &g.sensed_instance[size_t(v) * w];
+    InstanceId* out = &ids[size_t(v) * w];
+    for (int u = 0; u < w; ++u) {
+      const InstanceId id = sensed[u];
+      // The comparison fails for NaN (no depth) as well.
+      if (id < slot.size() && slot[id] && double(z[u]) <= o.max_range) out[u] = id, ++count[id];
+    }
+  }
   const int min_pixels = static_cast<int>(o.min_pixels * double(w) * h / (640.0 * 480.0));
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {

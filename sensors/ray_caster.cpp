@@ -50,9 +50,11 @@ SceneGeometry::SceneGeometry(std::shared_ptr<const Scene> scene, int threads)
   rtcSetSceneBuildQuality(static_scene_.get(), RTC_BUILD_QUALITY_HIGH);
   for (const auto& m : scene_->static_meshes) {
     const unsigned id = AddTriangles(*device_, static_scene_.get(), m.mesh, MaskOf(*scene_, m.material));
-    if (id >= static_labels_.size()) static_labels_.resize(id + 1), static_normals_.resize(id + 1);
+    if (id >= static_labels_.size()) static_labels_.resize(id + 1), static_first_.resize(id + 1, 0);
     static_labels_[id] = {m.instance, m.cls, m.material};
-    static_normals_[id] = TriangleNormals(m.mesh);
+    static_first_[id] = static_cast<uint32_t>(static_normals_.size());
+    const auto normals = TriangleNormals(m.mesh);
+    static_normals_.insert(static_normals_.end(), normals.begin(), normals.end());
   }
   rtcCommitScene(static_scene_.get());
   device_->Check("building the static scene");
@@ -77,7 +79,11 @@ SceneGeometry::~SceneGeometry() {
   static_scene_.reset();
 }
 
-RayCaster::RayCaster(std::shared_ptr<const SceneGeometry> geometry) : geometry_(std::move(geometry)) {
+RayCaster::RayCaster(std::shared_ptr<const SceneGeometry> geometry)
+    : geometry_(std::move(geometry)),
+      static_labels_(geometry_->static_labels_.data()),
+      static_normals_(geometry_->static_normals_.data()),
+      static_first_(geometry_->static_first_.data()) {
   const EmbreeDevice& dev = geometry_->device();
   top_.reset(rtcNewScene(dev.get()));
   // Top level holds only a few instances; rebuilding it per tick is microseconds.

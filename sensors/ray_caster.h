@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -57,9 +58,11 @@ class SceneGeometry {
   std::unique_ptr<EmbreeDevice> device_;
   ScenePtr static_scene_;
   std::vector<Label> static_labels_;  ///< by geomID in the static scene
-  /// Unit normal of every static triangle by [geomID][primID]: a table lookup is cheaper than
-  /// normalising Embree's Ng for every ray.
-  std::vector<std::vector<Eigen::Vector3f>> static_normals_;
+  /// Unit normal of every static triangle, at static_first_[geomID] + primID: a table lookup
+  /// is cheaper than normalising Embree's Ng for every ray, and one flat table is one load
+  /// less per ray than a table per mesh.
+  std::vector<Eigen::Vector3f> static_normals_;
+  std::vector<uint32_t> static_first_;
   std::vector<ScenePtr> part_scenes_;
   std::vector<Part> parts_;
 };
@@ -99,8 +102,8 @@ class RayCaster {
     h.hit = true;
     const SceneGeometry::Label* l = nullptr;
     if (inst == static_instance_id_) {
-      l = &geometry_->static_labels_[geom];
-      h.normal_W = geometry_->static_normals_[geom][prim];
+      l = &static_labels_[geom];
+      h.normal_W = static_normals_[static_first_[geom] + prim];
     } else if (inst < part_of_instance_.size() && part_of_instance_[inst] >= 0) {
       // Part normals live in the part's frame: rotate them into the world.
       const int part = part_of_instance_[inst];
@@ -112,6 +115,10 @@ class RayCaster {
   }
 
   std::shared_ptr<const SceneGeometry> geometry_;
+  // The geometry's static tables, cached: Label() runs for every ray.
+  const SceneGeometry::Label* static_labels_ = nullptr;
+  const Eigen::Vector3f* static_normals_ = nullptr;
+  const uint32_t* static_first_ = nullptr;
   ScenePtr top_;
   unsigned static_instance_id_ = 0;
   std::vector<unsigned> part_instance_ids_;      ///< top-level geomID of each part
