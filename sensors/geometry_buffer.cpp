@@ -79,7 +79,10 @@ class SunBatch {
 
   void Add(int u, int v, size_t state_index) {
     const size_t p = size_t(v) * g_.width + u;
-    const Eigen::Vector3f dir = R_WC_ * rays_.Direction(u, v);
+    const Eigen::Vector3f c = rays_.Direction(u, v);  // R_WC c, spelled out: Eigen's product is a call here
+    const Eigen::Vector3f dir(R_WC_(0, 0) * c.x() + R_WC_(0, 1) * c.y() + R_WC_(0, 2) * c.z(),
+                              R_WC_(1, 0) * c.x() + R_WC_(1, 1) * c.y() + R_WC_(1, 2) * c.z(),
+                              R_WC_(2, 0) * c.x() + R_WC_(2, 1) * c.y() + R_WC_(2, 2) * c.z());
     const Eigen::Vector3f x = o_W_ + g_.range[p] * dir + 1e-4f * g_.sensed_normal_W[p];
     SetShadowRay(r_, n_, x, to_sun_, 1e-4f, 1e4f);
     pixel_[n_] = p;
@@ -143,29 +146,52 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
   // samples of the 8 blocks around it agree with its own (so shadow edges always refine).
   // States: 0 no surface facing the sun, 1 lit, 2 shaded.
   auto sun_of = [&](size_t p, uint8_t state) { return state == 1 ? e * g.sensed_normal_W[p].dot(to_sun) : 0.0f; };
-  auto certain = [&](const std::vector<uint8_t>& states, int bw, int bh, int bx, int by, int size) {
+  const int bw4 = (w + 3) / 4, bh4 = (h + 3) / 4, bw2 = (w + 1) / 2, bh2 = (h + 1) / 2;
+  // Which pixels face the sun, and which blocks are one surface facing it ("whole": all their
+  // pixels inside the image face the sun and share the top-left pixel's instance), computed
+  // once: the refinement asks for every block and pixel more than once.
+  std::vector<uint8_t> facing(g.size()), whole2(size_t(bw2) * bh2), whole4(size_t(bw4) * bh4);
+  tbb::parallel_for(Rows(0, bh2), [&](const Rows& rows) {
+    for (int by = rows.begin(); by < rows.end(); ++by) {
+      for (int v = 2 * by; v < std::min(h, 2 * by + 2); ++v)
+        for (int u = 0; u < w; ++u) facing[size_t(v) * w + u] = faces_sun(size_t(v) * w + u);
+      for (int bx = 0; bx < bw2; ++bx) {
+        const size_t p0 = size_t(2 * by) * w + 2 * bx;
+        bool all = true;
+        for (int v = 2 * by; v < std::min(h, 2 * by + 2); ++v)
+          for (int u = 2 * bx; u < std::min(w, 2 * bx + 2); ++u) {
+            const size_t p = size_t(v) * w + u;
+            all = all && facing[p] && g.sensed_instance[p] == g.sensed_instance[p0];
+          }
+        whole2[size_t(by) * bw2 + bx] = all;
+      }
+    }
+  });
+  for (int by = 0; by < bh4; ++by)
+    for (int bx = 0; bx < bw4; ++bx) {
+      const size_t p0 = size_t(4 * by) * w + 4 * bx;
+      bool all = true;
+      for (int cy = 2 * by; cy < std::min(bh2, 2 * by + 2); ++cy)
+        for (int cx = 2 * bx; cx < std::min(bw2, 2 * bx + 2); ++cx)
+          all = all && whole2[size_t(cy) * bw2 + cx] && g.sensed_instance[size_t(2 * cy) * w + 2 * cx] == g.sensed_instance[p0];
+      whole4[size_t(by) * bw4 + bx] = all;
+    }
+  auto certain = [&](const std::vector<uint8_t>& states, const std::vector<uint8_t>& whole, int bw, int bh, int bx, int by) {
     const uint8_t s = states[size_t(by) * bw + bx];
-    if (s == 0) return false;
+    if (s == 0 || !whole[size_t(by) * bw + bx]) return false;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const int nx = bx + dx, ny = by + dy;
         if (nx >= 0 && ny >= 0 && nx < bw && ny < bh && states[size_t(ny) * bw + nx] != s) return false;
       }
-    const size_t p0 = size_t(by * size) * w + bx * size;
-    for (int v = by * size; v < std::min(h, (by + 1) * size); ++v)
-      for (int u = bx * size; u < std::min(w, (bx + 1) * size); ++u) {
-        const size_t p = size_t(v) * w + u;
-        if (!faces_sun(p) || g.sensed_instance[p] != g.sensed_instance[p0]) return false;
-      }
     return true;
   };
-  const int bw4 = (w + 3) / 4, bh4 = (h + 3) / 4, bw2 = (w + 1) / 2, bh2 = (h + 1) / 2;
   std::vector<uint8_t> s4(size_t(bw4) * bh4, 0), s2(size_t(bw2) * bh2, 0);
   tbb::parallel_for(Rows(0, bh4), [&](const Rows& rows) {
     SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, s4.data());
     for (int by = rows.begin(); by < rows.end(); ++by)
       for (int bx = 0; bx < bw4; ++bx) {
-        if (faces_sun(size_t(4 * by) * w + 4 * bx)) batch.Add(4 * bx, 4 * by, size_t(by) * bw4 + bx);
+        if (facing[size_t(4 * by) * w + 4 * bx]) batch.Add(4 * bx, 4 * by, size_t(by) * bw4 + bx);
       }
   });
   // 2x2 states: inherited inside certain 4x4 blocks, sampled elsewhere.
@@ -173,7 +199,7 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
     SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, s2.data());
     for (int by = rows.begin(); by < rows.end(); ++by)
       for (int bx = 0; bx < bw4; ++bx) {
-        const bool sure = certain(s4, bw4, bh4, bx, by, 4);
+        const bool sure = certain(s4, whole4, bw4, bh4, bx, by);
         const uint8_t s = s4[size_t(by) * bw4 + bx];
         for (int k = 0; k < 4; ++k) {
           const int cx = 2 * bx + k % 2, cy = 2 * by + k / 2;
@@ -185,7 +211,7 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
           } else if (sure) {
             s2[slot] = s;
             g.sun[p] = sun_of(p, s);
-          } else if (faces_sun(p)) {
+          } else if (facing[p]) {
             batch.Add(2 * cx, 2 * cy, slot);
           }
         }
@@ -196,13 +222,13 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
     SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, nullptr);
     for (int by = rows.begin(); by < rows.end(); ++by)
       for (int bx = 0; bx < bw2; ++bx) {
-        const bool sure = certain(s2, bw2, bh2, bx, by, 2);
+        const bool sure = certain(s2, whole2, bw2, bh2, bx, by);
         const uint8_t s = s2[size_t(by) * bw2 + bx];
         for (int k = 1; k < 4; ++k) {
           const int u = 2 * bx + k % 2, v = 2 * by + k / 2;
           if (u >= w || v >= h) continue;
           const size_t p = size_t(v) * w + u;
-          if (!faces_sun(p)) continue;
+          if (!facing[p]) continue;
           if (sure)
             g.sun[p] = sun_of(p, s);
           else
