@@ -1,6 +1,7 @@
 #include "sim/trial_runner.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 
@@ -81,10 +82,20 @@ std::vector<TrialOutcome> RunTrials(const TrialPlan& plan, Progress* progress) {
   std::vector<TrialOutcome> out(size_t(plan.walkers));
   TrialSetup setup = plan.setup;
   setup.scenario = &plan.scenario;
+  // With at least as many walkers as threads, each walker runs on one thread: its frames' row
+  // loops then stay in that core's cache instead of being stolen by the thread of another
+  // walker (which also made a walker's measured time include work of others).
+  const bool one_thread_each = plan.walkers >= tbb::this_task_arena::max_concurrency();
   tbb::parallel_for(0, plan.walkers, [&](int i) {
     TrialSetup s = setup;
     if (i == 0) s.snapshots = 6;
-    out[size_t(i)] = RunTrial(s, i, SeedsOf(plan.seed, plan.scenario.sha256, plan.device_name, i));
+    auto run = [&] { out[size_t(i)] = RunTrial(s, i, SeedsOf(plan.seed, plan.scenario.sha256, plan.device_name, i)); };
+    if (one_thread_each) {
+      tbb::task_arena single(1);
+      single.execute(run);
+    } else {
+      run();
+    }
     if (progress) progress->Advance();
   });
   return out;
