@@ -223,7 +223,7 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
 
   // 5. People from the player mask (seed 000 section 3.2.4: the Kinect SDK's human index).
   std::map<int, std::vector<int>> people;
-  if (o.use_player_mask && !f.player.empty()) {
+  if (o.use_player_mask && !f.player.empty() && cv::countNonZero(f.player) > 0) {
     for (int v = 0; v < H; ++v)
       for (int u = 0; u < W; ++u) {
         int id = 0;
@@ -312,9 +312,12 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
     int beyond = 0, floor = 0;
     const double far = std::min(o.warning.far_max, 3.8);
     if (edge > 0.3 && edge < far - 0.5) {
+      std::vector<float> xs(static_cast<size_t>(W)), ys(static_cast<size_t>(H));  // the rays' parts, once per column and row
+      for (int u = 0; u < W; ++u) xs[size_t(u)] = float((u - K.cx) / K.fx);
+      for (int v = 0; v < H; ++v) ys[size_t(v)] = float((v - K.cy) / K.fy);
       for (int v = 0; v < H; ++v)
         for (int u = 0; u < W; ++u) {
-          const Eigen::Vector3f ray(float((u - K.cx) / K.fx), float((v - K.cy) / K.fy), 1.0f);
+          const Eigen::Vector3f ray(xs[size_t(u)], ys[size_t(v)], 1.0f);
           const float denom = gc.head<3>().dot(ray);
           if (denom >= 0) continue;  // this pixel's ray never meets the floor
           const float t = -gc[3] / denom;  // the floor's depth along this pixel's ray

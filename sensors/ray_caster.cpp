@@ -83,26 +83,26 @@ RayCaster::RayCaster(std::shared_ptr<const SceneGeometry> geometry)
     : geometry_(std::move(geometry)),
       static_labels_(geometry_->static_labels_.data()),
       static_normals_(geometry_->static_normals_.data()),
-      static_first_(geometry_->static_first_.data()) {
+      static_first_(geometry_->static_first_.data()),
+      static_(geometry_->static_scene_.get()) {
   const EmbreeDevice& dev = geometry_->device();
-  top_.reset(rtcNewScene(dev.get()));
-  // Top level holds only a few instances; rebuilding it per tick is microseconds.
-  rtcSetSceneFlags(top_.get(), RTC_SCENE_FLAG_DYNAMIC);
-  rtcSetSceneBuildQuality(top_.get(), RTC_BUILD_QUALITY_LOW);
-  auto add_instance = [&](RTCScene child) {
+  if (geometry_->parts_.empty()) {
+    SetTime(0.0);
+    return;
+  }
+  people_.reset(rtcNewScene(dev.get()));
+  // It holds only a few instances; rebuilding it per tick is microseconds.
+  rtcSetSceneFlags(people_.get(), RTC_SCENE_FLAG_DYNAMIC);
+  rtcSetSceneBuildQuality(people_.get(), RTC_BUILD_QUALITY_LOW);
+  for (size_t i = 0; i < geometry_->parts_.size(); ++i) {
     RTCGeometry g = rtcNewGeometry(dev.get(), RTC_GEOMETRY_TYPE_INSTANCE);
-    rtcSetGeometryInstancedScene(g, child);
+    rtcSetGeometryInstancedScene(g, geometry_->parts_[i].scene);
     const float identity[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
     rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, identity);
     rtcCommitGeometry(g);
-    const unsigned id = rtcAttachGeometry(top_.get(), g);
+    const unsigned id = rtcAttachGeometry(people_.get(), g);
     instances_.emplace_back(g);
     dev.Check("creating an instance");
-    return id;
-  };
-  static_instance_id_ = add_instance(geometry_->static_scene_.get());
-  for (size_t i = 0; i < geometry_->parts_.size(); ++i) {
-    const unsigned id = add_instance(geometry_->parts_[i].scene);
     part_instance_ids_.push_back(id);
     if (id >= part_of_instance_.size()) part_of_instance_.resize(id + 1, -1);
     part_of_instance_[id] = static_cast<int>(i);
@@ -113,11 +113,12 @@ RayCaster::RayCaster(std::shared_ptr<const SceneGeometry> geometry)
 
 RayCaster::~RayCaster() {
   instances_.clear();
-  top_.reset();
+  people_.reset();
 }
 
 void RayCaster::SetTime(double t) {
   time_ = t;
+  if (!people_) return;
   const Scene& scene = geometry_->scene();
   std::vector<Eigen::Isometry3f> poses;
   size_t next = 0;
@@ -125,21 +126,24 @@ void RayCaster::SetTime(double t) {
     scene.actors[a]->PartPoses(t, poses);
     for (size_t p = 0; p < poses.size(); ++p, ++next) {
       const Eigen::Matrix4f M = poses[p].matrix();  // column-major: exactly Embree's 3x4 layout + row 4
-      RTCGeometry g = rtcGetGeometry(top_.get(), part_instance_ids_[next]);
+      RTCGeometry g = rtcGetGeometry(people_.get(), part_instance_ids_[next]);
       rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, M.data());
       rtcCommitGeometry(g);
       part_rotation_[next] = poses[p].linear();
     }
   }
-  rtcCommitScene(top_.get());
+  rtcCommitScene(people_.get());
   geometry_->device().Check("updating actor poses");
 }
 
+// Every query: the static BVH first, then the people, bounded by the static answer (Embree
+// only reports hits nearer than tfar, so the nearer of the two wins).
 void RayCaster::Intersect16(const int* valid, RTCRayHit16& rayhit) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  rtcIntersect16(valid, top_.get(), &ctx, &rayhit);
+  rtcIntersect16(valid, static_, &ctx, &rayhit);
+  if (people_) rtcIntersect16(valid, people_.get(), &ctx, &rayhit);
 }
 
 void RayCaster::Occluded16(const int* valid, RTCRay16& ray) const {
@@ -148,7 +152,12 @@ void RayCaster::Occluded16(const int* valid, RTCRay16& ray) const {
   // Keep the default (incoherent) traversal here: Embree 3.13.5's coherent packet path never
   // returned on shadow packets from a wall towards the projector (seen on the default
   // scenario; the same rays as single rays or incoherent packets finish in microseconds).
-  rtcOccluded16(valid, top_.get(), &ctx, &ray);
+  rtcOccluded16(valid, static_, &ctx, &ray);
+  if (!people_) return;
+  alignas(64) int open[16];
+  bool any = false;
+  for (int i = 0; i < 16; ++i) any |= (open[i] = valid[i] && ray.tfar[i] >= 0 ? -1 : 0) != 0;
+  if (any) rtcOccluded16(open, people_.get(), &ctx, &ray);
 }
 
 HitRecord RayCaster::Cast(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, float tfar,
@@ -162,7 +171,8 @@ HitRecord RayCaster::Cast(const Eigen::Vector3f& o, const Eigen::Vector3f& d, fl
   rh.ray.mask = mask, rh.ray.flags = 0, rh.ray.time = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(top_.get(), &ctx, &rh);
+  rtcIntersect1(static_, &ctx, &rh);
+  if (people_) rtcIntersect1(people_.get(), &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
   HitRecord h = Label(rh.hit.instID[0], rh.hit.geomID, rh.hit.primID);
   h.t = rh.ray.tfar;
@@ -178,7 +188,8 @@ bool RayCaster::Occluded(const Eigen::Vector3f& o, const Eigen::Vector3f& d, flo
   r.dir_x = d.x(), r.dir_y = d.y(), r.dir_z = d.z();
   r.tnear = tnear, r.tfar = tfar;
   r.mask = mask, r.flags = 0, r.time = 0;
-  rtcOccluded1(top_.get(), &ctx, &r);
+  rtcOccluded1(static_, &ctx, &r);
+  if (r.tfar >= 0 && people_) rtcOccluded1(people_.get(), &ctx, &r);
   return r.tfar < 0;  // Embree sets tfar = -inf on occlusion
 }
 

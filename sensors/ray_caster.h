@@ -1,9 +1,11 @@
 #pragma once
 // Ray casting of a Scene with Embree 3. SceneGeometry holds what never changes (the static
-// meshes in one BVH, each actor part in its own); a RayCaster instances them into a small
-// top-level scene and moves the actor instances with SetTime(), so people walk without any
-// rebuild of the static BVH. RayCasters are cheap: one per thread or walker shares one
-// SceneGeometry.
+// meshes in one BVH, each actor part in its own); a RayCaster instances the actor parts into a
+// small scene of its own and moves them with SetTime(), so people walk without any rebuild of
+// the static BVH. A query runs against the static BVH directly, then against the people with
+// the static answer as its bound: an instance of the static scene in a top-level scene cost
+// 30 % more per primary packet (measured on the default corridor). RayCasters are cheap: one
+// per thread or walker shares one SceneGeometry.
 
 #include <embree3/rtcore.h>
 
@@ -101,7 +103,7 @@ class RayCaster {
     HitRecord h;
     h.hit = true;
     const SceneGeometry::Label* l = nullptr;
-    if (inst == static_instance_id_) {
+    if (inst == RTC_INVALID_GEOMETRY_ID) {  // static meshes are not instanced
       l = &static_labels_[geom];
       h.normal_W = static_normals_[static_first_[geom] + prim];
     } else if (inst < part_of_instance_.size() && part_of_instance_[inst] >= 0) {
@@ -119,10 +121,10 @@ class RayCaster {
   const SceneGeometry::Label* static_labels_ = nullptr;
   const Eigen::Vector3f* static_normals_ = nullptr;
   const uint32_t* static_first_ = nullptr;
-  ScenePtr top_;
-  unsigned static_instance_id_ = 0;
-  std::vector<unsigned> part_instance_ids_;      ///< top-level geomID of each part
-  std::vector<int> part_of_instance_;            ///< top-level geomID -> part index, -1 = static
+  RTCScene static_ = nullptr;  ///< the geometry's static BVH
+  ScenePtr people_;            ///< instances of the actor parts, posed by SetTime()
+  std::vector<unsigned> part_instance_ids_;      ///< geomID of each part in people_
+  std::vector<int> part_of_instance_;            ///< geomID in people_ -> part index
   std::vector<Eigen::Matrix3f> part_rotation_;   ///< current rotation of each part, for normals
   std::vector<GeometryPtr> instances_;
   double time_ = -1.0;
