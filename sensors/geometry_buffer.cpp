@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "scenes/rotate3.h"
+
 namespace etasim {
 namespace {
 
@@ -79,10 +81,7 @@ class SunBatch {
 
   void Add(int u, int v, size_t state_index) {
     const size_t p = size_t(v) * g_.width + u;
-    const Eigen::Vector3f c = rays_.Direction(u, v);  // R_WC c, spelled out: Eigen's product is a call here
-    const Eigen::Vector3f dir(R_WC_(0, 0) * c.x() + R_WC_(0, 1) * c.y() + R_WC_(0, 2) * c.z(),
-                              R_WC_(1, 0) * c.x() + R_WC_(1, 1) * c.y() + R_WC_(1, 2) * c.z(),
-                              R_WC_(2, 0) * c.x() + R_WC_(2, 1) * c.y() + R_WC_(2, 2) * c.z());
+    const Eigen::Vector3f dir = Rotate3(R_WC_, rays_.Direction(u, v));
     const Eigen::Vector3f x = o_W_ + g_.range[p] * dir + 1e-4f * g_.sensed_normal_W[p];
     SetShadowRay(r_, n_, x, to_sun_, 1e-4f, 1e4f);
     pixel_[n_] = p;
@@ -337,10 +336,7 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
           instance[p] = h.instance;
           cls[p] = static_cast<uint8_t>(h.cls);
           gt_material[p] = h.material;
-          const Eigen::Vector3f& n = h.normal_W;  // R_CW n, spelled out: Eigen's product is a call here
-          normal_C[p] = {R_CW(0, 0) * n.x() + R_CW(0, 1) * n.y() + R_CW(0, 2) * n.z(),
-                         R_CW(1, 0) * n.x() + R_CW(1, 1) * n.y() + R_CW(1, 2) * n.z(),
-                         R_CW(2, 0) * n.x() + R_CW(2, 1) * n.y() + R_CW(2, 2) * n.z()};
+          normal_C[p] = Rotate3(R_CW, h.normal_W);
           if (is_glass[h.material]) {
             any_glass = true;  // the pattern passes the pane: what is behind it is measured
             glass_valid[i] = -1;

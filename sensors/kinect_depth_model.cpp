@@ -8,6 +8,8 @@
 #include <limits>
 #include <numbers>
 
+#include "sensors/fast_math.h"
+
 namespace etasim {
 namespace {
 
@@ -19,21 +21,6 @@ const float kNaN = std::numeric_limits<float>::quiet_NaN();
 enum Channel : uint32_t { kPixel = 1, kLattice = 2, kEdge = 4, kGrazing = 6 };
 
 using RowRange = tbb::blocked_range<int>;
-
-// Round to nearest, ties to even: std::nearbyint's value in the default rounding mode,
-// without its libm call (which saves and restores the FP environment, on every pixel).
-// Adding 1.5 * 2^23 leaves no fraction bits for |x| < 2^22, so the addition rounds; without
-// -ffast-math the compiler may not fold (x + m) - m back to x.
-inline float RoundNearestEven(float x) {
-  constexpr float kMagic = 12582912.0f;  // 1.5 * 2^23
-  if (!(std::abs(x) < 4194304.0f)) return std::nearbyint(x);
-  return (x + kMagic) - kMagic;
-}
-
-// acos to ~7e-5 rad (Abramowitz & Stegun 4.4.45), for x in [0, 1].
-inline float FastAcos(float x) {
-  return std::sqrt(1.0f - x) * (1.5707288f + x * (-0.2121144f + x * (0.0742610f - 0.0187293f * x)));
-}
 
 // Marks every pixel within `r` (Chebyshev distance) of a flagged pixel. Rows are dilated by
 // runs, then each output row ORs the 2r+1 dilated rows around it, 64 pixels per word.

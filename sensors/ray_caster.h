@@ -16,6 +16,7 @@
 #include <memory>
 #include <vector>
 
+#include "scenes/rotate3.h"
 #include "scenes/scene.h"
 #include "sensors/embree_device.h"
 
@@ -110,7 +111,7 @@ class RayCaster {
       // Part normals live in the part's frame: rotate them into the world.
       const int part = part_of_instance_[inst];
       l = &geometry_->parts_[part].label;
-      h.normal_W = part_rotation_[part] * geometry_->parts_[part].normals[prim];
+      h.normal_W = Rotate3(part_rotation_[part], geometry_->parts_[part].normals[prim]);
     }
     if (l) h.instance = l->instance, h.cls = l->cls, h.material = l->material;
     return h;
