@@ -226,48 +226,54 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
   // half a window of a disparity jump take the dominant surface, a mix, or drop out.
   const int r = o.window_px / 2;
   const float jump = static_cast<float>(o.edge_jump_px);
-  const std::vector<float>& disp = S.disp;
   S.sat.resize(size_t(w + 1) * (h + 1));
-  for (int u = 0; u <= w; ++u) S.sat[u] = 0;
+  uint32_t* const sat_w = S.sat.data();
+  for (int u = 0; u <= w; ++u) sat_w[u] = 0;
   for (int v = 0; v < h; ++v) {
     uint32_t row_sum = 0;
-    S.sat[size_t(v + 1) * (w + 1)] = 0;
+    const uint32_t* above = sat_w + size_t(v) * (w + 1);
+    uint32_t* row = sat_w + size_t(v + 1) * (w + 1);
+    row[0] = 0;
     for (int u = 0; u < w; ++u) {
-      row_sum += !std::isnan(disp[size_t(v) * w + u]);
-      S.sat[size_t(v + 1) * (w + 1) + u + 1] = S.sat[size_t(v) * (w + 1) + u + 1] + row_sum;
+      row_sum += !std::isnan(disp_p[size_t(v) * w + u]);
+      row[u + 1] = above[u + 1] + row_sum;
     }
   }
+  uint8_t* const band_p = S.band.data();
   tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
     for (int v = rows.begin(); v < rows.end(); ++v)
       for (int u = 0; u < w; ++u) {
         const size_t p = size_t(v) * w + u;
-        const float d = disp[p];
-        auto jumps = [&](size_t q) { return !std::isnan(disp[q]) && std::abs(d - disp[q]) > jump; };
-        S.band[p] = !std::isnan(d) && ((u + 1 < w && jumps(p + 1)) || (v + 1 < h && jumps(p + w)));
+        const float d = disp_p[p];
+        auto jumps = [&](size_t q) { return !std::isnan(disp_p[q]) && std::abs(d - disp_p[q]) > jump; };
+        band_p[p] = !std::isnan(d) && ((u + 1 < w && jumps(p + 1)) || (v + 1 < h && jumps(p + w)));
       }
   });
   Dilate(S.band, S.band_bits, w, h, r);
   S.disp2 = S.disp;
   const int stride = r >= 2 ? 2 : 1;  // sample the window on a stride-2 lattice: 25 of 81 taps
+  const double min_fill = o.min_window_fill;
+  const uint32_t* const sat_p = sat_w;
+  float* const disp2_w = S.disp2.data();
   tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
     for (int v = rows.begin(); v < rows.end(); ++v)
       for (int u = 0; u < w; ++u) {
         const size_t p = size_t(v) * w + u;
-        const float d = disp[p];
+        const float d = disp_p[p];
         if (std::isnan(d)) continue;
         const int u0 = std::max(0, u - r), u1 = std::min(w, u + r + 1), v0 = std::max(0, v - r), v1 = std::min(h, v + r + 1);
-        const auto at = [&](int uu, int vv) { return S.sat[size_t(vv) * (w + 1) + uu]; };
+        const auto at = [&](int uu, int vv) { return sat_p[size_t(vv) * (w + 1) + uu]; };
         const uint32_t filled = at(u1, v1) - at(u0, v1) - at(u1, v0) + at(u0, v0);
-        if (filled < o.min_window_fill * double((u1 - u0) * (v1 - v0))) {
-          S.disp2[p] = kNaN;  // too few dots in the window: hole
+        if (filled < min_fill * double((u1 - u0) * (v1 - v0))) {
+          disp2_w[p] = kNaN;  // too few dots in the window: hole
           continue;
         }
-        if (!S.band[p]) continue;
+        if (!band_p[p]) continue;
         int valid = 0, own = 0;
         float other_sum = 0;
         for (int vv = v0 + (v - v0) % stride; vv < v1; vv += stride)
           for (int uu = u0 + (u - u0) % stride; uu < u1; uu += stride) {
-            const float e = disp[size_t(vv) * w + uu];
+            const float e = disp_p[size_t(vv) * w + uu];
             if (std::isnan(e)) continue;
             ++valid;
             if (std::abs(e - d) <= 0.5f * jump) ++own;
@@ -277,11 +283,11 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
         if (f_own >= 0.65f) continue;
         const float other = other_sum / float(valid - own);
         if (f_own <= 0.35f) {
-          S.disp2[p] = other;  // the window locks on the dominant surface: the edge moves
+          disp2_w[p] = other;  // the window locks on the dominant surface: the edge moves
         } else if (rng.Uniform(p, kEdge) < 0.5f) {
-          S.disp2[p] = kNaN;  // ambiguous match rejected
+          disp2_w[p] = kNaN;  // ambiguous match rejected
         } else {
-          S.disp2[p] = f_own * d + (1 - f_own) * other;  // mixed ("flying") pixel
+          disp2_w[p] = f_own * d + (1 - f_own) * other;  // mixed ("flying") pixel
         }
       }
   });
