@@ -395,7 +395,7 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
   auto mask_of = [&](const std::vector<int>& idx) {
     cv::Mat m = cv::Mat::zeros(H, W, CV_8U);
     for (int k : idx) m.ptr<uint8_t>()[k] = 255;
-    return UpsampleNearest(m, ds);
+    return ds == 1 ? m : UpsampleNearest(m, ds);  // m owns its pixels: no copy needed
   };
   const int min_points = std::max(1, int(std::lround(o.min_obstacle_points * scale)));
   for (const auto& c : clusters) {
