@@ -38,7 +38,9 @@ void KinectV1::CastGeometry(const RayCaster& caster, const Eigen::Isometry3d& X_
 
 Frame KinectV1::Capture(const RayCaster& caster, const MountedCamera& camera, const Eigen::Isometry3d& X_WB, double t,
                         uint64_t frame_index) const {
-  GeometryBuffer g;
+  // One buffer per thread, reused: allocating (and zero-filling) its ~4 MB every frame cost
+  // more than some of the stages that fill it. Every pass overwrites what it reads.
+  thread_local GeometryBuffer g;
   CastGeometry(caster, camera.X_WC, g);
   Frame f;
   SensorFrame& obs = f.observed;
