@@ -58,6 +58,55 @@ TEST(RayCaster, MovesPeopleWithoutRebuildingAndRotatesTheirNormals) {
   EXPECT_NEAR(caster.Cast({0, 0, 1.2f}, {0, 1, 0}, 0, 100).t, 5.89, 0.03);
 }
 
+// Queries run on the static BVH, then on the people bounded by the static answer: the nearer
+// surface must win either way round, in single rays and in packets.
+TEST(RayCaster, TheNearerOfAPersonAndAWallWinsInRaysAndPackets) {
+  for (const float wall : {1.5f, 5.0f}) {
+    auto scene = test::WallScene(wall);
+    PersonSpec spec;
+    spec.path = {{0.0, 3.0}, {0.0, 3.5}};
+    spec.speed = 0.1;
+    const InstanceId id = scene->AddInstance(SemanticClass::kPerson, "person_0", true);
+    const MaterialId m = *scene->materials.Find("skin");
+    scene->actors.push_back(std::make_unique<Person>(id, spec, scene->floor, m, m, m));
+    RayCaster caster(std::make_shared<SceneGeometry>(scene));
+    caster.SetTime(0.0);
+    const bool person_first = wall > 3.0f;
+    const HitRecord h = caster.Cast({0, 0, 1.2f}, {0, 1, 0}, 0, 100);
+    ASSERT_TRUE(h.hit) << wall;
+    EXPECT_EQ(h.cls, person_first ? SemanticClass::kPerson : SemanticClass::kWall) << wall;
+    EXPECT_NEAR(h.t, person_first ? 3.0 - 0.11 : wall, 0.03) << wall;
+    // Occlusion up to just before the person: only the near wall blocks it.
+    EXPECT_EQ(caster.Occluded({0, 0, 1.2f}, {0, 1, 0}, 0, 2.5f), !person_first) << wall;
+    EXPECT_TRUE(caster.Occluded({0, 0, 1.2f}, {0, 1, 0}, 0, 100)) << wall;
+
+    alignas(64) RTCRayHit16 rh;
+    alignas(64) RTCRay16 shadow;
+    alignas(64) int valid[16];
+    for (int i = 0; i < 16; ++i) {
+      valid[i] = -1;
+      rh.ray.org_x[i] = 0.01f * (i - 8), rh.ray.org_y[i] = 0, rh.ray.org_z[i] = 1.2f;
+      rh.ray.dir_x[i] = 0, rh.ray.dir_y[i] = 1, rh.ray.dir_z[i] = 0;
+      rh.ray.tnear[i] = 0, rh.ray.tfar[i] = 100, rh.ray.mask[i] = kMaskAll, rh.ray.flags[i] = 0, rh.ray.time[i] = 0;
+      rh.ray.id[i] = unsigned(i);
+      rh.hit.geomID[i] = rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+      shadow.org_x[i] = rh.ray.org_x[i], shadow.org_y[i] = 0, shadow.org_z[i] = 1.2f;
+      shadow.dir_x[i] = 0, shadow.dir_y[i] = 1, shadow.dir_z[i] = 0;
+      shadow.tnear[i] = 0, shadow.tfar[i] = i < 8 ? 2.5f : 100.0f, shadow.mask[i] = kMaskOpaque, shadow.flags[i] = 0;
+      shadow.time[i] = 0, shadow.id[i] = unsigned(i);
+    }
+    caster.Intersect16(valid, rh);
+    caster.Occluded16(valid, shadow);
+    for (int i = 0; i < 16; ++i) {
+      const HitRecord p = caster.Decode(rh, i);
+      ASSERT_TRUE(p.hit) << wall << " lane " << i;
+      EXPECT_EQ(p.cls, h.cls) << wall << " lane " << i;
+      EXPECT_NEAR(p.t, h.t, 0.03) << wall << " lane " << i;
+      EXPECT_EQ(shadow.tfar[i] < 0, i < 8 ? !person_first : true) << wall << " lane " << i;
+    }
+  }
+}
+
 TEST(RayCaster, EmbreeErrorsBecomeExceptions) {
   EmbreeDevice device;
   RTCScene s = rtcNewScene(device.get());
