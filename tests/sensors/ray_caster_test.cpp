@@ -8,6 +8,17 @@
 namespace etasim {
 namespace {
 
+// A person walking along x = 0 from y0 to y1 at `speed` m/s; returns its instance.
+InstanceId AddWalkingPerson(Scene& scene, double y0, double y1, double speed) {
+  PersonSpec spec;
+  spec.path = {{0.0, y0}, {0.0, y1}};
+  spec.speed = speed;
+  const InstanceId id = scene.AddInstance(SemanticClass::kPerson, "person_0", true);
+  const MaterialId m = *scene.materials.Find("skin");
+  scene.actors.push_back(std::make_unique<Person>(id, spec, scene.floor, m, m, m));
+  return id;
+}
+
 TEST(RayCaster, HitsAWallAtItsDistanceWithLabels) {
   auto scene = test::WallScene(2.0);
   RayCaster caster(std::make_shared<SceneGeometry>(scene));
@@ -33,12 +44,7 @@ TEST(RayCaster, GlassHasItsOwnMask) {
 
 TEST(RayCaster, MovesPeopleWithoutRebuildingAndRotatesTheirNormals) {
   auto scene = test::EmptyScene();
-  PersonSpec spec;
-  spec.path = {{0.0, 2.0}, {0.0, 10.0}};
-  spec.speed = 1.0;
-  const InstanceId id = scene->AddInstance(SemanticClass::kPerson, "person_0", true);
-  const MaterialId m = *scene->materials.Find("skin");
-  scene->actors.push_back(std::make_unique<Person>(id, spec, scene->floor, m, m, m));
+  const InstanceId id = AddWalkingPerson(*scene, 2.0, 10.0, 1.0);
   auto geometry = std::make_shared<SceneGeometry>(scene);
   RayCaster caster(geometry);
   for (double t : {0.0, 1.5, 4.0}) {
@@ -63,12 +69,7 @@ TEST(RayCaster, MovesPeopleWithoutRebuildingAndRotatesTheirNormals) {
 TEST(RayCaster, TheNearerOfAPersonAndAWallWinsInRaysAndPackets) {
   for (const float wall : {1.5f, 5.0f}) {
     auto scene = test::WallScene(wall);
-    PersonSpec spec;
-    spec.path = {{0.0, 3.0}, {0.0, 3.5}};
-    spec.speed = 0.1;
-    const InstanceId id = scene->AddInstance(SemanticClass::kPerson, "person_0", true);
-    const MaterialId m = *scene->materials.Find("skin");
-    scene->actors.push_back(std::make_unique<Person>(id, spec, scene->floor, m, m, m));
+    AddWalkingPerson(*scene, 3.0, 3.5, 0.1);
     RayCaster caster(std::make_shared<SceneGeometry>(scene));
     caster.SetTime(0.0);
     const bool person_first = wall > 3.0f;
