@@ -117,6 +117,12 @@ class SunBatch {
   int n_ = 0;
 };
 
+// Working memory of the sun pass, reused across frames by each thread.
+struct SunScratch {
+  std::vector<uint8_t> facing, whole2, whole4, s4, s2;
+  std::vector<float> n_dot_sun;
+};
+
 void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isometry3d& X_WC,
              const GeometryPassOptions& opt, GeometryBuffer& g) {
   const bool adaptive = opt.adaptive_sun;
@@ -127,15 +133,34 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
   const Eigen::Matrix3f R_WC = X_WC.linear().cast<float>();
   const Eigen::Vector3f o_W = X_WC.translation().cast<float>();
   const int w = g.width, h = g.height;
-  auto faces_sun = [&](size_t p) {
-    return g.range[p] > 0 && g.depth[p] >= zlo && g.depth[p] <= zhi && g.sensed_normal_W[p].dot(to_sun) > 0;
-  };
+  // Raw pointers: the per-pixel loops store bytes, and through the buffer's vectors every
+  // such store would make the compiler reload each vector's data pointer.
+  const float* const range = g.range.data();
+  const float* const depth = g.depth.data();
+  const Eigen::Vector3f* const normal = g.sensed_normal_W.data();
+  const InstanceId* const inst = g.sensed_instance.data();
+  float* const sun = g.sun.data();
+  // The lambdas below run on TBB's threads: they must use the pointers taken here, never S
+  // (each thread has its own).
+  thread_local SunScratch S;
+  S.facing.resize(g.size()), S.n_dot_sun.resize(g.size());
+  uint8_t* const facing = S.facing.data();
+  float* const nd = S.n_dot_sun.data();
+  // Which pixels face the sun (a surface in the depth range whose normal has n.s > 0), and
+  // their n.s (the same expression SunBatch uses, so the same floats).
+  tbb::parallel_for(Rows(0, h), [&](const Rows& rows) {
+    for (size_t p = size_t(rows.begin()) * w; p < size_t(rows.end()) * w; ++p) {
+      const float d = normal[p].dot(to_sun);
+      nd[p] = d;
+      facing[p] = range[p] > 0 && depth[p] >= zlo && depth[p] <= zhi && d > 0;
+    }
+  });
   if (!adaptive) {
     tbb::parallel_for(Rows(0, h), [&](const Rows& rows) {
       SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, nullptr);
       for (int v = rows.begin(); v < rows.end(); ++v)
         for (int u = 0; u < w; ++u)
-          if (faces_sun(size_t(v) * w + u)) batch.Add(u, v, 0);
+          if (facing[size_t(v) * w + u]) batch.Add(u, v, 0);
     });
     return;
   }
@@ -144,24 +169,25 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
   // answer is not. A block is certain when its pixels are one surface facing the sun and the
   // samples of the 8 blocks around it agree with its own (so shadow edges always refine).
   // States: 0 no surface facing the sun, 1 lit, 2 shaded.
-  auto sun_of = [&](size_t p, uint8_t state) { return state == 1 ? e * g.sensed_normal_W[p].dot(to_sun) : 0.0f; };
+  auto sun_of = [&](size_t p, uint8_t state) { return state == 1 ? e * nd[p] : 0.0f; };
   const int bw4 = (w + 3) / 4, bh4 = (h + 3) / 4, bw2 = (w + 1) / 2, bh2 = (h + 1) / 2;
-  // Which pixels face the sun, and which blocks are one surface facing it ("whole": all their
-  // pixels inside the image face the sun and share the top-left pixel's instance), computed
-  // once: the refinement asks for every block and pixel more than once.
-  std::vector<uint8_t> facing(g.size()), whole2(size_t(bw2) * bh2), whole4(size_t(bw4) * bh4);
+  // Blocks that are one surface facing the sun ("whole": all their pixels inside the image
+  // face the sun and share the top-left pixel's instance), computed once: the refinement asks
+  // for every block and pixel more than once.
+  S.whole2.resize(size_t(bw2) * bh2), S.whole4.resize(size_t(bw4) * bh4);
+  uint8_t* const whole2 = S.whole2.data();
+  uint8_t* const whole4 = S.whole4.data();
   tbb::parallel_for(Rows(0, bh2), [&](const Rows& rows) {
     for (int by = rows.begin(); by < rows.end(); ++by) {
-      for (int v = 2 * by; v < std::min(h, 2 * by + 2); ++v)
-        for (int u = 0; u < w; ++u) facing[size_t(v) * w + u] = faces_sun(size_t(v) * w + u);
+      const bool two_rows = 2 * by + 1 < h;
       for (int bx = 0; bx < bw2; ++bx) {
         const size_t p0 = size_t(2 * by) * w + 2 * bx;
-        bool all = true;
-        for (int v = 2 * by; v < std::min(h, 2 * by + 2); ++v)
-          for (int u = 2 * bx; u < std::min(w, 2 * bx + 2); ++u) {
-            const size_t p = size_t(v) * w + u;
-            all = all && facing[p] && g.sensed_instance[p] == g.sensed_instance[p0];
-          }
+        const bool two_cols = 2 * bx + 1 < w;
+        const InstanceId i0 = inst[p0];
+        bool all = facing[p0];
+        if (two_cols) all = all && facing[p0 + 1] && inst[p0 + 1] == i0;
+        if (two_rows) all = all && facing[p0 + w] && inst[p0 + w] == i0;
+        if (two_rows && two_cols) all = all && facing[p0 + w + 1] && inst[p0 + w + 1] == i0;
         whole2[size_t(by) * bw2 + bx] = all;
       }
     }
@@ -172,10 +198,10 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
       bool all = true;
       for (int cy = 2 * by; cy < std::min(bh2, 2 * by + 2); ++cy)
         for (int cx = 2 * bx; cx < std::min(bw2, 2 * bx + 2); ++cx)
-          all = all && whole2[size_t(cy) * bw2 + cx] && g.sensed_instance[size_t(2 * cy) * w + 2 * cx] == g.sensed_instance[p0];
+          all = all && whole2[size_t(cy) * bw2 + cx] && inst[size_t(2 * cy) * w + 2 * cx] == inst[p0];
       whole4[size_t(by) * bw4 + bx] = all;
     }
-  auto certain = [&](const std::vector<uint8_t>& states, const std::vector<uint8_t>& whole, int bw, int bh, int bx, int by) {
+  auto certain = [](const uint8_t* states, const uint8_t* whole, int bw, int bh, int bx, int by) {
     const uint8_t s = states[size_t(by) * bw + bx];
     if (s == 0 || !whole[size_t(by) * bw + bx]) return false;
     for (int dy = -1; dy <= 1; ++dy)
@@ -185,9 +211,11 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
       }
     return true;
   };
-  std::vector<uint8_t> s4(size_t(bw4) * bh4, 0), s2(size_t(bw2) * bh2, 0);
+  S.s4.assign(size_t(bw4) * bh4, 0), S.s2.assign(size_t(bw2) * bh2, 0);
+  uint8_t* const s4 = S.s4.data();
+  uint8_t* const s2 = S.s2.data();
   tbb::parallel_for(Rows(0, bh4), [&](const Rows& rows) {
-    SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, s4.data());
+    SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, s4);
     for (int by = rows.begin(); by < rows.end(); ++by)
       for (int bx = 0; bx < bw4; ++bx) {
         if (facing[size_t(4 * by) * w + 4 * bx]) batch.Add(4 * bx, 4 * by, size_t(by) * bw4 + bx);
@@ -195,7 +223,7 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
   });
   // 2x2 states: inherited inside certain 4x4 blocks, sampled elsewhere.
   tbb::parallel_for(Rows(0, bh4), [&](const Rows& rows) {
-    SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, s2.data());
+    SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, s2);
     for (int by = rows.begin(); by < rows.end(); ++by)
       for (int bx = 0; bx < bw4; ++bx) {
         const bool sure = certain(s4, whole4, bw4, bh4, bx, by);
@@ -209,7 +237,7 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
             s2[slot] = s;  // the 4x4 sample itself
           } else if (sure) {
             s2[slot] = s;
-            g.sun[p] = sun_of(p, s);
+            sun[p] = sun_of(p, s);
           } else if (facing[p]) {
             batch.Add(2 * cx, 2 * cy, slot);
           }
@@ -229,7 +257,7 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
           const size_t p = size_t(v) * w + u;
           if (!facing[p]) continue;
           if (sure)
-            g.sun[p] = sun_of(p, s);
+            sun[p] = sun_of(p, s);
           else
             batch.Add(u, v, 0);
         }
