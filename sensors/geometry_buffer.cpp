@@ -53,22 +53,19 @@ void SetShadowRay(RTCRay16& r, int i, const Eigen::Vector3f& o, const Eigen::Vec
   r.mask[i] = kMaskOpaque, r.flags[i] = 0, r.time[i] = 0, r.id[i] = unsigned(i);
 }
 
-// Image-space projector shadows (see GeometryPassOptions::Shadows::kEpipolar).
-void EpipolarShadows(const PinholeIntrinsics& K, double baseline, GeometryBuffer& g) {
-  const float fb = static_cast<float>(K.fx * baseline);
+// Image-space projector shadows of rows [v0, v1) (see GeometryPassOptions::Shadows::kEpipolar).
+void EpipolarShadows(float fb, int w, int v0, int v1, const float* range, const float* depth, uint8_t* shadowed) {
   constexpr float kSlack = 0.05f;  // px: equal projector columns are the same ray, not a shadow
-  tbb::parallel_for(Rows(0, g.height), [&](const Rows& rows) {
-    for (int v = rows.begin(); v < rows.end(); ++v) {
-      float min_up = kInf;
-      for (int u = g.width - 1; u >= 0; --u) {
-        const size_t p = size_t(v) * g.width + u;
-        if (g.range[p] <= 0) continue;
-        const float up = float(u) - fb / g.depth[p];
-        if (min_up < up - kSlack) g.shadowed[p] = 1;
-        min_up = std::min(min_up, up);
-      }
+  for (int v = v0; v < v1; ++v) {
+    float min_up = kInf;
+    for (int u = w - 1; u >= 0; --u) {
+      const size_t p = size_t(v) * w + u;
+      if (range[p] <= 0) continue;
+      const float up = float(u) - fb / depth[p];
+      if (min_up < up - kSlack) shadowed[p] = 1;
+      min_up = std::min(min_up, up);
     }
-  });
+  }
 }
 
 // Sun shadow rays in packets of 16: Add() queues a pixel, Flush() casts and stores the sun.
@@ -117,44 +114,70 @@ class SunBatch {
   int n_ = 0;
 };
 
-// Working memory of the sun pass, reused across frames by each thread.
+// What the sun pass needs to know of every pixel and 2x2 / 4x4 block, filled by the geometry
+// pass while each tile's surfaces are still in registers (a separate sweep over the buffer
+// cost more than the sun rays themselves). Reused across frames by each thread.
 struct SunScratch {
-  std::vector<uint8_t> facing, whole2, whole4, s4, s2;
-  std::vector<float> n_dot_sun;
+  std::vector<uint8_t> facing;  ///< a surface in the depth range whose normal has n.s > 0
+  std::vector<float> n_dot_sun;  ///< n.s of the sensed surface (the expression SunBatch uses)
+  /// Blocks that are one surface facing the sun ("whole": all their pixels inside the image
+  /// face the sun and share the top-left pixel's instance); the refinement asks for every block
+  /// more than once.
+  std::vector<uint8_t> whole2, whole4;
+  std::vector<uint8_t> s4, s2;  ///< sun state of every block: 0 none facing, 1 lit, 2 shaded
+  void Resize(int w, int h) {
+    facing.resize(size_t(w) * h), n_dot_sun.resize(size_t(w) * h);
+    whole2.resize(size_t((w + 1) / 2) * ((h + 1) / 2)), whole4.resize(size_t((w + 3) / 4) * ((h + 3) / 4));
+  }
 };
 
+// Fills the scratch's pixel and block entries of tile (tx, ty) from the sensed surfaces.
+void PrepareSunTile(const CameraRays& rays, int tx, int ty, const GeometryBuffer& g, const Eigen::Vector3f& to_sun,
+                    float zlo, float zhi, SunScratch& S) {
+  const int* valid = rays.valid(tx, ty);
+  const int w = g.width, h = g.height;
+  bool face[16];
+  InstanceId id[16];
+  for (int i = 0; i < 16; ++i) {
+    face[i] = false, id[i] = 0;
+    if (!valid[i]) continue;
+    const size_t p = rays.Pixel(tx, ty, i);
+    const float d = g.sensed_normal_W[p].dot(to_sun);
+    S.n_dot_sun[p] = d;
+    face[i] = g.range[p] > 0 && g.depth[p] >= zlo && g.depth[p] <= zhi && d > 0;
+    S.facing[p] = face[i];
+    id[i] = g.sensed_instance[p];
+  }
+  const int bw2 = (w + 1) / 2, bh2 = (h + 1) / 2;
+  bool all4 = true;
+  for (int k = 0; k < 4; ++k) {
+    const int cx = 2 * tx + k % 2, cy = 2 * ty + k / 2;
+    if (cx >= bw2 || cy >= bh2) continue;
+    const int l0 = (k / 2) * 2 * CameraRays::kTile + (k % 2) * 2;  // lane of the block's top-left pixel
+    bool all = face[l0];
+    for (const int l : {l0 + 1, l0 + CameraRays::kTile, l0 + CameraRays::kTile + 1})
+      if (valid[l]) all = all && face[l] && id[l] == id[l0];
+    S.whole2[size_t(cy) * bw2 + cx] = all;
+    all4 = all4 && all && id[l0] == id[0];
+  }
+  S.whole4[size_t(ty) * ((w + 3) / 4) + tx] = all4;
+}
+
 void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isometry3d& X_WC,
-             const GeometryPassOptions& opt, GeometryBuffer& g) {
+             const GeometryPassOptions& opt, SunScratch& S, GeometryBuffer& g) {
   const bool adaptive = opt.adaptive_sun;
-  const float zlo = opt.sun_min_depth, zhi = opt.sun_max_depth;
   const Scene& scene = caster.scene();
   const Eigen::Vector3f to_sun = scene.sun.to_sun.cast<float>();
   const float e = static_cast<float>(scene.sun.irradiance);
   const Eigen::Matrix3f R_WC = X_WC.linear().cast<float>();
   const Eigen::Vector3f o_W = X_WC.translation().cast<float>();
   const int w = g.width, h = g.height;
-  // Raw pointers: the per-pixel loops store bytes, and through the buffer's vectors every
-  // such store would make the compiler reload each vector's data pointer.
-  const float* const range = g.range.data();
-  const float* const depth = g.depth.data();
-  const Eigen::Vector3f* const normal = g.sensed_normal_W.data();
-  const InstanceId* const inst = g.sensed_instance.data();
+  // Raw pointers: the per-pixel loops store bytes, and through the vectors every such store
+  // would make the compiler reload each vector's data pointer. The lambdas below run on TBB's
+  // threads: they must use these pointers, never S (the scratch of the calling thread).
   float* const sun = g.sun.data();
-  // The lambdas below run on TBB's threads: they must use the pointers taken here, never S
-  // (each thread has its own).
-  thread_local SunScratch S;
-  S.facing.resize(g.size()), S.n_dot_sun.resize(g.size());
-  uint8_t* const facing = S.facing.data();
-  float* const nd = S.n_dot_sun.data();
-  // Which pixels face the sun (a surface in the depth range whose normal has n.s > 0), and
-  // their n.s (the same expression SunBatch uses, so the same floats).
-  tbb::parallel_for(Rows(0, h), [&](const Rows& rows) {
-    for (size_t p = size_t(rows.begin()) * w; p < size_t(rows.end()) * w; ++p) {
-      const float d = normal[p].dot(to_sun);
-      nd[p] = d;
-      facing[p] = range[p] > 0 && depth[p] >= zlo && depth[p] <= zhi && d > 0;
-    }
-  });
+  const uint8_t* const facing = S.facing.data();
+  const float* const nd = S.n_dot_sun.data();
   if (!adaptive) {
     tbb::parallel_for(Rows(0, h), [&](const Rows& rows) {
       SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, nullptr);
@@ -166,41 +189,12 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
   }
   // Coarse to fine: sun visibility is sampled at the top-left pixel of every 4x4 block, then
   // of every 2x2 block where the 4x4 answer is not certain, then per pixel where the 2x2
-  // answer is not. A block is certain when its pixels are one surface facing the sun and the
-  // samples of the 8 blocks around it agree with its own (so shadow edges always refine).
-  // States: 0 no surface facing the sun, 1 lit, 2 shaded.
+  // answer is not. A block is certain when it is whole (SunScratch) and the samples of the 8
+  // blocks around it agree with its own (so shadow edges always refine).
   auto sun_of = [&](size_t p, uint8_t state) { return state == 1 ? e * nd[p] : 0.0f; };
   const int bw4 = (w + 3) / 4, bh4 = (h + 3) / 4, bw2 = (w + 1) / 2, bh2 = (h + 1) / 2;
-  // Blocks that are one surface facing the sun ("whole": all their pixels inside the image
-  // face the sun and share the top-left pixel's instance), computed once: the refinement asks
-  // for every block and pixel more than once.
-  S.whole2.resize(size_t(bw2) * bh2), S.whole4.resize(size_t(bw4) * bh4);
-  uint8_t* const whole2 = S.whole2.data();
-  uint8_t* const whole4 = S.whole4.data();
-  tbb::parallel_for(Rows(0, bh2), [&](const Rows& rows) {
-    for (int by = rows.begin(); by < rows.end(); ++by) {
-      const bool two_rows = 2 * by + 1 < h;
-      for (int bx = 0; bx < bw2; ++bx) {
-        const size_t p0 = size_t(2 * by) * w + 2 * bx;
-        const bool two_cols = 2 * bx + 1 < w;
-        const InstanceId i0 = inst[p0];
-        bool all = facing[p0];
-        if (two_cols) all = all && facing[p0 + 1] && inst[p0 + 1] == i0;
-        if (two_rows) all = all && facing[p0 + w] && inst[p0 + w] == i0;
-        if (two_rows && two_cols) all = all && facing[p0 + w + 1] && inst[p0 + w + 1] == i0;
-        whole2[size_t(by) * bw2 + bx] = all;
-      }
-    }
-  });
-  for (int by = 0; by < bh4; ++by)
-    for (int bx = 0; bx < bw4; ++bx) {
-      const size_t p0 = size_t(4 * by) * w + 4 * bx;
-      bool all = true;
-      for (int cy = 2 * by; cy < std::min(bh2, 2 * by + 2); ++cy)
-        for (int cx = 2 * bx; cx < std::min(bw2, 2 * bx + 2); ++cx)
-          all = all && whole2[size_t(cy) * bw2 + cx] && inst[size_t(2 * cy) * w + 2 * cx] == inst[p0];
-      whole4[size_t(by) * bw4 + bx] = all;
-    }
+  const uint8_t* const whole2 = S.whole2.data();
+  const uint8_t* const whole4 = S.whole4.data();
   auto certain = [](const uint8_t* states, const uint8_t* whole, int bw, int bh, int bx, int by) {
     const uint8_t s = states[size_t(by) * bw + bx];
     if (s == 0 || !whole[size_t(by) * bw + bx]) return false;
@@ -287,6 +281,13 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
   const bool shadow_rays = opt.shadows == GeometryPassOptions::Shadows::kRays;
   std::vector<uint8_t> glass(scene.materials.size());
   for (size_t i = 0; i < glass.size(); ++i) glass[i] = scene.materials.at(MaterialId(i)).IsGlass();
+  const bool epipolar = opt.shadows == GeometryPassOptions::Shadows::kEpipolar;
+  const float fb = static_cast<float>(K.fx * opt.projector_C.x());
+  const bool sunlight = opt.sunlight && scene.sun.irradiance > 0;
+  const Eigen::Vector3f to_sun = scene.sun.to_sun.cast<float>();
+  thread_local SunScratch sun_scratch;  // the calling thread's; tiles on other threads fill it too
+  SunScratch& S = sun_scratch;
+  if (sunlight) S.Resize(K.width, K.height);
 
   tbb::parallel_for(Rows(0, rays.tiles_y()), [&](const Rows& tile_rows) {
     alignas(64) RTCRayHit16 rh;
@@ -392,11 +393,13 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
           for (int i = 0; i < 16; ++i)
             if (sensed_valid[i] && shadow.tfar[i] < 0) shadowed[rays.Pixel(tx, ty, i)] = 1;
         }
+        if (sunlight) PrepareSunTile(rays, tx, ty, out, to_sun, opt.sun_min_depth, opt.sun_max_depth, S);
       }
+      // The band's rows are complete: their shadow scan runs while they are still in cache.
+      if (epipolar) EpipolarShadows(fb, K.width, int(row0 / K.width), int(row1 / K.width), range, depth, shadowed);
     }
   });
-  if (opt.shadows == GeometryPassOptions::Shadows::kEpipolar) EpipolarShadows(K, opt.projector_C.x(), out);
-  if (opt.sunlight && scene.sun.irradiance > 0) SunPass(caster, rays, X_WC, opt, out);
+  if (sunlight) SunPass(caster, rays, X_WC, opt, S, out);
 }
 
 void RunRawCast(const RayCaster& caster, const CameraRays& rays, const Eigen::Isometry3d& X_WC,
