@@ -356,7 +356,7 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
           HitRecord h = caster.Decode(rh, i);
           if (!h.hit) {
             gt_depth[p] = kNaN, instance[p] = 0, cls[p] = 0, gt_material[p] = 0;
-            normal_C[p].setZero();
+            normal_C[p].setConstant(kNaN);
             sense_nothing(p);
             continue;
           }

@@ -45,7 +45,7 @@ struct GeometryBuffer {
   std::vector<InstanceId> instance;
   std::vector<uint8_t> cls;
   std::vector<MaterialId> gt_material;
-  std::vector<Eigen::Vector3f> normal_C;  ///< faced towards the camera; zero where none
+  std::vector<Eigen::Vector3f> normal_C;  ///< faced towards the camera; NaN where none (as GroundTruth)
   // Surface the IR pattern lands on (the first non-glass one); range 0 where there is none.
   std::vector<float> range;       ///< m along the ray
   std::vector<float> depth;       ///< z in C, NaN where nothing

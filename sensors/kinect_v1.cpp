@@ -6,12 +6,6 @@
 #include "sensors/rgb_shader.h"
 
 namespace etasim {
-namespace {
-
-const float kNaN = std::numeric_limits<float>::quiet_NaN();
-
-}  // namespace
-
 KinectV1::KinectV1(KinectOptions options, uint64_t seed) : options_(std::move(options)), seed_(seed) {
   options_.Validate();
   rays_ = std::make_shared<CameraRays>(options_.intrinsics);
@@ -66,14 +60,8 @@ Frame KinectV1::Capture(const RayCaster& caster, const MountedCamera& camera, co
   gt.depth = cv::Mat(h, w, CV_32F, g.gt_depth.data()).clone();
   gt.instance = cv::Mat(h, w, CV_16U, g.instance.data()).clone();
   gt.cls = cv::Mat(h, w, CV_8U, g.cls.data()).clone();
-  gt.normal.create(h, w, CV_32FC3);
-  for (int v = 0; v < h; ++v) {
-    auto* row = gt.normal.ptr<cv::Vec3f>(v);
-    for (int u = 0; u < w; ++u) {
-      const Eigen::Vector3f& n = g.normal_C[size_t(v) * w + u];
-      row[u] = std::isnan(g.gt_depth[size_t(v) * w + u]) ? cv::Vec3f(kNaN, kNaN, kNaN) : cv::Vec3f(n.x(), n.y(), n.z());
-    }
-  }
+  static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "normal_C must be packed xyz floats");
+  gt.normal = cv::Mat(h, w, CV_32FC3, g.normal_C.data()).clone();
   gt.X_WC = camera.X_WC;
   gt.X_WB = X_WB;
   return f;
