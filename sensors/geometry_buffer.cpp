@@ -53,6 +53,29 @@ void SetShadowRay(RTCRay16& r, int i, const Eigen::Vector3f& o, const Eigen::Vec
   r.mask[i] = kMaskOpaque, r.flags[i] = 0, r.time[i] = 0, r.id[i] = unsigned(i);
 }
 
+// Pixel rectangle [u0, u1] x [v0, v1] outside which no camera ray can meet the people's box:
+// the box of its projected corners, 2 px wider than the rounding of float rays could ever
+// need; the whole image when the box reaches behind the camera, none without people.
+struct PixelRect {
+  double u0 = 0, u1 = -1, v0 = 0, v1 = -1;
+  bool Overlaps(int ua, int ub, int va, int vb) const { return ub >= u0 && ua <= u1 && vb >= v0 && va <= v1; }
+};
+PixelRect PeopleRect(const Eigen::AlignedBox3f& box_W, const PinholeIntrinsics& K, const Eigen::Isometry3d& X_WC) {
+  PixelRect r;
+  if (box_W.isEmpty()) return r;
+  const Eigen::Isometry3d X_CW = X_WC.inverse();
+  r.u0 = r.v0 = std::numeric_limits<double>::infinity();
+  r.u1 = r.v1 = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d p_C = X_CW * box_W.corner(Eigen::AlignedBox3f::CornerType(k)).cast<double>();
+    if (!(p_C.z() > 1e-3)) return {-1e9, 1e9, -1e9, 1e9};
+    const Eigen::Vector2d uv = K.Project(p_C);
+    r.u0 = std::min(r.u0, uv.x() - 2), r.u1 = std::max(r.u1, uv.x() + 2);
+    r.v0 = std::min(r.v0, uv.y() - 2), r.v1 = std::max(r.v1, uv.y() + 2);
+  }
+  return r;
+}
+
 // Image-space projector shadows of rows [v0, v1) (see GeometryPassOptions::Shadows::kEpipolar).
 void EpipolarShadows(float fb, int w, int v0, int v1, const float* range, const float* depth, uint8_t* shadowed) {
   constexpr float kSlack = 0.05f;  // px: equal projector columns are the same ray, not a shadow
@@ -285,6 +308,9 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
   const float fb = static_cast<float>(K.fx * opt.projector_C.x());
   const bool sunlight = opt.sunlight && scene.sun.irradiance > 0;
   const Eigen::Vector3f to_sun = scene.sun.to_sun.cast<float>();
+  // A person is in few of the tiles: the others skip the people query.
+  const PixelRect people =
+      opt.cull_people ? PeopleRect(caster.people_bounds(), K, X_WC) : PixelRect{-1e9, 1e9, -1e9, 1e9};
   thread_local SunScratch sun_scratch;  // the calling thread's; tiles on other threads fill it too
   SunScratch& S = sun_scratch;
   if (sunlight) S.Resize(K.width, K.height);
@@ -325,7 +351,9 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
         const float* dz_C = rays.z(tx, ty);
         d.Rotate(R_WC, rays, tx, ty);
         FillPrimary(rh, d);
-        caster.Intersect16(valid, rh);
+        const int k = CameraRays::kTile;
+        const bool may_hit_people = people.Overlaps(tx * k, tx * k + k - 1, ty * k, ty * k + k - 1);
+        caster.Intersect16(valid, rh, may_hit_people);
 
         // Sensed surface of lane i is written by Sense(); first surfaces here, in one sweep.
         auto sense = [&](int i, const HitRecord& h) {
@@ -378,7 +406,7 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
           FillPrimary(behind, d);
           for (int i = 0; i < 16; ++i)
             if (glass_valid[i]) behind.ray.tnear[i] = rh.ray.tfar[i] + 1e-4f;
-          caster.Intersect16(glass_valid, behind);
+          caster.Intersect16(glass_valid, behind, may_hit_people);
           for (int i = 0; i < 16; ++i) {
             if (!glass_valid[i] || behind.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
             HitRecord h = caster.Decode(behind, i);

@@ -28,6 +28,10 @@ struct GeometryPassOptions {
   enum class Shadows { kNone, kRays, kEpipolar };
   Shadows shadows = Shadows::kEpipolar;
   bool sunlight = true;  ///< cast sun shadow rays (only when the scene's sun is on).
+  /** Primary packets query the people only where the image rectangle of their box
+      (RayCaster::people_bounds) overlaps the tile; false queries them everywhere (the
+      reference: the same buffer, tests/sensors/people_culling_test.cpp). */
+  bool cull_people = true;
   /** Sun visibility is sampled per 4x4 block, refined to 2x2 blocks and then to pixels
       wherever a block or its neighbours disagree or change surface; false casts one ray per
       pixel (the reference). Shadows thinner than the sampling step can be missed. */

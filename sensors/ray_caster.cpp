@@ -134,16 +134,21 @@ void RayCaster::SetTime(double t) {
   }
   rtcCommitScene(people_.get());
   geometry_->device().Check("updating actor poses");
+  RTCBounds b;
+  rtcGetSceneBounds(people_.get(), &b);
+  const Eigen::Vector3f margin = Eigen::Vector3f::Constant(0.01f);
+  people_bounds_ = Eigen::AlignedBox3f(Eigen::Vector3f(b.lower_x, b.lower_y, b.lower_z) - margin,
+                                       Eigen::Vector3f(b.upper_x, b.upper_y, b.upper_z) + margin);
 }
 
 // Every query: the static BVH first, then the people, bounded by the static answer (Embree
 // only reports hits nearer than tfar, so the nearer of the two wins).
-void RayCaster::Intersect16(const int* valid, RTCRayHit16& rayhit) const {
+void RayCaster::Intersect16(const int* valid, RTCRayHit16& rayhit, bool may_hit_people) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   rtcIntersect16(valid, static_, &ctx, &rayhit);
-  if (people_) rtcIntersect16(valid, people_.get(), &ctx, &rayhit);
+  if (people_ && may_hit_people) rtcIntersect16(valid, people_.get(), &ctx, &rayhit);
 }
 
 void RayCaster::Occluded16(const int* valid, RTCRay16& ray) const {

@@ -80,10 +80,16 @@ class RayCaster {
   /// Poses every actor part at time t (s) and recommits the top-level scene only.
   void SetTime(double t);
   double time() const { return time_; }
+  /// World box around every actor part at the current time, widened by 1 cm so that a ray
+  /// outside it cannot hit a person whatever the rounding; empty when the scene has no actors.
+  const Eigen::AlignedBox3f& people_bounds() const { return people_bounds_; }
   const Scene& scene() const { return geometry_->scene(); }
 
   /// Raw 16-wide packets (64-byte aligned), for hot loops. `valid[i]` = -1 active, 0 not.
-  void Intersect16(const int* valid, RTCRayHit16& rayhit) const;
+  /// `may_hit_people` false skips the people: only for packets the caller knows to miss
+  /// people_bounds() (the answer is then the same; the people query cost a sixth of a primary
+  /// frame even where no person was in view).
+  void Intersect16(const int* valid, RTCRayHit16& rayhit, bool may_hit_people = true) const;
   void Occluded16(const int* valid, RTCRay16& ray) const;
   /// Labels and world normal of lane `i` of an intersected packet (inline: hot path).
   HitRecord Decode(const RTCRayHit16& rh, int i) const {
@@ -128,6 +134,7 @@ class RayCaster {
   std::vector<int> part_of_instance_;            ///< geomID in people_ -> part index
   std::vector<Eigen::Matrix3f> part_rotation_;   ///< current rotation of each part, for normals
   std::vector<GeometryPtr> instances_;
+  Eigen::AlignedBox3f people_bounds_;  ///< empty until SetTime() poses someone
   double time_ = -1.0;
 };
 

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "scenes/person.h"
+
 namespace etasim::test {
 
 std::shared_ptr<Scene> EmptyScene() {
@@ -19,6 +21,16 @@ InstanceId AddBox(Scene& scene, const Eigen::Vector3f& lo, const Eigen::Vector3f
                   const std::string& material) {
   const InstanceId id = scene.AddInstance(cls, std::string(ClassName(cls)));
   scene.AddMesh(MakeBox(lo, hi), id, cls, *scene.materials.Find(material));
+  return id;
+}
+
+InstanceId AddWalkingPerson(Scene& scene, double y0, double y1, double speed) {
+  PersonSpec spec;
+  spec.path = {{0.0, y0}, {0.0, y1}};
+  spec.speed = speed;
+  const InstanceId id = scene.AddInstance(SemanticClass::kPerson, "person_0", true);
+  const MaterialId m = *scene.materials.Find("skin");
+  scene.actors.push_back(std::make_unique<Person>(id, spec, scene.floor, m, m, m));
   return id;
 }
 

@@ -20,6 +20,8 @@ std::shared_ptr<Scene> EmptyScene();
 /// Adds an axis-aligned box (one instance) and returns its id.
 InstanceId AddBox(Scene& scene, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
                   SemanticClass cls, const std::string& material);
+/// A person walking along x = 0 from y0 to y1 at `speed` m/s (skin all over); returns its instance.
+InstanceId AddWalkingPerson(Scene& scene, double y0, double y1, double speed);
 /// A wall facing -y at y = distance, 20 m wide and 10 m high, of `material`.
 std::shared_ptr<Scene> WallScene(double distance, const std::string& material = "paint_white");
 

@@ -2,22 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include "scenes/person.h"
 #include "test_support.h"
 
 namespace etasim {
 namespace {
 
-// A person walking along x = 0 from y0 to y1 at `speed` m/s; returns its instance.
-InstanceId AddWalkingPerson(Scene& scene, double y0, double y1, double speed) {
-  PersonSpec spec;
-  spec.path = {{0.0, y0}, {0.0, y1}};
-  spec.speed = speed;
-  const InstanceId id = scene.AddInstance(SemanticClass::kPerson, "person_0", true);
-  const MaterialId m = *scene.materials.Find("skin");
-  scene.actors.push_back(std::make_unique<Person>(id, spec, scene.floor, m, m, m));
-  return id;
-}
+using test::AddWalkingPerson;
 
 TEST(RayCaster, HitsAWallAtItsDistanceWithLabels) {
   auto scene = test::WallScene(2.0);
