@@ -148,6 +148,7 @@ struct SunScratch {
   /// more than once.
   std::vector<uint8_t> whole2, whole4;
   std::vector<uint8_t> s4, s2;  ///< sun state of every block: 0 none facing, 1 lit, 2 shaded
+  std::vector<uint8_t> agree4, agree2;  ///< the 8 blocks around have the block's state
   void Resize(int w, int h) {
     facing.resize(size_t(w) * h), n_dot_sun.resize(size_t(w) * h);
     whole2.resize(size_t((w + 1) / 2) * ((h + 1) / 2)), whole4.resize(size_t((w + 3) / 4) * ((h + 3) / 4));
@@ -186,6 +187,26 @@ void PrepareSunTile(const CameraRays& rays, int tx, int ty, const GeometryBuffer
   S.whole4[size_t(ty) * ((w + 3) / 4) + tx] = all4;
 }
 
+// agree[b] = 1 when every block around b (of the 8, those inside the grid) has b's state.
+// Clamping a neighbour's index into the grid only repeats b itself or one of its inside
+// neighbours, so the rows need no bounds tests and the interior loop vectorises.
+void MarkAgreement(const uint8_t* states, int bw, int bh, uint8_t* agree) {
+  for (int by = 0; by < bh; ++by) {
+    const uint8_t* up = states + size_t(std::max(by - 1, 0)) * bw;
+    const uint8_t* mid = states + size_t(by) * bw;
+    const uint8_t* dn = states + size_t(std::min(by + 1, bh - 1)) * bw;
+    uint8_t* a = agree + size_t(by) * bw;
+    auto at = [&](int bx, int l, int r) {
+      const uint8_t c = mid[bx];
+      return uint8_t((up[l] == c) & (up[bx] == c) & (up[r] == c) & (mid[l] == c) & (mid[r] == c) & (dn[l] == c) &
+                     (dn[bx] == c) & (dn[r] == c));
+    };
+    a[0] = at(0, 0, std::min(1, bw - 1));
+    for (int bx = 1; bx + 1 < bw; ++bx) a[bx] = at(bx, bx - 1, bx + 1);
+    if (bw > 1) a[bw - 1] = at(bw - 1, bw - 2, bw - 1);
+  }
+}
+
 void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isometry3d& X_WC,
              const GeometryPassOptions& opt, SunScratch& S, GeometryBuffer& g) {
   const bool adaptive = opt.adaptive_sun;
@@ -218,19 +239,16 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
   const int bw4 = (w + 3) / 4, bh4 = (h + 3) / 4, bw2 = (w + 1) / 2, bh2 = (h + 1) / 2;
   const uint8_t* const whole2 = S.whole2.data();
   const uint8_t* const whole4 = S.whole4.data();
-  auto certain = [](const uint8_t* states, const uint8_t* whole, int bw, int bh, int bx, int by) {
-    const uint8_t s = states[size_t(by) * bw + bx];
-    if (s == 0 || !whole[size_t(by) * bw + bx]) return false;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int nx = bx + dx, ny = by + dy;
-        if (nx >= 0 && ny >= 0 && nx < bw && ny < bh && states[size_t(ny) * bw + nx] != s) return false;
-      }
-    return true;
+  // A block is certain when it has a state, is whole and its neighbours agree with it.
+  auto certain = [](const uint8_t* states, const uint8_t* whole, const uint8_t* agree, size_t b) {
+    return states[b] != 0 && whole[b] && agree[b];
   };
   S.s4.assign(size_t(bw4) * bh4, 0), S.s2.assign(size_t(bw2) * bh2, 0);
+  S.agree4.resize(S.s4.size()), S.agree2.resize(S.s2.size());
   uint8_t* const s4 = S.s4.data();
   uint8_t* const s2 = S.s2.data();
+  uint8_t* const agree4 = S.agree4.data();
+  uint8_t* const agree2 = S.agree2.data();
   tbb::parallel_for(Rows(0, bh4), [&](const Rows& rows) {
     SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, s4);
     for (int by = rows.begin(); by < rows.end(); ++by)
@@ -238,12 +256,13 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
         if (facing[size_t(4 * by) * w + 4 * bx]) batch.Add(4 * bx, 4 * by, size_t(by) * bw4 + bx);
       }
   });
+  MarkAgreement(s4, bw4, bh4, agree4);
   // 2x2 states: inherited inside certain 4x4 blocks, sampled elsewhere.
   tbb::parallel_for(Rows(0, bh4), [&](const Rows& rows) {
     SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, s2);
     for (int by = rows.begin(); by < rows.end(); ++by)
       for (int bx = 0; bx < bw4; ++bx) {
-        const bool sure = certain(s4, whole4, bw4, bh4, bx, by);
+        const bool sure = certain(s4, whole4, agree4, size_t(by) * bw4 + bx);
         const uint8_t s = s4[size_t(by) * bw4 + bx];
         for (int k = 0; k < 4; ++k) {
           const int cx = 2 * bx + k % 2, cy = 2 * by + k / 2;
@@ -261,12 +280,13 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
         }
       }
   });
+  MarkAgreement(s2, bw2, bh2, agree2);
   // Pixels: filled inside certain 2x2 blocks, cast elsewhere.
   tbb::parallel_for(Rows(0, bh2), [&](const Rows& rows) {
     SunBatch batch(caster, g, o_W, rays, R_WC, to_sun, e, nullptr);
     for (int by = rows.begin(); by < rows.end(); ++by)
       for (int bx = 0; bx < bw2; ++bx) {
-        const bool sure = certain(s2, whole2, bw2, bh2, bx, by);
+        const bool sure = certain(s2, whole2, agree2, size_t(by) * bw2 + bx);
         const uint8_t s = s2[size_t(by) * bw2 + bx];
         for (int k = 1; k < 4; ++k) {
           const int u = 2 * bx + k % 2, v = 2 * by + k / 2;

@@ -240,14 +240,21 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
     }
   }
   uint8_t* const band_p = S.band.data();
-  tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
-    for (int v = rows.begin(); v < rows.end(); ++v)
-      for (int u = 0; u < w; ++u) {
-        const size_t p = size_t(v) * w + u;
-        const float d = disp_p[p];
-        auto jumps = [&](size_t q) { return !std::isnan(disp_p[q]) && std::abs(d - disp_p[q]) > jump; };
-        band_p[p] = !std::isnan(d) && ((u + 1 < w && jumps(p + 1)) || (v + 1 < h && jumps(p + w)));
+  tbb::parallel_for(RowRange(0, h), [&, jump](const RowRange& rows) {
+    // A jump to the right or below; a comparison with NaN is false, so pixels without a
+    // return (on either side) never jump, and the loops need no branch (they vectorise).
+    for (int v = rows.begin(); v < rows.end(); ++v) {
+      const float* const d = disp_p + size_t(v) * w;
+      uint8_t* const b = band_p + size_t(v) * w;
+      if (v + 1 < h) {
+        const float* const below = d + w;
+        for (int u = 0; u + 1 < w; ++u) b[u] = (std::abs(d[u] - d[u + 1]) > jump) | (std::abs(d[u] - below[u]) > jump);
+        b[w - 1] = std::abs(d[w - 1] - below[w - 1]) > jump;
+      } else {
+        for (int u = 0; u + 1 < w; ++u) b[u] = std::abs(d[u] - d[u + 1]) > jump;
+        b[w - 1] = 0;
       }
+    }
   });
   Dilate(S.band, S.band_bits, w, h, r);
   S.disp2 = S.disp;
@@ -310,29 +317,50 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
   depth_out.create(h, w, CV_32F);
   const float* const disp2_p = S.disp2.data();
   const float* const lattice_p = S.lattice.data();
-  tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
+  const struct {
+    float cf, wf, steps, fb, zmin, zmax;
+  } c3{cf, wf, steps, fb, zmin, zmax};
+  tbb::parallel_for(RowRange(0, h), [&, c3](const RowRange& rows) {
+    const auto [cf, wf, steps, fb, zmin, zmax] = c3;  // by value, as in pass 1
+    std::vector<float> buf(size_t(3) * w);
+    float* const lat_r = buf.data();
+    float* const white_r = lat_r + w;
+    float* const x_r = white_r + w;
     for (int v = rows.begin(); v < rows.end(); ++v) {
-      float* row = depth_out.ptr<float>(v);
+      float* const row = depth_out.ptr<float>(v);
+      const size_t row0 = size_t(v) * w;
       const int ly = v / L, jy = v % L;
       const float fy = (jy + 0.5f) / L;
-      for (int u = 0; u < w; ++u) {
-        const size_t p = size_t(v) * w + u;
-        const float d = disp2_p[p];
-        if (std::isnan(d)) {
-          row[u] = kNaN;
-          continue;
-        }
-        const int lx = u / L, ix = u % L;
+      const float* const norm_r = &norm[size_t(jy) * L];
+      // Table lookups first (scalar): the correlated field and the white draw of every pixel.
+      // Pixels without a return get them too; their sum below is NaN whatever they are.
+      for (int u = 0, lx = 0, ix = 0; u < w; ++u) {
         const float fx = (ix + 0.5f) / L;
         const float* l0 = &lattice_p[size_t(ly) * lw + lx];
         const float* l1 = l0 + lw;
-        const float lat = ((1 - fx) * (1 - fy) * l0[0] + fx * (1 - fy) * l0[1] + (1 - fx) * fy * l1[0] + fx * fy * l1[1]) *
-                          norm[size_t(jy) * L + ix];
+        lat_r[u] = ((1 - fx) * (1 - fy) * l0[0] + fx * (1 - fy) * l0[1] + (1 - fx) * fy * l1[0] + fx * fy * l1[1]) *
+                   norm_r[ix];
         // The white part reuses the pixel's hash: its low 28 bits are independent of the
         // speckle draw's high bits.
-        const uint64_t bits = bits_p[p];
-        const float white = GaussianFromBits(bits << 36 | (bits >> 28 & 0xfffffffull));
-        const float k = RoundNearestEven((d + sdisp_p[p] * (cf * lat + wf * white)) * steps);
+        const uint64_t bits = bits_p[row0 + u];
+        white_r[u] = GaussianFromBits(bits << 36 | (bits >> 28 & 0xfffffffull));
+        if (++ix == L) ix = 0, ++lx;
+      }
+      // Then the arithmetic, branch-free (vectorised): the noisy disparity in 1/steps px,
+      // rounded to nearest even the way RoundNearestEven does below 2^22, and its depth.
+      const float* const d_r = disp2_p + row0;
+      const float* const sd_r = sdisp_p + row0;
+      for (int u = 0; u < w; ++u) {
+        const float x = (d_r[u] + sd_r[u] * (cf * lat_r[u] + wf * white_r[u])) * steps;
+        x_r[u] = x;
+        const float k = (x + 12582912.0f) - 12582912.0f;
+        const float z = fb * steps / k;
+        row[u] = k >= 1 && z >= zmin && z <= zmax ? z : kNaN;  // NaN disparity: no return
+      }
+      // A disparity of 2^22 steps or more takes RoundNearestEven's libm path (never in range).
+      for (int u = 0; u < w; ++u) {
+        if (!(std::abs(x_r[u]) >= 4194304.0f)) continue;
+        const float k = RoundNearestEven(x_r[u]);
         const float z = k >= 1 ? fb * steps / k : kNaN;
         row[u] = z >= zmin && z <= zmax ? z : kNaN;
       }
