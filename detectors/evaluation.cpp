@@ -21,7 +21,8 @@ struct InstanceStats {
   int obstacle_pixels = 0;  ///< in-range pixels of an obstacle class
   int min_u = std::numeric_limits<int>::max(), min_v = std::numeric_limits<int>::max();
   int max_u = -1, max_v = -1;
-  double min_distance = kInf;  ///< over in-range pixels
+  double min_distance2 = kInf;  ///< squared, over in-range pixels (one root per instance, not per pixel)
+  double min_distance() const { return std::sqrt(min_distance2); }
   std::array<int, kSemanticClassCount> class_pixels{};
 };
 
@@ -186,10 +187,9 @@ FrameEvaluation Evaluate(const Detections& det, const GroundTruth& gt, const Sce
 
       const Eigen::Vector3d off = z * (col_part[u] + rp);  // p_W - c_W
       const Eigen::Vector2d rel = off.head<2>();
-      const double dist = rel.norm();
+      const double dist2 = rel.squaredNorm();
       const double fwd = rel.dot(view.forward), lat = rel.dot(view.right);
       const bool ahead = fwd > 0 && std::abs(lat) <= half_width;
-      const bool near_ahead = ahead && dist <= opt.situation_distance;
 
       const InstanceId id = ir[u];
       if (id != 0) {
@@ -198,7 +198,7 @@ FrameEvaluation Evaluate(const Detections& det, const GroundTruth& gt, const Sce
           last_id = id;
         }
         InstanceStats& s = *last;
-        s.min_distance = std::min(s.min_distance, dist);
+        s.min_distance2 = std::min(s.min_distance2, dist2);
         ++s.class_pixels[static_cast<size_t>(cls)];
         if (obstacle) {
           ++s.obstacle_pixels;
@@ -209,6 +209,8 @@ FrameEvaluation Evaluate(const Detections& det, const GroundTruth& gt, const Sce
         }
       }
       if (!ahead) continue;
+      const double dist = std::sqrt(dist2);  // rel.norm(), the same double
+      const bool near_ahead = dist <= opt.situation_distance;
       if (cls == SemanticClass::kStairs) {
         nearest_stairs = std::min(nearest_stairs, dist);
         if (near_ahead) {
@@ -251,7 +253,7 @@ FrameEvaluation Evaluate(const Detections& det, const GroundTruth& gt, const Sce
     }
     o.rect = cv::Rect(s.min_u, s.min_v, s.max_u - s.min_u + 1, s.max_v - s.min_v + 1);
     o.pixels = s.obstacle_pixels;
-    o.distance = s.min_distance;
+    o.distance = s.min_distance();
     fe.objects.push_back(std::move(o));
   }
 
@@ -317,7 +319,7 @@ FrameEvaluation Evaluate(const Detections& det, const GroundTruth& gt, const Sce
         if (winner != 0 && it != stats.end()) {
           const SemanticClass c = instance_class(winner, it->second);
           if (c != SemanticClass::kFloor && c != SemanticClass::kCeiling && c != SemanticClass::kNone) {
-            truth = it->second.min_distance;
+            truth = it->second.min_distance();
             dc.instance = winner;
             dc.truth_class = c;
           }

@@ -132,6 +132,7 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
   const double cos_ground = std::cos(o.ground_angle), sin_wall = std::sin(o.wall_angle);
   std::vector<DetectedPlane> planes(ex.planes.size());
   std::vector<std::vector<int>> members(ex.planes.size());
+  for (size_t k = 0; k < members.size(); ++k) members[k].reserve(size_t(std::max(0, ex.planes[k].inliers)));
   for (int i = 0; i < N; ++i)
     if (const int l = ex.labels.ptr<int>()[i]; l >= 0) members[size_t(l)].push_back(i);
   auto point = [&](int i) { const auto& p = cloud->points[size_t(i)]; return Eigen::Vector3f(p.x, p.y, p.z); };
