@@ -27,19 +27,22 @@ int CompareCulling(const std::shared_ptr<Scene>& scene, InstanceId person, doubl
   GeometryBuffer a, b;
   RunGeometryPass(caster, sensor.rays(), X_WC, every, a);
   RunGeometryPass(caster, sensor.rays(), X_WC, culled, b);
-  EXPECT_TRUE(SameBytes(a.gt_depth, b.gt_depth));
-  EXPECT_TRUE(SameBytes(a.instance, b.instance));
-  EXPECT_TRUE(SameBytes(a.cls, b.cls));
-  EXPECT_TRUE(SameBytes(a.gt_material, b.gt_material));
-  EXPECT_TRUE(SameBytes(a.normal_C, b.normal_C));
-  EXPECT_TRUE(SameBytes(a.range, b.range));
-  EXPECT_TRUE(SameBytes(a.depth, b.depth));
-  EXPECT_TRUE(SameBytes(a.cos_incidence, b.cos_incidence));
-  EXPECT_TRUE(SameBytes(a.material, b.material));
-  EXPECT_TRUE(SameBytes(a.shadowed, b.shadowed));
-  EXPECT_TRUE(SameBytes(a.sun, b.sun));
-  EXPECT_TRUE(SameBytes(a.sensed_normal_W, b.sensed_normal_W));
-  EXPECT_TRUE(SameBytes(a.sensed_instance, b.sensed_instance));
+  // Every array of the buffer, named in the failure message.
+#define EXPECT_SAME_ARRAY(field) EXPECT_TRUE(SameBytes(a.field, b.field)) << #field " differs with culling"
+  EXPECT_SAME_ARRAY(gt_depth);
+  EXPECT_SAME_ARRAY(instance);
+  EXPECT_SAME_ARRAY(cls);
+  EXPECT_SAME_ARRAY(gt_material);
+  EXPECT_SAME_ARRAY(normal_C);
+  EXPECT_SAME_ARRAY(range);
+  EXPECT_SAME_ARRAY(depth);
+  EXPECT_SAME_ARRAY(cos_incidence);
+  EXPECT_SAME_ARRAY(material);
+  EXPECT_SAME_ARRAY(shadowed);
+  EXPECT_SAME_ARRAY(sun);
+  EXPECT_SAME_ARRAY(sensed_normal_W);
+  EXPECT_SAME_ARRAY(sensed_instance);
+#undef EXPECT_SAME_ARRAY
   int shown = 0;
   for (InstanceId id : a.instance) shown += id == person;
   return shown;
