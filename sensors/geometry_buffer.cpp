@@ -59,6 +59,7 @@ void SetShadowRay(RTCRay16& r, int i, const Eigen::Vector3f& o, const Eigen::Vec
 struct PixelRect {
   double u0 = 0, u1 = -1, v0 = 0, v1 = -1;
   bool Overlaps(int ua, int ub, int va, int vb) const { return ub >= u0 && ua <= u1 && vb >= v0 && va <= v1; }
+  static PixelRect All() { return {-1e9, 1e9, -1e9, 1e9}; }
 };
 PixelRect PeopleRect(const Eigen::AlignedBox3f& box_W, const PinholeIntrinsics& K, const Eigen::Isometry3d& X_WC) {
   PixelRect r;
@@ -68,7 +69,7 @@ PixelRect PeopleRect(const Eigen::AlignedBox3f& box_W, const PinholeIntrinsics& 
   r.u1 = r.v1 = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < 8; ++k) {
     const Eigen::Vector3d p_C = X_CW * box_W.corner(Eigen::AlignedBox3f::CornerType(k)).cast<double>();
-    if (!(p_C.z() > 1e-3)) return {-1e9, 1e9, -1e9, 1e9};
+    if (!(p_C.z() > 1e-3)) return PixelRect::All();
     const Eigen::Vector2d uv = K.Project(p_C);
     r.u0 = std::min(r.u0, uv.x() - 2), r.u1 = std::max(r.u1, uv.x() + 2);
     r.v0 = std::min(r.v0, uv.y() - 2), r.v1 = std::max(r.v1, uv.y() + 2);
@@ -330,7 +331,7 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
   const Eigen::Vector3f to_sun = scene.sun.to_sun.cast<float>();
   // A person is in few of the tiles: the others skip the people query.
   const PixelRect people =
-      opt.cull_people ? PeopleRect(caster.people_bounds(), K, X_WC) : PixelRect{-1e9, 1e9, -1e9, 1e9};
+      opt.cull_people ? PeopleRect(caster.people_bounds(), K, X_WC) : PixelRect::All();
   thread_local SunScratch sun_scratch;  // the calling thread's; tiles on other threads fill it too
   SunScratch& S = sun_scratch;
   if (sunlight) S.Resize(K.width, K.height);

@@ -51,6 +51,19 @@ Eigen::Isometry3d CameraLookingForward(double height, double pitch) {
 
 MountedCamera AtRest(const Eigen::Isometry3d& X_WC) { return {X_WC, Eigen::Vector3d::Zero()}; }
 
+BufferPair RenderTwice(const RayCaster& caster, const Eigen::Isometry3d& X_WC,
+                       const std::function<void(GeometryPassOptions&)>& reference,
+                       const std::function<void(GeometryPassOptions&)>& candidate) {
+  const KinectV1 sensor(KinectOptions{}, 1);
+  GeometryPassOptions a = sensor.geometry_options(), b = a;
+  reference(a);
+  candidate(b);
+  BufferPair out;
+  RunGeometryPass(caster, sensor.rays(), X_WC, a, out.reference);
+  RunGeometryPass(caster, sensor.rays(), X_WC, b, out.candidate);
+  return out;
+}
+
 Frame Capture(const std::shared_ptr<Scene>& scene, const Eigen::Isometry3d& X_WC, uint64_t seed, double t,
               uint64_t frame, KinectOptions options) {
   auto geometry = std::make_shared<SceneGeometry>(scene);

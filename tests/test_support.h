@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <memory>
 #include <string>
 
 #include "scenes/input_error.h"
 #include "scenes/scene.h"
+#include "sensors/geometry_buffer.h"
 #include "sensors/kinect_v1.h"
 #include "sensors/ray_caster.h"
 
@@ -29,6 +31,15 @@ std::shared_ptr<Scene> WallScene(double distance, const std::string& material = 
 Eigen::Isometry3d CameraLookingForward(double height, double pitch = 0.0);
 /// Mounted camera at rest (no gait motion) at that pose.
 MountedCamera AtRest(const Eigen::Isometry3d& X_WC);
+
+/// The default Kinect's geometry pass at X_WC twice: with its options edited by `reference`,
+/// then by `candidate` (for tests of a fast path against its reference).
+struct BufferPair {
+  GeometryBuffer reference, candidate;
+};
+BufferPair RenderTwice(const RayCaster& caster, const Eigen::Isometry3d& X_WC,
+                       const std::function<void(GeometryPassOptions&)>& reference,
+                       const std::function<void(GeometryPassOptions&)>& candidate);
 
 /// Renders one frame of `scene` at time t.
 Frame Capture(const std::shared_ptr<Scene>& scene, const Eigen::Isometry3d& X_WC, uint64_t seed = 1,

@@ -20,13 +20,9 @@ bool SameBytes(const std::vector<T>& a, const std::vector<T>& b) {
 int CompareCulling(const std::shared_ptr<Scene>& scene, InstanceId person, double t, const Eigen::Isometry3d& X_WC) {
   RayCaster caster(std::make_shared<SceneGeometry>(scene));
   caster.SetTime(t);
-  const KinectV1 sensor(KinectOptions{}, 1);
-  GeometryPassOptions culled = sensor.geometry_options(), every = culled;
-  culled.cull_people = true;
-  every.cull_people = false;
-  GeometryBuffer a, b;
-  RunGeometryPass(caster, sensor.rays(), X_WC, every, a);
-  RunGeometryPass(caster, sensor.rays(), X_WC, culled, b);
+  const test::BufferPair r = test::RenderTwice(
+      caster, X_WC, [](GeometryPassOptions& o) { o.cull_people = false; }, [](GeometryPassOptions& o) { o.cull_people = true; });
+  const GeometryBuffer &a = r.reference, &b = r.candidate;
   // Every array of the buffer, named in the failure message.
 #define EXPECT_SAME_ARRAY(field) EXPECT_TRUE(SameBytes(a.field, b.field)) << #field " differs with culling"
   EXPECT_SAME_ARRAY(gt_depth);

@@ -12,13 +12,10 @@ namespace {
 double Disagreement(const std::shared_ptr<Scene>& scene, const Eigen::Isometry3d& X_WC, double t, int* shadowed) {
   RayCaster caster(std::make_shared<SceneGeometry>(scene));
   caster.SetTime(t);
-  const KinectV1 sensor(KinectOptions{}, 1);
-  GeometryPassOptions rays_opt = sensor.geometry_options(), epi_opt = rays_opt;
-  rays_opt.shadows = GeometryPassOptions::Shadows::kRays;
-  epi_opt.shadows = GeometryPassOptions::Shadows::kEpipolar;
-  GeometryBuffer a, b;
-  RunGeometryPass(caster, sensor.rays(), X_WC, rays_opt, a);
-  RunGeometryPass(caster, sensor.rays(), X_WC, epi_opt, b);
+  const test::BufferPair r = test::RenderTwice(
+      caster, X_WC, [](GeometryPassOptions& o) { o.shadows = GeometryPassOptions::Shadows::kRays; },
+      [](GeometryPassOptions& o) { o.shadows = GeometryPassOptions::Shadows::kEpipolar; });
+  const GeometryBuffer &a = r.reference, &b = r.candidate;
   int differ = 0, hits = 0;
   *shadowed = 0;
   for (size_t p = 0; p < a.size(); ++p) {
@@ -62,16 +59,12 @@ TEST(SunSampling, AdaptiveSamplingAgreesWithOneRayPerPixel) {
   auto scene = std::make_shared<Scene>(BuildScene(s));
   const DeviceRig rig = MakeDeviceRig(s);
   RayCaster caster(std::make_shared<SceneGeometry>(scene));
-  const KinectV1 sensor(KinectOptions{}, 1);
   for (double t : {0.0, 6.0}) {
     caster.SetTime(t);
     const Eigen::Isometry3d X_WC = StraightWalk(s, *scene, 0.8, true).Camera(rig.mount, t).X_WC;
-    GeometryPassOptions every = sensor.geometry_options(), adaptive = every;
-    every.adaptive_sun = false;
-    adaptive.adaptive_sun = true;
-    GeometryBuffer a, b;
-    RunGeometryPass(caster, sensor.rays(), X_WC, every, a);
-    RunGeometryPass(caster, sensor.rays(), X_WC, adaptive, b);
+    const test::BufferPair r = test::RenderTwice(
+        caster, X_WC, [](GeometryPassOptions& o) { o.adaptive_sun = false; }, [](GeometryPassOptions& o) { o.adaptive_sun = true; });
+    const GeometryBuffer &a = r.reference, &b = r.candidate;
     int lit = 0, differ = 0;
     for (size_t p = 0; p < a.size(); ++p) {
       lit += a.sun[p] > 0;
