@@ -6,6 +6,7 @@ add_library(etasim_sensors STATIC
   counter_rng.cpp
   embree_device.cpp
   geometry_buffer.cpp
+  static_tile_avx512.cpp
   kinect_depth_model.cpp
   kinect_options.cpp
   kinect_v1.cpp

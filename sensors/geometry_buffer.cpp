@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "scenes/rotate3.h"
+#include "sensors/static_tile_avx512.h"
 
 namespace etasim {
 namespace {
@@ -156,23 +157,10 @@ struct SunScratch {
   }
 };
 
-// Fills the scratch's pixel and block entries of tile (tx, ty) from the sensed surfaces.
-void PrepareSunTile(const CameraRays& rays, int tx, int ty, const GeometryBuffer& g, const Eigen::Vector3f& to_sun,
-                    float zlo, float zhi, SunScratch& S) {
+// The block entries of tile (tx, ty) from its lanes' facing flags and sensed instances.
+void SunTileBlocks(const CameraRays& rays, int tx, int ty, int w, int h, const bool face[16], const InstanceId id[16],
+                   SunScratch& S) {
   const int* valid = rays.valid(tx, ty);
-  const int w = g.width, h = g.height;
-  bool face[16];
-  InstanceId id[16];
-  for (int i = 0; i < 16; ++i) {
-    face[i] = false, id[i] = 0;
-    if (!valid[i]) continue;
-    const size_t p = rays.Pixel(tx, ty, i);
-    const float d = g.sensed_normal_W[p].dot(to_sun);
-    S.n_dot_sun[p] = d;
-    face[i] = g.range[p] > 0 && g.depth[p] >= zlo && g.depth[p] <= zhi && d > 0;
-    S.facing[p] = face[i];
-    id[i] = g.sensed_instance[p];
-  }
   const int bw2 = (w + 1) / 2, bh2 = (h + 1) / 2;
   bool all4 = true;
   for (int k = 0; k < 4; ++k) {
@@ -186,6 +174,25 @@ void PrepareSunTile(const CameraRays& rays, int tx, int ty, const GeometryBuffer
     all4 = all4 && all && id[l0] == id[0];
   }
   S.whole4[size_t(ty) * ((w + 3) / 4) + tx] = all4;
+}
+
+// Fills the scratch's pixel and block entries of tile (tx, ty) from the sensed surfaces.
+void PrepareSunTile(const CameraRays& rays, int tx, int ty, const GeometryBuffer& g, const Eigen::Vector3f& to_sun,
+                    float zlo, float zhi, SunScratch& S) {
+  const int* valid = rays.valid(tx, ty);
+  bool face[16];
+  InstanceId id[16];
+  for (int i = 0; i < 16; ++i) {
+    face[i] = false, id[i] = 0;
+    if (!valid[i]) continue;
+    const size_t p = rays.Pixel(tx, ty, i);
+    const float d = g.sensed_normal_W[p].dot(to_sun);
+    S.n_dot_sun[p] = d;
+    face[i] = g.range[p] > 0 && g.depth[p] >= zlo && g.depth[p] <= zhi && d > 0;
+    S.facing[p] = face[i];
+    id[i] = g.sensed_instance[p];
+  }
+  SunTileBlocks(rays, tx, ty, g.width, g.height, face, id, S);
 }
 
 // agree[b] = 1 when every block around b (of the 8, those inside the grid) has b's state.
@@ -335,6 +342,8 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
   thread_local SunScratch sun_scratch;  // the calling thread's; tiles on other threads fill it too
   SunScratch& S = sun_scratch;
   if (sunlight) S.Resize(K.width, K.height);
+  const bool simd_tiles = opt.simd_tiles && !shadow_rays && StaticTileKernelAvailable();
+  const RayCaster::StaticTables tables = caster.static_tables();
 
   tbb::parallel_for(Rows(0, rays.tiles_y()), [&](const Rows& tile_rows) {
     alignas(64) RTCRayHit16 rh;
@@ -375,6 +384,21 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
         const int k = CameraRays::kTile;
         const bool may_hit_people = people.Overlaps(tx * k, tx * k + k - 1, ty * k, ty * k + k - 1);
         caster.Intersect16(valid, rh, may_hit_people);
+        if (simd_tiles) {
+          StaticTileInputs in{&rh, valid, d.x, d.y, d.z, dz_C, &R_CW, tables, rays.Pixel(tx, ty, 0), K.width};
+          StaticTileOutputs o{gt_depth, instance, cls, gt_material, normal_C->data(), range, depth, cos_incidence,
+                              material, sensed_normal->data(), sensed_instance};
+          if (sunlight) {
+            o.n_dot_sun = S.n_dot_sun.data(), o.facing = S.facing.data();
+            in.to_sun = to_sun, in.sun_min_depth = opt.sun_min_depth, in.sun_max_depth = opt.sun_max_depth;
+          }
+          bool face[16];
+          InstanceId id[16];
+          if (ShadeStaticTile(in, o, face, id)) {
+            if (sunlight) SunTileBlocks(rays, tx, ty, K.width, K.height, face, id, S);
+            continue;
+          }
+        }
 
         // Sensed surface of lane i is written by Sense(); first surfaces here, in one sweep.
         auto sense = [&](int i, const HitRecord& h) {

@@ -32,6 +32,10 @@ struct GeometryPassOptions {
       (RayCaster::people_bounds) overlaps the tile; false queries them everywhere (the
       reference: the same buffer, tests/sensors/people_culling_test.cpp). */
   bool cull_people = true;
+  /** Tiles wholly inside the image that hit only static opaque surfaces are filled 16 lanes
+      at once (sensors/static_tile_avx512.h) where the CPU has AVX-512; false runs the scalar
+      lane loop everywhere (the reference: the same bytes, tests/sensors/static_tile_test.cpp). */
+  bool simd_tiles = true;
   /** Sun visibility is sampled per 4x4 block, refined to 2x2 blocks and then to pixels
       wherever a block or its neighbours disagree or change surface; false casts one ray per
       pixel (the reference). Shadows thinner than the sampling step can be missed. */

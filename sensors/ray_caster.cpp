@@ -52,6 +52,10 @@ SceneGeometry::SceneGeometry(std::shared_ptr<const Scene> scene, int threads)
     const unsigned id = AddTriangles(*device_, static_scene_.get(), m.mesh, MaskOf(*scene_, m.material));
     if (id >= static_labels_.size()) static_labels_.resize(id + 1), static_first_.resize(id + 1, 0);
     static_labels_[id] = {m.instance, m.cls, m.material};
+    if (id >= static_label_words_.size()) static_label_words_.resize(id + 1, 0), static_material_words_.resize(id + 1, 0);
+    const uint32_t glass = scene_->materials.at(m.material).IsGlass() ? 1u : 0u;
+    static_label_words_[id] = uint32_t(m.instance) | uint32_t(m.cls) << 16 | glass << 24;
+    static_material_words_[id] = m.material;
     static_first_[id] = static_cast<uint32_t>(static_normals_.size());
     const auto normals = TriangleNormals(m.mesh);
     static_normals_.insert(static_normals_.end(), normals.begin(), normals.end());

@@ -66,6 +66,9 @@ class SceneGeometry {
   /// less per ray than a table per mesh.
   std::vector<Eigen::Vector3f> static_normals_;
   std::vector<uint32_t> static_first_;
+  /// The same labels as 32-bit words, for 16-wide gathers (sensors/static_tile_avx512.h):
+  /// instance | cls << 16 | glass << 24, and the material, by geomID.
+  std::vector<uint32_t> static_label_words_, static_material_words_;
   std::vector<ScenePtr> part_scenes_;
   std::vector<Part> parts_;
 };
@@ -84,6 +87,20 @@ class RayCaster {
   /// outside it cannot hit a person whatever the rounding; empty when the scene has no actors.
   const Eigen::AlignedBox3f& people_bounds() const { return people_bounds_; }
   const Scene& scene() const { return geometry_->scene(); }
+
+  /// The static meshes' label and normal tables as flat arrays, for 16-wide gathers: by
+  /// geomID, `label_words` = instance | cls << 16 | glass << 24, `materials` = material and
+  /// `first` = index of the mesh's first triangle in `normals` (x, y, z per triangle).
+  struct StaticTables {
+    const uint32_t* label_words;
+    const uint32_t* materials;
+    const uint32_t* first;
+    const float* normals;
+  };
+  StaticTables static_tables() const {
+    return {geometry_->static_label_words_.data(), geometry_->static_material_words_.data(), static_first_,
+            static_normals_->data()};
+  }
 
   /// Raw 16-wide packets (64-byte aligned), for hot loops. `valid[i]` = -1 active, 0 not.
   /// `may_hit_people` false skips the people: only for packets the caller knows to miss

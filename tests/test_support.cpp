@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "scenes/person.h"
@@ -62,6 +63,34 @@ BufferPair RenderTwice(const RayCaster& caster, const Eigen::Isometry3d& X_WC,
   RunGeometryPass(caster, sensor.rays(), X_WC, a, out.reference);
   RunGeometryPass(caster, sensor.rays(), X_WC, b, out.candidate);
   return out;
+}
+
+namespace {
+template <class T>
+bool SameBytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+}  // namespace
+
+void ExpectSameBuffers(const BufferPair& pair, const std::string& what) {
+  const GeometryBuffer &a = pair.reference, &b = pair.candidate;
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+#define EXPECT_SAME_ARRAY(field) EXPECT_TRUE(SameBytes(a.field, b.field)) << #field " differs " << what
+  EXPECT_SAME_ARRAY(gt_depth);
+  EXPECT_SAME_ARRAY(instance);
+  EXPECT_SAME_ARRAY(cls);
+  EXPECT_SAME_ARRAY(gt_material);
+  EXPECT_SAME_ARRAY(normal_C);
+  EXPECT_SAME_ARRAY(range);
+  EXPECT_SAME_ARRAY(depth);
+  EXPECT_SAME_ARRAY(cos_incidence);
+  EXPECT_SAME_ARRAY(material);
+  EXPECT_SAME_ARRAY(shadowed);
+  EXPECT_SAME_ARRAY(sun);
+  EXPECT_SAME_ARRAY(sensed_normal_W);
+  EXPECT_SAME_ARRAY(sensed_instance);
+#undef EXPECT_SAME_ARRAY
 }
 
 Frame Capture(const std::shared_ptr<Scene>& scene, const Eigen::Isometry3d& X_WC, uint64_t seed, double t,

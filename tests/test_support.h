@@ -40,6 +40,8 @@ struct BufferPair {
 BufferPair RenderTwice(const RayCaster& caster, const Eigen::Isometry3d& X_WC,
                        const std::function<void(GeometryPassOptions&)>& reference,
                        const std::function<void(GeometryPassOptions&)>& candidate);
+/// Expects every array of the pair to be the same bytes; a failure names the array and `what`.
+void ExpectSameBuffers(const BufferPair& pair, const std::string& what);
 
 /// Renders one frame of `scene` at time t.
 Frame Capture(const std::shared_ptr<Scene>& scene, const Eigen::Isometry3d& X_WC, uint64_t seed = 1,

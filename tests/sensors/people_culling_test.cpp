@@ -2,18 +2,11 @@
 // geometry buffer must be the same, byte for byte, as when every packet queries them.
 #include <gtest/gtest.h>
 
-#include <cstring>
-
 #include "sensors/geometry_buffer.h"
 #include "test_support.h"
 
 namespace etasim {
 namespace {
-
-template <class T>
-bool SameBytes(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
 
 // Renders with and without culling; returns the pixels showing the person (to show the test
 // looked at one) and expects every array to be identical.
@@ -22,25 +15,9 @@ int CompareCulling(const std::shared_ptr<Scene>& scene, InstanceId person, doubl
   caster.SetTime(t);
   const test::BufferPair r = test::RenderTwice(
       caster, X_WC, [](GeometryPassOptions& o) { o.cull_people = false; }, [](GeometryPassOptions& o) { o.cull_people = true; });
-  const GeometryBuffer &a = r.reference, &b = r.candidate;
-  // Every array of the buffer, named in the failure message.
-#define EXPECT_SAME_ARRAY(field) EXPECT_TRUE(SameBytes(a.field, b.field)) << #field " differs with culling"
-  EXPECT_SAME_ARRAY(gt_depth);
-  EXPECT_SAME_ARRAY(instance);
-  EXPECT_SAME_ARRAY(cls);
-  EXPECT_SAME_ARRAY(gt_material);
-  EXPECT_SAME_ARRAY(normal_C);
-  EXPECT_SAME_ARRAY(range);
-  EXPECT_SAME_ARRAY(depth);
-  EXPECT_SAME_ARRAY(cos_incidence);
-  EXPECT_SAME_ARRAY(material);
-  EXPECT_SAME_ARRAY(shadowed);
-  EXPECT_SAME_ARRAY(sun);
-  EXPECT_SAME_ARRAY(sensed_normal_W);
-  EXPECT_SAME_ARRAY(sensed_instance);
-#undef EXPECT_SAME_ARRAY
+  test::ExpectSameBuffers(r, "with culling");
   int shown = 0;
-  for (InstanceId id : a.instance) shown += id == person;
+  for (InstanceId id : r.reference.instance) shown += id == person;
   return shown;
 }
 
