@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 
+#include "sensors/counter_rng.h"
 #include "sensors/fast_math.h"
 
 namespace etasim {
@@ -64,6 +65,125 @@ struct Scratch {
 Scratch& ThreadScratch() {
   thread_local Scratch s;
   return s;
+}
+
+// Pass 1 of the model (see ApplyKinectDepthModel) for rows [v0, v1): what it reads and
+// writes, as raw pointers and values.
+struct ReturnsPass {
+  const MaterialId *material, *gt_material;
+  const float *rho, *gloss, *transparency;  ///< by material
+  const float *cos_incidence, *range, *depth, *sun;
+  const uint8_t* shadowed;
+  CounterRng rng;
+  float sun_gain, signal_1m, speckle_sigma, read2, fb, inv_fb, q2_12, snr_ref, na, nb, nc, nd;
+  float lobe_cut, inv_lobe2, snr_min, zmin, zmax, graze0, graze1;
+  bool want_snr;
+  int w;
+  uint64_t* bits;
+  float *disp, *snr, *sdisp;
+};
+
+// Compiled twice (the same source): for CPUs with AVX-512 the row sweeps run 16 pixels wide,
+// hashes and table lookups included; elsewhere at the baseline ISA. Without contraction
+// (-ffp-contract=off) both round every operation alike: the same floats.
+__attribute__((target_clones("arch=x86-64-v4", "default"))) void ReturnsOfRows(const ReturnsPass& a, int v0, int v1,
+                                                                                 float* buf) {
+  // Everything by value: through the reference every constant would be a load that might
+  // alias the stores, and the loops would not vectorise.
+  const ReturnsPass c = a;
+  const CounterRng rng = c.rng;
+  const float sun_gain = c.sun_gain, signal_1m = c.signal_1m, speckle_sigma = c.speckle_sigma, read2 = c.read2;
+  const float fb = c.fb, inv_fb = c.inv_fb, q2_12 = c.q2_12, snr_ref = c.snr_ref;
+  const float na = c.na, nb = c.nb, nc = c.nc, nd = c.nd, lobe_cut = c.lobe_cut, inv_lobe2 = c.inv_lobe2;
+  const float snr_min = c.snr_min, zmin = c.zmin, zmax = c.zmax, graze0 = c.graze0, graze1 = c.graze1;
+  const bool want_snr = c.want_snr;
+  const int w = c.w;
+  const MaterialId* const material_g = c.material;
+  const MaterialId* const gt_material_g = c.gt_material;
+  const float* const rho_m = c.rho;
+  const float* const gloss_m = c.gloss;
+  const float* const transparency_m = c.transparency;
+  const float* const cos_g = c.cos_incidence;
+  const float* const range_g = c.range;
+  const float* const depth_g = c.depth;
+  const float* const sun_g = c.sun;
+  const uint8_t* const shadowed_g = c.shadowed;
+  uint64_t* const bits_p = c.bits;
+  float* const disp_p = c.disp;
+  float* const snr_p = c.snr;
+  float* const sdisp_p = c.sdisp;
+  float* const rho_r = buf;
+  float* const tr_r = rho_r + w;
+  float* const gloss_r = tr_r + w;
+  float* const gauss_r = gloss_r + w;
+  float* const theta_r = gauss_r + w;
+  float* const ret_r = theta_r + w;
+  float* const k_r = ret_r + w;
+  float* const sd_r = k_r + w;
+  for (int v = v0; v < v1; ++v) {
+    const size_t row = size_t(v) * w;
+    for (int u = 0; u < w; ++u) {
+      const size_t p = row + u;
+      const MaterialId m = material_g[p];
+      rho_r[u] = rho_m[m], gloss_r[u] = gloss_m[m], tr_r[u] = transparency_m[gt_material_g[p]];
+      const uint64_t bits = rng.Bits(p, kPixel);
+      bits_p[p] = bits;
+      gauss_r[u] = GaussianFromBits(bits);
+    }
+    const float* const cos_r = cos_g + row;
+    for (int u = 0; u < w; ++u) {
+      const float c = std::min(1.0f, cos_r[u]);
+      theta_r[u] = FastAcos(c);
+      ret_r[u] = (1 - gloss_r[u]) * c;
+    }
+    for (int u = 0; u < w; ++u)
+      if (gloss_r[u] > 0 && theta_r[u] < lobe_cut)
+        ret_r[u] += gloss_r[u] * std::exp(-theta_r[u] * theta_r[u] * inv_lobe2);
+    const float* const range_r = range_g + row;
+    const float* const depth_r = depth_g + row;
+    const float* const sun_r = sun_g + row;
+    for (int u = 0; u < w; ++u) {
+      // Returned speckle signal and sun pedestal (electrons per window), and the SNR.
+      const float rho = rho_r[u], tr = tr_r[u], r = range_r[u];
+      const float a = sun_gain * rho * tr * sun_r[u];
+      const float sig = signal_1m * rho * tr * tr * ret_r[u] / (r * r);
+      const float sm = sig * std::max(0.05f, 1.0f + speckle_sigma * gauss_r[u]);
+      k_r[u] = sm / std::sqrt(read2 + sm + a);
+    }
+    // Nguyen et al. 2012 eq. 4 in disparity units, net of the quantisation's own variance;
+    // the angular term is below 0.01 mm under 0.3 rad and left out there. (Apart from the
+    // SNR loop: GCC 12 vectorises the two short loops, not the long one.)
+    for (int u = 0; u < w; ++u) {
+      const float z = depth_r[u], theta = theta_r[u], k = k_r[u];
+      const float d = fb / z;
+      const float zc = z - nc;
+      const float sz0 = na + nb * zc * zc;
+      const float th = std::min(theta, 1.55f), q = th / (1.5707963f - th);
+      const float sz_angular = sz0 + nd / std::sqrt(z) * q * q;
+      const float sz = theta > 0.3f ? sz_angular : sz0;
+      const float sd_total = sz * d * d * inv_fb;  // sigma_z f b / z^2
+      const float sd = std::sqrt(std::max(0.0f, sd_total * sd_total - q2_12));
+      const float sd_weak = sd * (snr_ref / k);
+      sd_r[u] = k < snr_ref ? sd_weak : sd;
+    }
+    for (int u = 0; u < w; ++u) {
+      const size_t p = row + u;
+      disp_p[p] = kNaN;
+      snr_p[p] = 0.0f;
+      const float z = depth_r[u];
+      const bool in_range = z >= zmin && z <= zmax;
+      if (range_r[u] <= 0 || ((shadowed_g[p] || !in_range) && !want_snr)) continue;
+      const float k = k_r[u], theta = theta_r[u];
+      snr_p[p] = k;
+      if (shadowed_g[p] || k < snr_min || !in_range) continue;
+      if (theta > graze0) {
+        const float x = std::min(1.0f, (theta - graze0) / (graze1 - graze0));
+        if (rng.Uniform(p, kGrazing) < x * x * (3 - 2 * x)) continue;  // smoothstep
+      }
+      disp_p[p] = fb / z;
+      sdisp_p[p] = sd_r[u];
+    }
+  }
 }
 
 }  // namespace
@@ -139,86 +259,13 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
   // (branch-free, so the compiler vectorises it, roots and divisions included), the rare glossy
   // lobe, then the decisions. The operations and their order are those of one pixel at a time,
   // so the values are the same floats (the golden frame in tests/sensors/kinect_depth_test.cpp).
-  const struct {
-    float sun_gain, signal_1m, speckle_sigma, read2, fb, inv_fb, q2_12, snr_ref, na, nb, nc, nd;
-  } c0{sun_gain, signal_1m, speckle_sigma, read2, fb, inv_fb, q2_12, snr_ref, na, nb, nc, nd};
-  tbb::parallel_for(RowRange(0, h), [&, c0](const RowRange& rows) {
-    // Constants by value: through the closure's references every one would be a load that
-    // might alias the stores, and the loops would not vectorise.
-    const auto [sun_gain, signal_1m, speckle_sigma, read2, fb, inv_fb, q2_12, snr_ref, na, nb, nc, nd] = c0;
+  const ReturnsPass pass1{material_g, gt_material_g, rho_m, gloss_m, transparency_m, cos_g, range_g, depth_g, sun_g,
+                          shadowed_g, rng, sun_gain, signal_1m, speckle_sigma, read2, fb, inv_fb, q2_12, snr_ref,
+                          na, nb, nc, nd, lobe_cut, inv_lobe2, snr_min, zmin, zmax, graze0, graze1, want_snr, w,
+                          bits_p, disp_p, snr_p, sdisp_p};
+  tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
     std::vector<float> buf(size_t(8) * w);
-    float* const rho_r = buf.data();
-    float* const tr_r = rho_r + w;
-    float* const gloss_r = tr_r + w;
-    float* const gauss_r = gloss_r + w;
-    float* const theta_r = gauss_r + w;
-    float* const ret_r = theta_r + w;
-    float* const k_r = ret_r + w;
-    float* const sd_r = k_r + w;
-    for (int v = rows.begin(); v < rows.end(); ++v) {
-      const size_t row = size_t(v) * w;
-      for (int u = 0; u < w; ++u) {
-        const size_t p = row + u;
-        const MaterialId m = material_g[p];
-        rho_r[u] = rho_m[m], gloss_r[u] = gloss_m[m], tr_r[u] = transparency_m[gt_material_g[p]];
-        const uint64_t bits = rng.Bits(p, kPixel);
-        bits_p[p] = bits;
-        gauss_r[u] = GaussianFromBits(bits);
-      }
-      const float* const cos_r = cos_g + row;
-      for (int u = 0; u < w; ++u) {
-        const float c = std::min(1.0f, cos_r[u]);
-        theta_r[u] = FastAcos(c);
-        ret_r[u] = (1 - gloss_r[u]) * c;
-      }
-      for (int u = 0; u < w; ++u)
-        if (gloss_r[u] > 0 && theta_r[u] < lobe_cut)
-          ret_r[u] += gloss_r[u] * std::exp(-theta_r[u] * theta_r[u] * inv_lobe2);
-      const float* const range_r = range_g + row;
-      const float* const depth_r = depth_g + row;
-      const float* const sun_r = sun_g + row;
-      for (int u = 0; u < w; ++u) {
-        // Returned speckle signal and sun pedestal (electrons per window), and the SNR.
-        const float rho = rho_r[u], tr = tr_r[u], r = range_r[u];
-        const float a = sun_gain * rho * tr * sun_r[u];
-        const float sig = signal_1m * rho * tr * tr * ret_r[u] / (r * r);
-        const float sm = sig * std::max(0.05f, 1.0f + speckle_sigma * gauss_r[u]);
-        k_r[u] = sm / std::sqrt(read2 + sm + a);
-      }
-      // Nguyen et al. 2012 eq. 4 in disparity units, net of the quantisation's own variance;
-      // the angular term is below 0.01 mm under 0.3 rad and left out there. (Apart from the
-      // SNR loop: GCC 12 vectorises the two short loops, not the long one.)
-      for (int u = 0; u < w; ++u) {
-        const float z = depth_r[u], theta = theta_r[u], k = k_r[u];
-        const float d = fb / z;
-        const float zc = z - nc;
-        const float sz0 = na + nb * zc * zc;
-        const float th = std::min(theta, 1.55f), q = th / (1.5707963f - th);
-        const float sz_angular = sz0 + nd / std::sqrt(z) * q * q;
-        const float sz = theta > 0.3f ? sz_angular : sz0;
-        const float sd_total = sz * d * d * inv_fb;  // sigma_z f b / z^2
-        const float sd = std::sqrt(std::max(0.0f, sd_total * sd_total - q2_12));
-        const float sd_weak = sd * (snr_ref / k);
-        sd_r[u] = k < snr_ref ? sd_weak : sd;
-      }
-      for (int u = 0; u < w; ++u) {
-        const size_t p = row + u;
-        disp_p[p] = kNaN;
-        snr_p[p] = 0.0f;
-        const float z = depth_r[u];
-        const bool in_range = z >= zmin && z <= zmax;
-        if (range_r[u] <= 0 || ((shadowed_g[p] || !in_range) && !want_snr)) continue;
-        const float k = k_r[u], theta = theta_r[u];
-        snr_p[p] = k;
-        if (shadowed_g[p] || k < snr_min || !in_range) continue;
-        if (theta > graze0) {
-          const float x = std::min(1.0f, (theta - graze0) / (graze1 - graze0));
-          if (rng.Uniform(p, kGrazing) < x * x * (3 - 2 * x)) continue;  // smoothstep
-        }
-        disp_p[p] = fb / z;
-        sdisp_p[p] = sd_r[u];
-      }
-    }
+    ReturnsOfRows(pass1, rows.begin(), rows.end(), buf.data());
   });
 
   // Pass 2: the 9x9 matching window. (a) Holes: a pixel whose window holds too few returning
