@@ -367,20 +367,21 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
 
   // 7. Euclidean clustering of what is left, on the organized grid (NaN-masked cloud: PCL
   // 1.13's label exclusion acts as an inclusion list, NOTES-PCL.md).
-  auto masked = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(*cloud);
+  if (!masked_) masked_ = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  const auto& masked = masked_;
+  masked->header = cloud->header;
+  masked->resize(size_t(N));
+  masked->width = cloud->width, masked->height = cloud->height, masked->is_dense = false;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (int i = 0; i < N; ++i) {
-    auto& p = masked->points[size_t(i)];
     bool keep = label[size_t(i)] == kLabelObstacle || label[size_t(i)] == kLabelPlane;
     if (keep && plane_of[size_t(i)] >= 0 && planes[size_t(plane_of[size_t(i)])].kind == Kind::kCeiling) keep = false;
     if (keep) {
       const double h = ground_height + uf.Up(point(i));
       keep = h >= o.min_obstacle_height && h <= o.max_obstacle_height;
     }
-    if (!keep) {
-      p.x = p.y = p.z = nan;
-      if (label[size_t(i)] == kLabelObstacle) label[size_t(i)] = kLabelNone;
-    }
+    masked->points[size_t(i)] = keep ? cloud->points[size_t(i)] : pcl::PointXYZ(nan, nan, nan);
+    if (!keep && label[size_t(i)] == kLabelObstacle) label[size_t(i)] = kLabelNone;
   }
   auto comparator = std::make_shared<pcl::EuclideanClusterComparator<pcl::PointXYZ, pcl::Label>>();
   comparator->setInputCloud(masked);

@@ -84,6 +84,9 @@ class PlaneSegmentation final : public Detector {
  private:
   PlaneSegmentationOptions options_;
   std::unique_ptr<PlaneExtractor> extractor_;
+  /// The clustering's input (the cloud with everything but obstacle candidates masked),
+  /// reused across frames: a fresh copy of the cloud per frame cost a third of Detect's own time.
+  std::shared_ptr<pcl::PointCloud<pcl::PointXYZ>> masked_;
 };
 
 }  // namespace etasim

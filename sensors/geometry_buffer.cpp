@@ -379,8 +379,12 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
       for (int tx = 0; tx < rays.tiles_x(); ++tx) {
         const int* valid = rays.valid(tx, ty);
         const float* dz_C = rays.z(tx, ty);
-        d.Rotate(R_WC, rays, tx, ty);
-        FillPrimary(rh, d);
+        if (simd_tiles) {
+          FillPrimaryPacket(R_WC, rays.x(tx, ty), rays.y(tx, ty), rays.z(tx, ty), d.x, d.y, d.z, rh);
+        } else {
+          d.Rotate(R_WC, rays, tx, ty);
+          FillPrimary(rh, d);
+        }
         const int k = CameraRays::kTile;
         const bool may_hit_people = people.Overlaps(tx * k, tx * k + k - 1, ty * k, ty * k + k - 1);
         caster.Intersect16(valid, rh, may_hit_people);

@@ -10,13 +10,13 @@
 
 namespace etasim {
 
+#if defined(__x86_64__) && defined(__GNUC__)
 bool StaticTileKernelAvailable() {
   static const bool ok = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
                          __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
   return ok;
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
 // The kernel alone is compiled for AVX-512 (a target attribute, not a file flag: the rest of
 // etasim, and the Eigen it shares with Debian's PCL, stay at the baseline ISA). No FMA is
 // enabled, so every product and sum rounds as in the scalar loop.
@@ -65,11 +65,30 @@ ETASIM_AVX512 inline __m512 Dot3Eigen(__m512 ax, __m512 ay, __m512 az, __m512 bx
                        _mm512_add_ps(_mm512_mul_ps(ay, by), _mm512_mul_ps(az, bz)));
 }
 
+// (a0 + a1) + a2, as C++ sums a written-out 3-term expression (TileDirs::Rotate, the flip test).
+ETASIM_AVX512 inline __m512 Dot3LeftToRight(__m512 ax, __m512 ay, __m512 az, __m512 bx, __m512 by, __m512 bz) {
+  return _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(ax, bx), _mm512_mul_ps(ay, by)), _mm512_mul_ps(az, bz));
+}
+
 ETASIM_AVX512 inline __m512 Splat(float x) {
   return _mm512_set1_ps(x);
 }
 
 }  // namespace
+
+ETASIM_AVX512 void FillPrimaryPacket(const Eigen::Matrix3f& R, const float* cam_x, const float* cam_y,
+                                     const float* cam_z, float* dir_x, float* dir_y, float* dir_z, RTCRayHit16& rh) {
+  const __m512 cx = _mm512_load_ps(cam_x), cy = _mm512_load_ps(cam_y), cz = _mm512_load_ps(cam_z);
+  const __m512 x = Dot3LeftToRight(Splat(R(0, 0)), Splat(R(0, 1)), Splat(R(0, 2)), cx, cy, cz);
+  const __m512 y = Dot3LeftToRight(Splat(R(1, 0)), Splat(R(1, 1)), Splat(R(1, 2)), cx, cy, cz);
+  const __m512 z = Dot3LeftToRight(Splat(R(2, 0)), Splat(R(2, 1)), Splat(R(2, 2)), cx, cy, cz);
+  _mm512_store_ps(dir_x, x), _mm512_store_ps(dir_y, y), _mm512_store_ps(dir_z, z);
+  _mm512_store_ps(rh.ray.dir_x, x), _mm512_store_ps(rh.ray.dir_y, y), _mm512_store_ps(rh.ray.dir_z, z);
+  _mm512_store_ps(rh.ray.tnear, _mm512_setzero_ps());
+  _mm512_store_ps(rh.ray.tfar, _mm512_set1_ps(std::numeric_limits<float>::infinity()));
+  _mm512_store_si512(rh.hit.geomID, _mm512_set1_epi32(-1));
+  _mm512_store_si512(rh.hit.instID[0], _mm512_set1_epi32(-1));
+}
 
 ETASIM_AVX512 bool ShadeStaticTile(const StaticTileInputs& in, const StaticTileOutputs& out,
                                    bool face[16], InstanceId id[16]) {
@@ -97,8 +116,7 @@ ETASIM_AVX512 bool ShadeStaticTile(const StaticTileInputs& in, const StaticTileO
   const __m512 dx = _mm512_load_ps(in.dir_x), dy = _mm512_load_ps(in.dir_y),
                dz = _mm512_load_ps(in.dir_z);
   // Faced towards the camera: the scalar loop's (nx dx + ny dy) + nz dz > 0 flips the sign.
-  const __m512 facing_away = _mm512_add_ps(
-      _mm512_add_ps(_mm512_mul_ps(nx, dx), _mm512_mul_ps(ny, dy)), _mm512_mul_ps(nz, dz));
+  const __m512 facing_away = Dot3LeftToRight(nx, ny, nz, dx, dy, dz);
   const __mmask16 flip = _mm512_cmp_ps_mask(facing_away, zero, _CMP_GT_OQ);
   const __m512 sign = _mm512_set1_ps(-0.0f);
   nx = _mm512_mask_xor_ps(nx, flip, nx, sign), ny = _mm512_mask_xor_ps(ny, flip, ny, sign);
@@ -152,6 +170,9 @@ ETASIM_AVX512 bool ShadeStaticTile(const StaticTileInputs& in, const StaticTileO
 }
 
 #else
+bool StaticTileKernelAvailable() { return false; }  // the scalar loop everywhere
+void FillPrimaryPacket(const Eigen::Matrix3f&, const float*, const float*, const float*, float*, float*, float*,
+                       RTCRayHit16&) {}
 bool ShadeStaticTile(const StaticTileInputs&, const StaticTileOutputs&, bool*, InstanceId*) {
   return false;
 }

@@ -53,6 +53,13 @@ struct StaticTileInputs {
   float sun_min_depth = 0, sun_max_depth = 0;
 };
 
+/// The primary packet of a tile, 16 lanes at once: world directions R_WC * cam (the scalar
+/// TileDirs::Rotate's sums, in its order) into dir_x/y/z and the packet, tnear 0, tfar
+/// infinity, no hit yet. Whole-register stores: Embree reads the packet with 16-wide loads,
+/// which narrower stores cannot forward to. Requires StaticTileKernelAvailable().
+void FillPrimaryPacket(const Eigen::Matrix3f& R_WC, const float* cam_x, const float* cam_y, const float* cam_z,
+                       float* dir_x, float* dir_y, float* dir_z, RTCRayHit16& rayhit);
+
 /// Fills the tile's pixels and returns true, or returns false having written nothing when
 /// the tile is not one the kernel handles. `face` and `id` get, per lane, the facing flag and
 /// the sensed instance (what PrepareSunTile's block flags need), when the sun is on.
