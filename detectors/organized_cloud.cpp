@@ -5,6 +5,8 @@
 #include <vector>
 #include <opencv2/imgproc.hpp>
 
+#include "scenes/simd_clones.h"
+
 namespace etasim {
 
 cv::Mat DownsampleDepth(const cv::Mat& depth, int factor, int min_valid) {
@@ -36,7 +38,7 @@ cv::Mat DownsampleDepth(const cv::Mat& depth, int factor, int min_valid) {
   return out;
 }
 
-void FillIsolatedHoles(cv::Mat& depth) {
+ETASIM_CLONES void FillIsolatedHoles(cv::Mat& depth) {
   // Reads the unfilled values only: the row above is kept as it was before this pass wrote
   // into it (filled pixels are never neighbours' inputs).
   const int w = depth.cols, h = depth.rows;
@@ -58,7 +60,7 @@ void FillIsolatedHoles(cv::Mat& depth) {
   }
 }
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr ToOrganizedCloud(const cv::Mat& depth, const PinholeIntrinsics& K) {
+ETASIM_CLONES pcl::PointCloud<pcl::PointXYZ>::Ptr ToOrganizedCloud(const cv::Mat& depth, const PinholeIntrinsics& K) {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(depth.cols, depth.rows);
   cloud->is_dense = false;
   const float nan = std::numeric_limits<float>::quiet_NaN();

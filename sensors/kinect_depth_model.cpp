@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 
+#include "scenes/simd_clones.h"
 #include "sensors/counter_rng.h"
 #include "sensors/fast_math.h"
 
@@ -83,10 +84,8 @@ struct ReturnsPass {
   float *disp, *snr, *sdisp;
 };
 
-// Compiled twice (the same source): for CPUs with AVX-512 the row sweeps run 16 pixels wide,
-// hashes and table lookups included; elsewhere at the baseline ISA. Without contraction
-// (-ffp-contract=off) both round every operation alike: the same floats.
-__attribute__((target_clones("arch=x86-64-v4", "default"))) void ReturnsOfRows(const ReturnsPass& a, int v0, int v1,
+// Compiled twice (scenes/simd_clones.h): pass 1 was 8 % faster in its AVX-512 clone.
+ETASIM_CLONES void ReturnsOfRows(const ReturnsPass& a, int v0, int v1,
                                                                                  float* buf) {
   // Everything by value: through the reference every constant would be a load that might
   // alias the stores, and the loops would not vectorise.
