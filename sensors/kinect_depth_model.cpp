@@ -85,8 +85,7 @@ struct ReturnsPass {
 };
 
 // Compiled twice (scenes/simd_clones.h): pass 1 was 8 % faster in its AVX-512 clone.
-ETASIM_CLONES void ReturnsOfRows(const ReturnsPass& a, int v0, int v1,
-                                                                                 float* buf) {
+ETASIM_CLONES void ReturnsOfRows(const ReturnsPass& a, int v0, int v1, float* buf) {
   // Everything by value: through the reference every constant would be a load that might
   // alias the stores, and the loops would not vectorise.
   const ReturnsPass c = a;
@@ -309,19 +308,38 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
   const uint32_t* const sat_p = sat_w;
   float* const disp2_w = S.disp2.data();
   tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
-    for (int v = rows.begin(); v < rows.end(); ++v)
+    for (int v = rows.begin(); v < rows.end(); ++v) {
+      const int v0 = std::max(0, v - r), v1 = std::min(h, v + r + 1);
+      const uint32_t* const top = sat_p + size_t(v0) * (w + 1);
+      const uint32_t* const bottom = sat_p + size_t(v1) * (w + 1);
+      const float* const d_r = disp_p + size_t(v) * w;
+      float* const out_r = disp2_w + size_t(v) * w;
+      // (a) Holes, in three sweeps: the columns where the window is cut by the image's left
+      // or right edge one at a time, the rest branch-free with one threshold (vectorised).
+      // A pixel without a return stays NaN either way (disp2 starts as a copy of disp).
+      auto hole = [&](int u) {
+        const int u0 = std::max(0, u - r), u1 = std::min(w, u + r + 1);
+        const uint32_t filled = bottom[u1] - bottom[u0] - top[u1] + top[u0];
+        return double(filled) < min_fill * double((u1 - u0) * (v1 - v0));
+      };
+      const int ua = std::min(w, r), ub = std::max(ua, w - r);  // [ua, ub): the window is whole
+      for (int u = 0; u < ua; ++u)
+        if (hole(u)) out_r[u] = kNaN;
+      const double full = min_fill * double((2 * r + 1) * (v1 - v0));
+      for (int u = ua; u < ub; ++u) {
+        // At most (2r + 1)^2 dots: as an int it converts to the same double, and vectorises.
+        const int filled = int(bottom[u + r + 1] - bottom[u - r] - top[u + r + 1] + top[u - r]);
+        out_r[u] = double(filled) < full ? kNaN : out_r[u];
+      }
+      for (int u = ub; u < w; ++u)
+        if (hole(u)) out_r[u] = kNaN;
+      // (b) Depth edges: pixels of the band that returned and are no hole.
+      const uint8_t* const band_r = band_p + size_t(v) * w;
       for (int u = 0; u < w; ++u) {
+        if (!band_r[u] || std::isnan(out_r[u])) continue;
         const size_t p = size_t(v) * w + u;
-        const float d = disp_p[p];
-        if (std::isnan(d)) continue;
-        const int u0 = std::max(0, u - r), u1 = std::min(w, u + r + 1), v0 = std::max(0, v - r), v1 = std::min(h, v + r + 1);
-        const auto at = [&](int uu, int vv) { return sat_p[size_t(vv) * (w + 1) + uu]; };
-        const uint32_t filled = at(u1, v1) - at(u0, v1) - at(u1, v0) + at(u0, v0);
-        if (filled < min_fill * double((u1 - u0) * (v1 - v0))) {
-          disp2_w[p] = kNaN;  // too few dots in the window: hole
-          continue;
-        }
-        if (!band_p[p]) continue;
+        const float d = d_r[u];
+        const int u0 = std::max(0, u - r), u1 = std::min(w, u + r + 1);
         int valid = 0, own = 0;
         float other_sum = 0;
         for (int vv = v0 + (v - v0) % stride; vv < v1; vv += stride)
@@ -336,13 +354,14 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
         if (f_own >= 0.65f) continue;
         const float other = other_sum / float(valid - own);
         if (f_own <= 0.35f) {
-          disp2_w[p] = other;  // the window locks on the dominant surface: the edge moves
+          out_r[u] = other;  // the window locks on the dominant surface: the edge moves
         } else if (rng.Uniform(p, kEdge) < 0.5f) {
-          disp2_w[p] = kNaN;  // ambiguous match rejected
+          out_r[u] = kNaN;  // ambiguous match rejected
         } else {
-          disp2_w[p] = f_own * d + (1 - f_own) * other;  // mixed ("flying") pixel
+          out_r[u] = f_own * d + (1 - f_own) * other;  // mixed ("flying") pixel
         }
       }
+    }
   });
 
   // Pass 3: spatially correlated disparity noise, then quantisation to 1/steps px.
