@@ -184,6 +184,62 @@ ETASIM_CLONES void ReturnsOfRows(const ReturnsPass& a, int v0, int v1, float* bu
   }
 }
 
+// Pass 3 of the model for row v: correlated and white disparity noise, quantisation, depth.
+struct NoisePass {
+  const float *disp2, *sdisp;
+  const uint64_t* bits;
+  const float *lattice, *norm;
+  const int *lx_of, *ix_of;  ///< lattice column and column in the cell, per image column
+  int L, lw, w;
+  float cf, wf, steps, fb, zmin, zmax;
+};
+
+// Compiled twice (scenes/simd_clones.h).
+ETASIM_CLONES void NoiseOfRow(const NoisePass& a, int v, float* row, float* buf) {
+  const NoisePass c = a;  // by value, as in pass 1
+  const float cf = c.cf, wf = c.wf, steps = c.steps, fb = c.fb, zmin = c.zmin, zmax = c.zmax;
+  const int L = c.L, lw = c.lw, w = c.w;
+  float* const lat_r = buf;
+  float* const white_r = lat_r + w;
+  float* const x_r = white_r + w;
+  const size_t row0 = size_t(v) * w;
+  const int ly = v / L, jy = v % L;
+  const float fy = (jy + 0.5f) / L;
+  const float* const norm_r = &c.norm[size_t(jy) * L];
+  const float* const l0 = &c.lattice[size_t(ly) * lw];
+  const float* const l1 = l0 + lw;
+  // Table lookups first: the correlated field and the white draw of every pixel. Pixels
+  // without a return get them too; their sum below is NaN whatever they are.
+  for (int u = 0; u < w; ++u) {
+    const int lx = c.lx_of[u], ix = c.ix_of[u];
+    const float fx = (ix + 0.5f) / L;
+    lat_r[u] = ((1 - fx) * (1 - fy) * l0[lx] + fx * (1 - fy) * l0[lx + 1] + (1 - fx) * fy * l1[lx] + fx * fy * l1[lx + 1]) *
+               norm_r[ix];
+    // The white part reuses the pixel's hash: its low 28 bits are independent of the
+    // speckle draw's high bits.
+    const uint64_t bits = c.bits[row0 + u];
+    white_r[u] = GaussianFromBits(bits << 36 | (bits >> 28 & 0xfffffffull));
+  }
+  // Then the arithmetic, branch-free (vectorised): the noisy disparity in 1/steps px,
+  // rounded to nearest even the way RoundNearestEven does below 2^22, and its depth.
+  const float* const d_r = c.disp2 + row0;
+  const float* const sd_r = c.sdisp + row0;
+  for (int u = 0; u < w; ++u) {
+    const float x = (d_r[u] + sd_r[u] * (cf * lat_r[u] + wf * white_r[u])) * steps;
+    x_r[u] = x;
+    const float k = (x + 12582912.0f) - 12582912.0f;
+    const float z = fb * steps / k;
+    row[u] = k >= 1 && z >= zmin && z <= zmax ? z : kNaN;  // NaN disparity: no return
+  }
+  // A disparity of 2^22 steps or more takes RoundNearestEven's libm path (never in range).
+  for (int u = 0; u < w; ++u) {
+    if (!(std::abs(x_r[u]) >= 4194304.0f)) continue;
+    const float k = RoundNearestEven(x_r[u]);
+    const float z = k >= 1 ? fb * steps / k : kNaN;
+    row[u] = z >= zmin && z <= zmax ? z : kNaN;
+  }
+}
+
 }  // namespace
 
 double NguyenAxialSigma(const KinectOptions& o, double z, double theta) {
@@ -382,54 +438,14 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
   depth_out.create(h, w, CV_32F);
   const float* const disp2_p = S.disp2.data();
   const float* const lattice_p = S.lattice.data();
-  const struct {
-    float cf, wf, steps, fb, zmin, zmax;
-  } c3{cf, wf, steps, fb, zmin, zmax};
-  tbb::parallel_for(RowRange(0, h), [&, c3](const RowRange& rows) {
-    const auto [cf, wf, steps, fb, zmin, zmax] = c3;  // by value, as in pass 1
+  // Lattice column and position in the cell of every image column, once per frame.
+  std::vector<int> lx_of(static_cast<size_t>(w)), ix_of(static_cast<size_t>(w));
+  for (int u = 0; u < w; ++u) lx_of[size_t(u)] = u / L, ix_of[size_t(u)] = u % L;
+  const NoisePass pass3{disp2_p, sdisp_p, bits_p, lattice_p, norm.data(), lx_of.data(), ix_of.data(), L, lw, w,
+                        cf, wf, steps, fb, zmin, zmax};
+  tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
     std::vector<float> buf(size_t(3) * w);
-    float* const lat_r = buf.data();
-    float* const white_r = lat_r + w;
-    float* const x_r = white_r + w;
-    for (int v = rows.begin(); v < rows.end(); ++v) {
-      float* const row = depth_out.ptr<float>(v);
-      const size_t row0 = size_t(v) * w;
-      const int ly = v / L, jy = v % L;
-      const float fy = (jy + 0.5f) / L;
-      const float* const norm_r = &norm[size_t(jy) * L];
-      // Table lookups first (scalar): the correlated field and the white draw of every pixel.
-      // Pixels without a return get them too; their sum below is NaN whatever they are.
-      for (int u = 0, lx = 0, ix = 0; u < w; ++u) {
-        const float fx = (ix + 0.5f) / L;
-        const float* l0 = &lattice_p[size_t(ly) * lw + lx];
-        const float* l1 = l0 + lw;
-        lat_r[u] = ((1 - fx) * (1 - fy) * l0[0] + fx * (1 - fy) * l0[1] + (1 - fx) * fy * l1[0] + fx * fy * l1[1]) *
-                   norm_r[ix];
-        // The white part reuses the pixel's hash: its low 28 bits are independent of the
-        // speckle draw's high bits.
-        const uint64_t bits = bits_p[row0 + u];
-        white_r[u] = GaussianFromBits(bits << 36 | (bits >> 28 & 0xfffffffull));
-        if (++ix == L) ix = 0, ++lx;
-      }
-      // Then the arithmetic, branch-free (vectorised): the noisy disparity in 1/steps px,
-      // rounded to nearest even the way RoundNearestEven does below 2^22, and its depth.
-      const float* const d_r = disp2_p + row0;
-      const float* const sd_r = sdisp_p + row0;
-      for (int u = 0; u < w; ++u) {
-        const float x = (d_r[u] + sd_r[u] * (cf * lat_r[u] + wf * white_r[u])) * steps;
-        x_r[u] = x;
-        const float k = (x + 12582912.0f) - 12582912.0f;
-        const float z = fb * steps / k;
-        row[u] = k >= 1 && z >= zmin && z <= zmax ? z : kNaN;  // NaN disparity: no return
-      }
-      // A disparity of 2^22 steps or more takes RoundNearestEven's libm path (never in range).
-      for (int u = 0; u < w; ++u) {
-        if (!(std::abs(x_r[u]) >= 4194304.0f)) continue;
-        const float k = RoundNearestEven(x_r[u]);
-        const float z = k >= 1 ? fb * steps / k : kNaN;
-        row[u] = z >= zmin && z <= zmax ? z : kNaN;
-      }
-    }
+    for (int v = rows.begin(); v < rows.end(); ++v) NoiseOfRow(pass3, v, depth_out.ptr<float>(v), buf.data());
   });
 
   if (ir_out) {
