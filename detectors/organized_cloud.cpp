@@ -60,9 +60,10 @@ ETASIM_CLONES void FillIsolatedHoles(cv::Mat& depth) {
   }
 }
 
-ETASIM_CLONES pcl::PointCloud<pcl::PointXYZ>::Ptr ToOrganizedCloud(const cv::Mat& depth, const PinholeIntrinsics& K) {
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(depth.cols, depth.rows);
-  cloud->is_dense = false;
+ETASIM_CLONES void ToOrganizedCloud(const cv::Mat& depth, const PinholeIntrinsics& K, pcl::PointCloud<pcl::PointXYZ>& cloud) {
+  if (cloud.width != unsigned(depth.cols) || cloud.height != unsigned(depth.rows))
+    cloud = pcl::PointCloud<pcl::PointXYZ>(depth.cols, depth.rows);
+  cloud.is_dense = false;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   // The ray of a pixel is (x_u, y_v, 1): one division per column and per row, not per pixel
   // (the same floats as dividing per pixel).
@@ -71,19 +72,21 @@ ETASIM_CLONES pcl::PointCloud<pcl::PointXYZ>::Ptr ToOrganizedCloud(const cv::Mat
   for (int v = 0; v < depth.rows; ++v) ys[v] = float((v - K.cy) / K.fy);
   for (int v = 0; v < depth.rows; ++v) {
     const float* zr = depth.ptr<float>(v);
-    pcl::PointXYZ* row = &cloud->at(0, v);
-    for (int u = 0; u < depth.cols; ++u) {
+    pcl::PointXYZ* row = &cloud.at(0, v);
+    const float yv = ys[v];
+    for (int u = 0; u < depth.cols; ++u) {  // selects, no branch
       const float z = zr[u];
-      pcl::PointXYZ& p = row[u];
-      if (!std::isfinite(z)) {
-        p.x = p.y = p.z = nan;
-        continue;
-      }
-      p.x = xs[u] * z;
-      p.y = ys[v] * z;
-      p.z = z;
+      const bool ok = std::isfinite(z);
+      row[u].x = ok ? xs[u] * z : nan;
+      row[u].y = ok ? yv * z : nan;
+      row[u].z = ok ? z : nan;
     }
   }
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr ToOrganizedCloud(const cv::Mat& depth, const PinholeIntrinsics& K) {
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(depth.cols, depth.rows);
+  ToOrganizedCloud(depth, K, *cloud);
   return cloud;
 }
 

@@ -117,7 +117,9 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
   cv::Mat small = DownsampleDepth(f.depth, ds);
   FillIsolatedHoles(small);
   const PinholeIntrinsics K = f.intrinsics.Downsampled(ds);
-  const auto cloud = ToOrganizedCloud(small, K);
+  if (!cloud_) cloud_ = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  ToOrganizedCloud(small, K, *cloud_);
+  const auto& cloud = cloud_;
   const int W = small.cols, H = small.rows, N = W * H;
   const UserFrame uf = UserFrame::FromAccelerometer(f.accel);
   d.up_C = uf.up_C;

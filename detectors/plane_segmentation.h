@@ -87,6 +87,7 @@ class PlaneSegmentation final : public Detector {
   /// The clustering's input (the cloud with everything but obstacle candidates masked),
   /// reused across frames: a fresh copy of the cloud per frame cost a third of Detect's own time.
   std::shared_ptr<pcl::PointCloud<pcl::PointXYZ>> masked_;
+  std::shared_ptr<pcl::PointCloud<pcl::PointXYZ>> cloud_;  ///< the frame's cloud, reused likewise
 };
 
 }  // namespace etasim
