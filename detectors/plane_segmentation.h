@@ -84,10 +84,12 @@ class PlaneSegmentation final : public Detector {
  private:
   PlaneSegmentationOptions options_;
   std::unique_ptr<PlaneExtractor> extractor_;
-  /// The clustering's input (the cloud with everything but obstacle candidates masked),
-  /// reused across frames: a fresh copy of the cloud per frame cost a third of Detect's own time.
+  /// The frame's cloud and the clustering's input (everything but obstacle candidates masked),
+  /// both reused across frames instead of allocated and copied per frame: together 2 % of
+  /// detect time (`etasim bench trial`); the copy alone showed as a third of Detect's own
+  /// profile samples, but its cost mostly moved to the next allocation.
   std::shared_ptr<pcl::PointCloud<pcl::PointXYZ>> masked_;
-  std::shared_ptr<pcl::PointCloud<pcl::PointXYZ>> cloud_;  ///< the frame's cloud, reused likewise
+  std::shared_ptr<pcl::PointCloud<pcl::PointXYZ>> cloud_;
 };
 
 }  // namespace etasim
