@@ -5,7 +5,7 @@
 #include <vector>
 #include <opencv2/imgproc.hpp>
 
-#include "scenes/simd_clones.h"
+#include "scenes/isa_dispatch.h"
 
 namespace etasim {
 
@@ -38,7 +38,7 @@ cv::Mat DownsampleDepth(const cv::Mat& depth, int factor, int min_valid) {
   return out;
 }
 
-ETASIM_CLONES void FillIsolatedHoles(cv::Mat& depth) {
+ETASIM_DISPATCH_BODY void FillIsolatedHolesBody(cv::Mat& depth) {
   // Reads the unfilled values only: the row above is kept as it was before this pass wrote
   // into it (filled pixels are never neighbours' inputs).
   const int w = depth.cols, h = depth.rows;
@@ -59,8 +59,10 @@ ETASIM_CLONES void FillIsolatedHoles(cv::Mat& depth) {
     above.swap(current);
   }
 }
+ETASIM_DISPATCH(void, FillIsolatedHoles, (cv::Mat& depth), (depth), FillIsolatedHolesBody)
 
-ETASIM_CLONES void ToOrganizedCloud(const cv::Mat& depth, const PinholeIntrinsics& K, pcl::PointCloud<pcl::PointXYZ>& cloud) {
+
+ETASIM_DISPATCH_BODY void ToOrganizedCloudBody(const cv::Mat& depth, const PinholeIntrinsics& K, pcl::PointCloud<pcl::PointXYZ>& cloud) {
   if (cloud.width != unsigned(depth.cols) || cloud.height != unsigned(depth.rows))
     cloud = pcl::PointCloud<pcl::PointXYZ>(depth.cols, depth.rows);
   cloud.is_dense = false;
@@ -83,6 +85,8 @@ ETASIM_CLONES void ToOrganizedCloud(const cv::Mat& depth, const PinholeIntrinsic
     }
   }
 }
+ETASIM_DISPATCH(void, ToOrganizedCloud, (const cv::Mat& depth, const PinholeIntrinsics& K, pcl::PointCloud<pcl::PointXYZ>& cloud), (depth, K, cloud), ToOrganizedCloudBody)
+
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr ToOrganizedCloud(const cv::Mat& depth, const PinholeIntrinsics& K) {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(depth.cols, depth.rows);

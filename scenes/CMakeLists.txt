@@ -12,6 +12,7 @@ add_library(etasim_scenes STATIC
   floor_profile.cpp
   gltf_io.cpp
   input_error.cpp
+  isa_path.cpp
   material.cpp
   mesh.cpp
   obstacle_kinds.cpp

@@ -6,12 +6,14 @@ add_library(etasim_sensors STATIC
   counter_rng.cpp
   embree_device.cpp
   geometry_buffer.cpp
+  isa_report.cpp
   static_tile_avx512.cpp
   kinect_depth_model.cpp
   kinect_options.cpp
   kinect_v1.cpp
   player_mask.cpp
   ray_caster.cpp
+  ray_packet.cpp
   rgb_shader.cpp
   tum_dataset.cpp
 )

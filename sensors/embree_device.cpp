@@ -1,15 +1,28 @@
 #include "sensors/embree_device.h"
 
+#include "scenes/isa_path.h"
+
 namespace etasim {
 
-EmbreeDevice::EmbreeDevice(const std::string& config) {
-  device_ = rtcNewDevice(config.empty() ? nullptr : config.c_str());
-  if (!device_) throw EmbreeError("Embree: cannot create device (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")");
+EmbreeDevice::EmbreeDevice(const std::string& config) : config_(config) {
+  const std::string isa = EmbreeIsaConfig();
+  if (!isa.empty()) config_ += (config_.empty() ? "" : ",") + isa;
+  device_ = rtcNewDevice(config_.empty() ? nullptr : config_.c_str());
+  if (!device_)
+    throw EmbreeError("Embree: cannot create device '" + config_ + "' (error " +
+                      std::to_string(rtcGetDeviceError(nullptr)) + ")");
   rtcSetDeviceErrorFunction(device_, &EmbreeDevice::OnError, this);
 }
 
 EmbreeDevice::~EmbreeDevice() {
   if (device_) rtcReleaseDevice(device_);
+}
+
+int EmbreeDevice::native_packet_width() const {
+  if (rtcGetDeviceProperty(device_, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED)) return 16;
+  if (rtcGetDeviceProperty(device_, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED)) return 8;
+  if (rtcGetDeviceProperty(device_, RTC_DEVICE_PROPERTY_NATIVE_RAY4_SUPPORTED)) return 4;
+  return 1;
 }
 
 void EmbreeDevice::OnError(void* self, RTCError code, const char* message) {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "scenes/rotate3.h"
+#include "sensors/ray_packet.h"
 #include "sensors/static_tile_avx512.h"
 
 namespace etasim {
@@ -36,6 +37,33 @@ void InitPrimary(RTCRayHit16& rh, const Eigen::Vector3f& o, unsigned mask) {
     rh.ray.mask[i] = mask, rh.ray.flags[i] = 0, rh.ray.time[i] = 0, rh.ray.id[i] = unsigned(i);
   }
 }
+
+// A packet of 16 camera rays from one origin, reused tile after tile: the fields that never
+// change within a frame are written once; lanes outside the image are written inactive
+// (sensors/ray_packet.h) after each tile's fill, and the frame fields they overwrote are
+// written again before the next tile.
+class CameraPacket {
+ public:
+  CameraPacket(const Eigen::Vector3f& o, unsigned mask) : o_(o), mask_(mask) {
+    PoisonPacket(rh);
+    InitPrimary(rh, o_, mask_);
+  }
+  /// Before a tile's fill: the frame fields of every lane, if the last tile changed them.
+  void Restore() {
+    if (patched_) InitPrimary(rh, o_, mask_), patched_ = false;
+  }
+  /// After a tile's fill: lanes with valid 0 become inactive rays.
+  void Deactivate(const int* valid) {
+    for (int i = 0; i < 16; ++i)
+      if (!valid[i]) SetInactiveLane(rh, i), patched_ = true;
+  }
+  alignas(64) RTCRayHit16 rh;
+
+ private:
+  Eigen::Vector3f o_;
+  unsigned mask_;
+  bool patched_ = false;
+};
 
 // Per tile: directions, interval and an empty hit (Embree writes the hit fields it finds).
 void FillPrimary(RTCRayHit16& rh, const TileDirs& d) {
@@ -98,8 +126,12 @@ class SunBatch {
  public:
   SunBatch(const RayCaster& caster, GeometryBuffer& g, const Eigen::Vector3f& o_W, const CameraRays& rays,
            const Eigen::Matrix3f& R_WC, const Eigen::Vector3f& to_sun, float e, uint8_t* state)
-      : caster_(caster), g_(g), o_W_(o_W), rays_(rays), R_WC_(R_WC), to_sun_(to_sun), e_(e), state_(state) {}
+      : caster_(caster), g_(g), o_W_(o_W), rays_(rays), R_WC_(R_WC), to_sun_(to_sun), e_(e), state_(state) {
+    PoisonPacket(r_);
+  }
   ~SunBatch() { Flush(); }
+  SunBatch(const SunBatch&) = delete;
+  SunBatch& operator=(const SunBatch&) = delete;
 
   void Add(int u, int v, size_t state_index) {
     const size_t p = size_t(v) * g_.width + u;
@@ -111,17 +143,20 @@ class SunBatch {
     valid_[n_] = -1;
     if (++n_ == 16) Flush();
   }
+  // Called at the end of every batch's loop: an error thrown here (a malformed packet under
+  // packet checking) then reaches the caller, and the destructor finds nothing left to cast.
   void Flush() {
-    if (n_ == 0) return;
-    for (int i = n_; i < 16; ++i) valid_[i] = 0;
+    const int n = n_;
+    n_ = 0;
+    if (n == 0) return;
+    for (int i = n; i < 16; ++i) valid_[i] = 0, SetInactiveLane(r_, i);
     caster_.Occluded16(valid_, r_);
-    for (int i = 0; i < n_; ++i) {
+    for (int i = 0; i < n; ++i) {
       const bool lit = r_.tfar[i] >= 0;
       const size_t p = pixel_[i];
       g_.sun[p] = lit ? e_ * g_.sensed_normal_W[p].dot(to_sun_) : 0.0f;
       if (state_) state_[slot_[i]] = lit ? 1 : 2;
     }
-    n_ = 0;
   }
 
  private:
@@ -236,6 +271,7 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
       for (int v = rows.begin(); v < rows.end(); ++v)
         for (int u = 0; u < w; ++u)
           if (facing[size_t(v) * w + u]) batch.Add(u, v, 0);
+      batch.Flush();
     });
     return;
   }
@@ -263,6 +299,7 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
       for (int bx = 0; bx < bw4; ++bx) {
         if (facing[size_t(4 * by) * w + 4 * bx]) batch.Add(4 * bx, 4 * by, size_t(by) * bw4 + bx);
       }
+    batch.Flush();
   });
   MarkAgreement(s4, bw4, bh4, agree4);
   // 2x2 states: inherited inside certain 4x4 blocks, sampled elsewhere.
@@ -287,6 +324,7 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
           }
         }
       }
+    batch.Flush();
   });
   MarkAgreement(s2, bw2, bh2, agree2);
   // Pixels: filled inside certain 2x2 blocks, cast elsewhere.
@@ -307,6 +345,7 @@ void SunPass(const RayCaster& caster, const CameraRays& rays, const Eigen::Isome
             batch.Add(u, v, 0);
         }
       }
+    batch.Flush();
   });
 }
 
@@ -346,14 +385,14 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
   const RayCaster::StaticTables tables = caster.static_tables();
 
   tbb::parallel_for(Rows(0, rays.tiles_y()), [&](const Rows& tile_rows) {
-    alignas(64) RTCRayHit16 rh;
-    alignas(64) RTCRayHit16 behind;
+    CameraPacket primary(o_W, kMaskAll), behind_packet(o_W, kMaskOpaque);
+    RTCRayHit16& rh = primary.rh;
+    RTCRayHit16& behind = behind_packet.rh;
     alignas(64) RTCRay16 shadow;
+    PoisonPacket(shadow);
     alignas(64) int sensed_valid[16];
     alignas(64) int glass_valid[16];
     TileDirs d;
-    InitPrimary(rh, o_W, kMaskAll);
-    InitPrimary(behind, o_W, kMaskOpaque);
     // Raw pointers: stores through uint8_t would otherwise make the compiler reload every
     // vector's data pointer after each one (char stores may alias anything).
     float* const gt_depth = out.gt_depth.data();
@@ -379,12 +418,14 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
       for (int tx = 0; tx < rays.tiles_x(); ++tx) {
         const int* valid = rays.valid(tx, ty);
         const float* dz_C = rays.z(tx, ty);
+        primary.Restore();
         if (simd_tiles) {
           FillPrimaryPacket(R_WC, rays.x(tx, ty), rays.y(tx, ty), rays.z(tx, ty), d.x, d.y, d.z, rh);
         } else {
           d.Rotate(R_WC, rays, tx, ty);
           FillPrimary(rh, d);
         }
+        primary.Deactivate(valid);
         const int k = CameraRays::kTile;
         const bool may_hit_people = people.Overlaps(tx * k, tx * k + k - 1, ty * k, ty * k + k - 1);
         caster.Intersect16(valid, rh, may_hit_people);
@@ -452,7 +493,9 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
           }
         }
         if (any_glass) {
+          behind_packet.Restore();
           FillPrimary(behind, d);
+          behind_packet.Deactivate(glass_valid);
           for (int i = 0; i < 16; ++i)
             if (glass_valid[i]) behind.ray.tnear[i] = rh.ray.tfar[i] + 1e-4f;
           caster.Intersect16(glass_valid, behind, may_hit_people);
@@ -465,7 +508,7 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
         }
         if (shadow_rays) {
           for (int i = 0; i < 16; ++i)
-            if (!sensed_valid[i]) SetShadowRay(shadow, i, o_W, Eigen::Vector3f::UnitZ(), 0.0f, 0.0f);
+            if (!sensed_valid[i]) SetInactiveLane(shadow, i);
           caster.Occluded16(sensed_valid, shadow);
           for (int i = 0; i < 16; ++i)
             if (sensed_valid[i] && shadow.tfar[i] < 0) shadowed[rays.Pixel(tx, ty, i)] = 1;
@@ -487,20 +530,27 @@ void RunRawCast(const RayCaster& caster, const CameraRays& rays, const Eigen::Is
   const Eigen::Vector3f o_W = X_WC.translation().cast<float>();
   const Eigen::Vector3f proj_W = (X_WC * projector_C).cast<float>();
   tbb::parallel_for(Rows(0, rays.tiles_y()), [&](const Rows& tile_rows) {
-    alignas(64) RTCRayHit16 rh;
+    CameraPacket primary(o_W, kMaskOpaque);
+    RTCRayHit16& rh = primary.rh;
     alignas(64) RTCRay16 shadow;
+    PoisonPacket(shadow);
     alignas(64) int hit_valid[16];
     TileDirs d;
-    InitPrimary(rh, o_W, kMaskOpaque);
     for (int ty = tile_rows.begin(); ty < tile_rows.end(); ++ty)
       for (int tx = 0; tx < rays.tiles_x(); ++tx) {
         const int* valid = rays.valid(tx, ty);
         d.Rotate(R_WC, rays, tx, ty);
+        primary.Restore();
         FillPrimary(rh, d);
+        primary.Deactivate(valid);
         caster.Intersect16(valid, rh);
         for (int i = 0; i < 16; ++i) {
           hit_valid[i] = valid[i] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID ? -1 : 0;
-          const float t = hit_valid[i] ? rh.ray.tfar[i] : 0.0f;
+          if (!hit_valid[i]) {
+            SetInactiveLane(shadow, i);
+            continue;
+          }
+          const float t = rh.ray.tfar[i];
           const Eigen::Vector3f x(o_W.x() + t * d.x[i], o_W.y() + t * d.y[i], o_W.z() + t * d.z[i]);
           SetShadowRay(shadow, i, x, proj_W - x, 1e-4f, 1.0f - 1e-4f);
         }

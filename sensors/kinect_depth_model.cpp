@@ -8,7 +8,7 @@
 #include <limits>
 #include <numbers>
 
-#include "scenes/simd_clones.h"
+#include "scenes/isa_dispatch.h"
 #include "sensors/counter_rng.h"
 #include "sensors/fast_math.h"
 
@@ -84,8 +84,8 @@ struct ReturnsPass {
   float *disp, *snr, *sdisp;
 };
 
-// Compiled twice (scenes/simd_clones.h): pass 1 was 8 % faster in its AVX-512 clone.
-ETASIM_CLONES void ReturnsOfRows(const ReturnsPass& a, int v0, int v1, float* buf) {
+// One version per ISA path (scenes/isa_dispatch.h): pass 1 was 8 % faster in its AVX-512 clone.
+ETASIM_DISPATCH_BODY void ReturnsOfRowsBody(const ReturnsPass& a, int v0, int v1, float* buf) {
   // Everything by value: through the reference every constant would be a load that might
   // alias the stores, and the loops would not vectorise.
   const ReturnsPass c = a;
@@ -183,6 +183,8 @@ ETASIM_CLONES void ReturnsOfRows(const ReturnsPass& a, int v0, int v1, float* bu
     }
   }
 }
+ETASIM_DISPATCH(void, ReturnsOfRows, (const ReturnsPass& a, int v0, int v1, float* buf), (a, v0, v1, buf), ReturnsOfRowsBody)
+
 
 // Pass 3 of the model for row v: correlated and white disparity noise, quantisation, depth.
 struct NoisePass {
@@ -194,8 +196,8 @@ struct NoisePass {
   float cf, wf, steps, fb, zmin, zmax;
 };
 
-// Compiled twice (scenes/simd_clones.h).
-ETASIM_CLONES void NoiseOfRow(const NoisePass& a, int v, float* row, float* buf) {
+// One version per ISA path (scenes/isa_dispatch.h).
+ETASIM_DISPATCH_BODY void NoiseOfRowBody(const NoisePass& a, int v, float* row, float* buf) {
   const NoisePass c = a;  // by value, as in pass 1
   const float cf = c.cf, wf = c.wf, steps = c.steps, fb = c.fb, zmin = c.zmin, zmax = c.zmax;
   const int L = c.L, lw = c.lw, w = c.w;
@@ -239,6 +241,8 @@ ETASIM_CLONES void NoiseOfRow(const NoisePass& a, int v, float* row, float* buf)
     row[u] = z >= zmin && z <= zmax ? z : kNaN;
   }
 }
+ETASIM_DISPATCH(void, NoiseOfRow, (const NoisePass& a, int v, float* row, float* buf), (a, v, row, buf), NoiseOfRowBody)
+
 
 }  // namespace
 

@@ -2,6 +2,11 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "scenes/isa_dispatch.h"
+#include "sensors/ray_packet.h"
 
 namespace etasim {
 namespace {
@@ -25,6 +30,45 @@ unsigned AddTriangles(const EmbreeDevice& device, RTCScene scene, const Triangle
   device.Check("attaching triangle geometry");
   return id;
 }
+
+std::vector<Eigen::Vector3f> FirstVertices(const TriangleMesh& m) {
+  std::vector<Eigen::Vector3f> v(m.triangles.size());
+  for (size_t i = 0; i < v.size(); ++i) v[i] = m.vertices[m.triangles[i][0]];
+  return v;
+}
+
+// Distance along d from o to the plane through v0 with normal n: n.(v0 - o) / n.d, summed left
+// to right (every caller writes it so, scalar or vectorised). `fallback` where the ray runs
+// along the plane (Embree hit an edge; no plane distance exists).
+inline float PlaneDistance(float nx, float ny, float nz, float vx, float vy, float vz, float ox, float oy, float oz,
+                           float dx, float dy, float dz, float fallback) {
+  const float nd = nx * dx + ny * dy + nz * dz;
+  const float num = nx * (vx - ox) + ny * (vy - oy) + nz * (vz - oz);
+  return std::abs(nd) > 1e-20f ? num / nd : fallback;
+}
+
+// The static lanes of an intersected packet: lane i's distance from its triangle's plane.
+// Branch-free over the 16 lanes (lanes that are not static hits read triangle 0 and keep
+// their value), so each ISA's version gathers the tables 16 or 8 lanes at once.
+ETASIM_DISPATCH_BODY void StaticDistancesBody(const int* valid, RTCRayHit16* rh, const uint32_t* first,
+                                              const Eigen::Vector3f* normals, const Eigen::Vector3f* vertex0) {
+  const float* const n = normals->data();
+  const float* const v = vertex0->data();
+  for (int i = 0; i < 16; ++i) {
+    const bool is_static = valid[i] != 0 && rh->hit.geomID[i] != RTC_INVALID_GEOMETRY_ID &&
+                           rh->hit.instID[0][i] == RTC_INVALID_GEOMETRY_ID;
+    const unsigned g = is_static ? rh->hit.geomID[i] : 0u, prim = is_static ? rh->hit.primID[i] : 0u;
+    const size_t k = 3 * size_t(first[g] + prim);
+    const float t = PlaneDistance(n[k], n[k + 1], n[k + 2], v[k], v[k + 1], v[k + 2], rh->ray.org_x[i],
+                                  rh->ray.org_y[i], rh->ray.org_z[i], rh->ray.dir_x[i], rh->ray.dir_y[i],
+                                  rh->ray.dir_z[i], rh->ray.tfar[i]);
+    rh->ray.tfar[i] = is_static ? t : rh->ray.tfar[i];
+  }
+}
+ETASIM_DISPATCH(void, StaticDistances,
+                (const int* valid, RTCRayHit16* rh, const uint32_t* first, const Eigen::Vector3f* normals,
+                 const Eigen::Vector3f* vertex0),
+                (valid, rh, first, normals, vertex0), StaticDistancesBody)
 
 std::vector<Eigen::Vector3f> TriangleNormals(const TriangleMesh& m) {
   std::vector<Eigen::Vector3f> n(m.triangles.size());
@@ -59,6 +103,8 @@ SceneGeometry::SceneGeometry(std::shared_ptr<const Scene> scene, int threads)
     static_first_[id] = static_cast<uint32_t>(static_normals_.size());
     const auto normals = TriangleNormals(m.mesh);
     static_normals_.insert(static_normals_.end(), normals.begin(), normals.end());
+    const auto v0 = FirstVertices(m.mesh);
+    static_vertex0_.insert(static_vertex0_.end(), v0.begin(), v0.end());
   }
   rtcCommitScene(static_scene_.get());
   device_->Check("building the static scene");
@@ -71,7 +117,8 @@ SceneGeometry::SceneGeometry(std::shared_ptr<const Scene> scene, int threads)
       AddTriangles(*device_, s.get(), part.mesh, MaskOf(*scene_, part.material));
       rtcCommitScene(s.get());
       device_->Check("building an actor part");
-      parts_.push_back({a, p, s.get(), {actor.instance(), actor.cls(), part.material}, TriangleNormals(part.mesh)});
+      parts_.push_back({a, p, s.get(), {actor.instance(), actor.cls(), part.material}, TriangleNormals(part.mesh),
+                        FirstVertices(part.mesh)});
       part_scenes_.push_back(std::move(s));
     }
   }
@@ -112,6 +159,7 @@ RayCaster::RayCaster(std::shared_ptr<const SceneGeometry> geometry)
     part_of_instance_[id] = static_cast<int>(i);
   }
   part_rotation_.assign(geometry_->parts_.size(), Eigen::Matrix3f::Identity());
+  part_normals_W_.resize(geometry_->parts_.size()), part_vertex0_W_.resize(geometry_->parts_.size());
   SetTime(0.0);
 }
 
@@ -134,6 +182,17 @@ void RayCaster::SetTime(double t) {
       rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, M.data());
       rtcCommitGeometry(g);
       part_rotation_[next] = poses[p].linear();
+      // The part's planes in the world, for ExactDistance (a person is a few thousand
+      // triangles: microseconds per tick).
+      const SceneGeometry::Part& part = geometry_->parts_[next];
+      const Eigen::Vector3f p_W = poses[p].translation();
+      auto& n_W = part_normals_W_[next];
+      auto& v_W = part_vertex0_W_[next];
+      n_W.resize(part.normals.size()), v_W.resize(part.vertex0.size());
+      for (size_t k = 0; k < n_W.size(); ++k) {
+        n_W[k] = Rotate3(part_rotation_[next], part.normals[k]);
+        v_W[k] = Rotate3(part_rotation_[next], part.vertex0[k]) + p_W;
+      }
     }
   }
   rtcCommitScene(people_.get());
@@ -147,15 +206,57 @@ void RayCaster::SetTime(double t) {
 
 // Every query: the static BVH first, then the people, bounded by the static answer (Embree
 // only reports hits nearer than tfar, so the nearer of the two wins).
+namespace {
+// With packet checking on (sensors/ray_packet.h), a malformed packet is a bug in its fill
+// site: it throws before Embree sees it, on every CPU.
+void CheckPacket(const char* query, const int* valid, const RTCRay16& r) {
+  if (!PacketChecksOn()) return;
+  const std::string problem = PacketProblem(valid, r);
+  if (!problem.empty()) throw std::logic_error(std::string("RayCaster::") + query + ": " + problem);
+}
+}  // namespace
+
 void RayCaster::Intersect16(const int* valid, RTCRayHit16& rayhit, bool may_hit_people) const {
+  CheckPacket("Intersect16", valid, rayhit.ray);
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   rtcIntersect16(valid, static_, &ctx, &rayhit);
-  if (people_ && may_hit_people) rtcIntersect16(valid, people_.get(), &ctx, &rayhit);
+  const bool people = people_ && may_hit_people;
+  if (people) rtcIntersect16(valid, people_.get(), &ctx, &rayhit);
+  if (!geometry_->static_first_.empty())
+    StaticDistances(valid, &rayhit, static_first_, static_normals_, geometry_->static_vertex0_.data());
+  if (people) ExactDistances(valid, rayhit);
+}
+
+void RayCaster::ExactDistances(const int* valid, RTCRayHit16& rh) const {
+  for (int i = 0; i < 16; ++i) {
+    if (!valid[i] || rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID || rh.hit.instID[0][i] == RTC_INVALID_GEOMETRY_ID)
+      continue;
+    const Eigen::Vector3f o(rh.ray.org_x[i], rh.ray.org_y[i], rh.ray.org_z[i]);
+    const Eigen::Vector3f d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
+    rh.ray.tfar[i] = ExactDistance(rh.hit.instID[0][i], rh.hit.geomID[i], rh.hit.primID[i], o, d, rh.ray.tfar[i]);
+  }
+}
+
+float RayCaster::ExactDistance(unsigned inst, unsigned geom, unsigned prim, const Eigen::Vector3f& o,
+                               const Eigen::Vector3f& d, float embree_t) const {
+  const Eigen::Vector3f *n, *v;
+  if (inst == RTC_INVALID_GEOMETRY_ID) {
+    const size_t k = geometry_->static_first_[geom] + prim;
+    n = &static_normals_[k], v = &geometry_->static_vertex0_[k];
+  } else if (inst < part_of_instance_.size() && part_of_instance_[inst] >= 0) {
+    const int part = part_of_instance_[inst];
+    n = &part_normals_W_[part][prim], v = &part_vertex0_W_[part][prim];
+  } else {
+    return embree_t;
+  }
+  return PlaneDistance(n->x(), n->y(), n->z(), v->x(), v->y(), v->z(), o.x(), o.y(), o.z(), d.x(), d.y(), d.z(),
+                       embree_t);
 }
 
 void RayCaster::Occluded16(const int* valid, RTCRay16& ray) const {
+  CheckPacket("Occluded16", valid, ray);
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   // Keep the default (incoherent) traversal here: Embree 3.13.5's coherent packet path never
@@ -184,7 +285,7 @@ HitRecord RayCaster::Cast(const Eigen::Vector3f& o, const Eigen::Vector3f& d, fl
   if (people_) rtcIntersect1(people_.get(), &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
   HitRecord h = Label(rh.hit.instID[0], rh.hit.geomID, rh.hit.primID);
-  h.t = rh.ray.tfar;
+  h.t = ExactDistance(rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, o, d, rh.ray.tfar);
   return h;
 }
 

@@ -56,6 +56,7 @@ class SceneGeometry {
     RTCScene scene;
     Label label;
     std::vector<Eigen::Vector3f> normals;  ///< unit normal of each triangle, part frame
+    std::vector<Eigen::Vector3f> vertex0;  ///< first vertex of each triangle, part frame
   };
   std::shared_ptr<const Scene> scene_;
   std::unique_ptr<EmbreeDevice> device_;
@@ -66,6 +67,9 @@ class SceneGeometry {
   /// less per ray than a table per mesh.
   std::vector<Eigen::Vector3f> static_normals_;
   std::vector<uint32_t> static_first_;
+  /// First vertex of every static triangle, indexed as static_normals_: with the normal, the
+  /// triangle's plane, from which every reported hit distance is computed (ExactDistance).
+  std::vector<Eigen::Vector3f> static_vertex0_;
   /// The same labels as 32-bit words, for 16-wide gathers (sensors/static_tile_avx512.h):
   /// instance | cls << 16 | glass << 24, and the material, by geomID.
   std::vector<uint32_t> static_label_words_, static_material_words_;
@@ -102,7 +106,11 @@ class RayCaster {
             static_normals_->data()};
   }
 
-  /// Raw 16-wide packets (64-byte aligned), for hot loops. `valid[i]` = -1 active, 0 not.
+  /// Raw 16-wide packets (64-byte aligned), for hot loops. `valid[i]` = -1 active, 0 not;
+  /// every lane written, active or not (sensors/ray_packet.h). The distance (tfar) of every
+  /// hit is the exact plane distance of the hit triangle, not Embree's: Embree's kernels
+  /// round it differently per ISA (AVX-512 and AVX2 disagreed in the last bit on 9 % of a
+  /// default frame's pixels), and etasim gives the same bytes on every CPU.
   /// `may_hit_people` false skips the people: only for packets the caller knows to miss
   /// people_bounds() (the answer is then the same; the people query cost a sixth of a primary
   /// frame even where no person was in view).
@@ -150,6 +158,12 @@ class RayCaster {
   std::vector<unsigned> part_instance_ids_;      ///< geomID of each part in people_
   std::vector<int> part_of_instance_;            ///< geomID in people_ -> part index
   std::vector<Eigen::Matrix3f> part_rotation_;   ///< current rotation of each part, for normals
+  /// Each part's triangle planes in the world at the current time: normal and first vertex.
+  std::vector<std::vector<Eigen::Vector3f>> part_normals_W_, part_vertex0_W_;
+  /// Replaces Embree's distance of every hit lane by the plane distance (see Intersect16).
+  void ExactDistances(const int* valid, RTCRayHit16& rayhit) const;
+  float ExactDistance(unsigned inst, unsigned geom, unsigned prim, const Eigen::Vector3f& o, const Eigen::Vector3f& d,
+                      float embree_t) const;
   std::vector<GeometryPtr> instances_;
   Eigen::AlignedBox3f people_bounds_;  ///< empty until SetTime() poses someone
   double time_ = -1.0;

@@ -8,14 +8,14 @@
 #include <cstring>
 #include <limits>
 
+#include "scenes/isa_path.h"
+
 namespace etasim {
 
 #if defined(__x86_64__) && defined(__GNUC__)
-bool StaticTileKernelAvailable() {
-  static const bool ok = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-                         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
-  return ok;
-}
+// The kernel runs on the AVX-512 path only (scenes/isa_path.h): on a CPU without AVX-512, or
+// with ETASIM_ISA forcing a lower path, every tile goes to the scalar loop.
+bool StaticTileKernelAvailable() { return ActiveIsa() == IsaPath::kAvx512; }
 
 // The kernel alone is compiled for AVX-512 (a target attribute, not a file flag: the rest of
 // etasim, and the Eigen it shares with Debian's PCL, stay at the baseline ISA). No FMA is

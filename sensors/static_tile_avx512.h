@@ -18,7 +18,8 @@
 
 namespace etasim {
 
-/// True when this CPU runs the kernel (AVX-512 F, BW, DQ and VL).
+/// True when the active ISA path (scenes/isa_path.h) is AVX-512: the CPU runs the kernel and
+/// ETASIM_ISA does not force a lower path.
 bool StaticTileKernelAvailable();
 
 /// Where the tile's results go: the GeometryBuffer's arrays (pixel-indexed).

@@ -16,6 +16,7 @@
 #include "detectors/organized_cloud.h"
 #include "detectors/plane_segmentation.h"
 #include "detectors/ransac_vlaminck.h"
+#include "sensors/isa_report.h"
 #include "sensors/kinect_v1.h"
 #include "sensors/player_mask.h"
 #include "sensors/rgb_shader.h"
@@ -70,6 +71,13 @@ class Interleaved {
   }
   std::vector<Stage> stages_;
 };
+
+// Every figure says which code made it: the ISA path and Embree's native packet width.
+void ReportIsa(nlohmann::json& out, bool json) {
+  const IsaReport r = MakeIsaReport();
+  out.update(nlohmann::json(r));
+  if (!json) std::printf("%s\n", FormatIsaReport(r).c_str());
+}
 
 void BenchRender(const BenchArgs& a) {
   const Scenario s = a.scenario.empty() || a.scenario == "default" ? DefaultScenario() : LoadScenario(a.scenario);
@@ -160,6 +168,7 @@ void BenchRender(const BenchArgs& a) {
            {"fastest", fastest},
            {"target", {{"full_model_ms_max", 10.0}, {"ratio_max", 2.0}}}};
   });
+  ReportIsa(out, a.json);
   if (a.json) {
     std::printf("%s\n", out.dump(2).c_str());
     return;
@@ -230,6 +239,7 @@ void BenchTrial(const BenchArgs& a) {
            {"fastest", {{"capture_ms", st.Min("capture_ms")}, {"detect_ms", st.Min("detect_ms")}, {"evaluate_ms", st.Min("evaluate_ms")}}},
            {"target", {{"realtime_factor_min", 20.0}}}};
   });
+  ReportIsa(out, a.json);
   if (a.json) {
     std::printf("%s\n", out.dump(2).c_str());
     return;
@@ -296,6 +306,7 @@ void BenchDetect(const BenchArgs& a) {
                         {"ratio", t.Min("pipeline_ms") / t.Min("pcl_reference_ms")}}},
            {"target", {{"ratio_max", 0.5}}}};
   });
+  ReportIsa(out, a.json);
   if (a.json) {
     std::printf("%s\n", out.dump(2).c_str());
     return;

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "scenes/input_error.h"
 #include "sim/bench_command.h"
@@ -17,6 +18,8 @@
 #include "sim/scene_command.h"
 #include "sim/trial_command.h"
 #include "sim/version.h"
+#include "scenes/isa_path.h"
+#include "sensors/isa_report.h"
 
 int main(int argc, char** argv) {
   // Frames allocate the same few large images over and over. glibc serves blocks over 128 KiB
@@ -28,7 +31,10 @@ int main(int argc, char** argv) {
   // (no ground in view), and the one-line error contract of the CLI must not be broken by it.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   CLI::App app("etasim: test electronic travel aids (sensor, detector, warning code, walker) in simulation", "etasim");
-  app.set_version_flag("--version", etasim::kEtasimVersion);
+  // The version says which ISA path runs (scenes/isa_path.h): figures and bugs depend on it.
+  app.set_version_flag("--version", [] {
+    return std::string("etasim ") + etasim::kEtasimVersion + "\n" + etasim::FormatIsaReport(etasim::MakeIsaReport());
+  });
   app.require_subcommand(1);
   etasim::AddRenderCommand(app);
   etasim::AddDetectCommand(app);
@@ -38,6 +44,7 @@ int main(int argc, char** argv) {
   etasim::AddEncodingsCommand(app);
   etasim::AddBenchCommand(app);
   try {
+    (void)etasim::ActiveIsa();  // a bad ETASIM_ISA is an input error before any work
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

@@ -17,7 +17,9 @@ function(etasim_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE etasim_test_support GTest::gtest_main)
   add_dependencies(${name} etasim)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # Each test carries its executable's name as a label: .ci/run reruns the sensor, trial and
+  # CLI tests on the baseline ISA path by label (scripts/test-baseline.sh).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS ${name})
 endfunction()
 
 file(GLOB SCENES_TESTS CONFIGURE_DEPENDS scenes/*_test.cpp)
