@@ -1,5 +1,5 @@
 #pragma once
-// What a detector reports for one frame (DESIGN.md section 5). Geometry is given in the
+// What a detector reports for one frame (docs/ARCHITECTURE.md §5). Geometry is given in the
 // gravity-aligned user frame G: origin at the sensor, y_G down along gravity, z_G forward
 // (the optical axis made horizontal), x_G right. Image quantities are at full resolution.
 

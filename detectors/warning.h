@@ -1,5 +1,5 @@
 #pragma once
-// The one thing worth telling the user now (DESIGN.md section 5), and how a detection is
+// The one thing worth telling the user now (docs/ARCHITECTURE.md §5), and how a detection is
 // quantised into it.
 
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The scenario file (DESIGN.md section 3) as plain data. ScenarioLoader fills it and is the only
+// The scenario file (docs/ARCHITECTURE.md §3) as data. ScenarioLoader fills it and is the only
 // place that knows YAML; everything here is already validated and in SI units (radians).
 
 #include <yaml-cpp/yaml.h>

@@ -1,5 +1,5 @@
 #pragma once
-// Reads scenario YAML (DESIGN.md section 3) strictly: unknown keys, wrong types and
+// Reads scenario YAML (docs/ARCHITECTURE.md §3) strictly: unknown keys, wrong types and
 // out-of-range values are InputErrors with file:line, the key path and what is allowed.
 
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Pinhole intrinsics in the OpenCV camera frame C: x right, y down, z forward (DESIGN.md 2).
+// Pinhole intrinsics, OpenCV camera frame C: x right, y down, z forward (docs/ARCHITECTURE.md §2).
 
 #include <Eigen/Core>
 

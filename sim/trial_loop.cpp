@@ -17,7 +17,7 @@
 namespace etasim {
 namespace {
 
-constexpr double kNearMiss = 0.3;     // m of clearance (DESIGN.md section 6)
+constexpr double kNearMiss = 0.3;     // m of clearance (docs/ARCHITECTURE.md §6.4)
 constexpr double kCaneRt = 0.3;       // s: a cane contact is felt at once, the step takes a moment
 constexpr double kSampleEvery = 0.1;  // s between path samples
 

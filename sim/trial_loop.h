@@ -1,5 +1,5 @@
 #pragma once
-// The closed loop of one simulated walker (DESIGN.md sections 1 and 6): a fixed-step world
+// The closed loop of one simulated walker (docs/ARCHITECTURE.md §1, §6): a fixed-step world
 // (people and the walker move), sensor frames taken when the device's pipeline is free,
 // detector compute time before a warning exists, the code's delivery time, the person's
 // reaction time, then motion. That chain of delays is what makes collisions happen or not,
@@ -60,7 +60,7 @@ struct TrialOutcome {
   double simulated_s = 0, compute_s = 0;   ///< simulated time, and wall time spent on it
 };
 
-/// The random streams of one walker's trial (DESIGN.md section 8). `person` (their speed,
+/// The random streams of one walker's trial (docs/ARCHITECTURE.md §8). `person` (their speed,
 /// reaction time, drift, coin tosses) hashes the suite seed, scenario and walker index only: the
 /// same people walk with every device and without one, so comparing devices compares like with
 /// like (common random numbers). `device` (sensor noise, what they perceive of each code) also

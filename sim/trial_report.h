@@ -1,5 +1,5 @@
 #pragma once
-// report.html of `etasim trial` (DESIGN.md section 7): one self-contained page per trial run
+// report.html of `etasim trial` (docs/ARCHITECTURE.md §7): one self-contained page per trial run
 // with the summary, a top-down map of every walker's path and events, warning timelines, speed
 // profiles, sensor frame snapshots, the encoding's actuator patterns and a per-walker table.
 

@@ -1,7 +1,7 @@
 #pragma once
 // Trials of many walkers: building the setup from a scenario and overrides, running the
 // walkers in parallel (deterministic whatever the thread count), and summarising them into the
-// results.json contract (DESIGN.md section 7).
+// results.json contract (docs/ARCHITECTURE.md §7).
 
 #include <nlohmann/json.hpp>
 #include <optional>

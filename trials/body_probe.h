@@ -37,7 +37,7 @@ class BodyProbe {
   /// A sighted person's view: the nearest obstacle, wall or stairs ahead within sight range.
   std::optional<Percept> Sight(const Eigen::Vector2d& p, double heading, double floor_z, double t) const;
 
-  /// How the person explores a way round what is in front of them (DESIGN.md section 6).
+  /// How the person explores a way round what is in front of them (docs/ARCHITECTURE.md §6).
   struct Scan {
     double max_height = 0.5;  ///< m: the cane finds what reaches below its height; touch and eyes everything
     double range = 1.3;       ///< m ahead the new lane must be free
@@ -46,7 +46,7 @@ class BodyProbe {
   };
   /// The world x of the nearest free walking lane (+y) from p: the body can slide sideways to
   /// it and then walk `range` ahead without touching anything below `max_height`. nullopt: no
-  /// such lane within max_offset (blocked). The walking direction is +y (DESIGN.md section 3).
+  /// such lane within max_offset (blocked). The walking direction is +y (docs/ARCHITECTURE.md §3).
   std::optional<double> FindOpening(const Eigen::Vector2d& p, double floor_z, const Scan& scan) const;
 
  private:

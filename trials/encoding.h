@@ -1,5 +1,5 @@
 #pragma once
-// Encodings (DESIGN.md section 6): how a Warning becomes a timed pattern on the device's
+// Encodings (docs/ARCHITECTURE.md §6): how a Warning becomes a timed pattern on the device's
 // actuators. The built-ins are the tongue electrode matrix of seed 000, the vibration belt of
 // seed 003, the walker handles of seed 004 and the voice of seed 002; they are shipped as YAML
 // in assets/encodings/ in the same format a user writes (assets/encodings/README.md), so an

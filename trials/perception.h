@@ -1,5 +1,5 @@
 #pragma once
-// What a person perceives of a code (DESIGN.md section 6): a confusion matrix predicted from
+// What a person perceives of a code (docs/ARCHITECTURE.md §6): a confusion matrix predicted from
 // the encoding's layout alone — how much two codes' patterns overlap on the skin (weighted by
 // the sensitivity of the sites), in time and in intensity — plus the effect of codes that
 // follow each other too closely (seed 000 section 4.6), training, and the reaction time. This is

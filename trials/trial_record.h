@@ -1,6 +1,6 @@
 #pragma once
 // What one simulated walker's trial leaves behind: its path, its events and its metrics
-// (DESIGN.md section 6). trials.jsonl holds one of these per line; results.json summarises
+// (docs/ARCHITECTURE.md §6). trials.jsonl holds one of these per line; results.json summarises
 // them; report.html draws them.
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // Statistics over walkers: means with 95 % confidence intervals (Student t), the form the
-// results.json contract reports every metric in (DESIGN.md section 7).
+// results.json contract reports every metric in (docs/ARCHITECTURE.md §7).
 
 #include <nlohmann/json.hpp>
 #include <vector>

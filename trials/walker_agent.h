@@ -1,10 +1,10 @@
 #pragma once
-// A scripted person walking to a goal (DESIGN.md section 6): preferred speed, body, gait, and
+// A scripted person walking to a goal (docs/ARCHITECTURE.md §6): preferred speed, body, gait, and
 // response rules to what they perceive — slow down, veer away from the indicated side, stop and
 // scan, step around, turn back when blocked, and take stairs slowly once they know of them.
 // Stepping down a stair or a drop they did not know of is a fall.
 //
-// The agent walks corridors along +y (DESIGN.md section 3): its walking line is the goal's x,
+// The agent walks corridors along +y (docs/ARCHITECTURE.md §3): its walking line is the goal's x,
 // and stepping around an obstacle means moving that line sideways until past it.
 
 #include <Eigen/Geometry>

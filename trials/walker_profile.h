@@ -20,7 +20,7 @@ struct WalkerProfile {
   bool sighted = false;
   double sight_range = 6.0;
   /** A long cane sweeping the floor ahead: finds what reaches below cane_height within
-      cane_reach (m), and drops; nothing above the knee (DESIGN.md section 6). */
+      cane_reach (m), and drops; nothing above the knee (docs/ARCHITECTURE.md §6). */
   bool cane = false;
   double cane_reach = 1.0;
   double cane_height = 0.5;

@@ -1,4 +1,4 @@
-# The built-in default scenario (DESIGN.md section 3): a 30 m corridor with windows on the left,
+# The built-in default scenario (docs/ARCHITECTURE.md §3): a 30 m corridor with windows on the left,
 # stationary obstacles on the floor, a head-height sign, a person walking towards the user and
 # a descending flight of stairs near the end. `etasim render` with no scenario renders this.
 name: corridor-mixed
