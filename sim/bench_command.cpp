@@ -19,6 +19,7 @@
 #include "sensors/kinect_v1.h"
 #include "sensors/player_mask.h"
 #include "sensors/rgb_shader.h"
+#include "sim/cli_checks.h"
 #include "sim/device_rig.h"
 #include "sim/trial_runner.h"
 #include "detectors/evaluation.h"
@@ -315,20 +316,27 @@ void AddBenchCommand(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* render = bench->add_subcommand("render", "Kinect v1 frame: full model vs a raw Embree cast of the same rays");
   render->add_option("--scenario", args->scenario, "Scenario YAML (default: built-in default)");
-  render->add_option("--reps", args->reps, "Timed repetitions (median reported)")->check(CLI::Range(1, 10000));
-  render->add_option("--time", args->time, "Scene time of the frame, s")->check(CLI::Range(0.0, 1e6));
+  render->add_option("--reps", args->reps, "Timed repetitions (median reported)")
+      ->check(FiniteRange(1, 10000));
+  render->add_option("--time", args->time, "Scene time of the frame, s")
+      ->check(FiniteRange(0.0, 1e6));
   render->add_flag("--json", args->json, "Print JSON");
   render->add_flag("--qvga", args->qvga, "Render the Kinect's 320x240 mode (what `etasim trial` runs)");
   render->callback([args] { BenchRender(*args); });
   CLI::App* detect = bench->add_subcommand("detect", "plane_segmentation at 320x240 vs PCL's normals + OMPS alone on the same frame");
   detect->add_option("--scenario", args->scenario, "Scenario YAML (default: built-in default)");
-  detect->add_option("--reps", args->reps, "Timed repetitions (median reported)")->check(CLI::Range(1, 10000));
-  detect->add_option("--time", args->time, "Scene time of the frame, s")->check(CLI::Range(0.0, 1e6));
+  detect->add_option("--reps", args->reps, "Timed repetitions (median reported)")
+      ->check(FiniteRange(1, 10000));
+  detect->add_option("--time", args->time, "Scene time of the frame, s")
+      ->check(FiniteRange(0.0, 1e6));
   detect->add_flag("--json", args->json, "Print JSON");
   detect->callback([args] { BenchDetect(*args); });
   CLI::App* trial = bench->add_subcommand("trial", "One closed-loop sensor frame: capture, detect, evaluate; the realtime factor they imply");
   trial->add_option("--scenario", args->scenario, "Scenario YAML (default: built-in default)");
-  trial->add_option("--reps", args->reps, "Timed repetitions (at least 30: one per frame of the walk)")->check(CLI::Range(1, 10000));
+  trial
+      ->add_option("--reps", args->reps,
+                   "Timed repetitions (at least 30: one per frame of the walk)")
+      ->check(FiniteRange(1, 10000));
   trial->add_flag("--json", args->json, "Print JSON");
   trial->callback([args] { BenchTrial(*args); });
 }

@@ -15,6 +15,7 @@
 #include "detectors/evaluation.h"
 #include "scenes/input_error.h"
 #include "scenes/yaml_reader.h"
+#include "sim/cli_checks.h"
 #include "sim/detection_overlay.h"
 #include "sim/frame_source.h"
 #include "sim/output_dir.h"
@@ -138,14 +139,20 @@ void AddDetectCommand(CLI::App& app) {
   cmd->add_option("input", args->input, "Scenario YAML, 'default', or a TUM RGB-D folder (recorded or rendered)")->required();
   cmd->add_option("--detector,-d", args->detector, "Detector name (default: the scenario's device.detector)");
   cmd->add_option("--options", args->options_file, "YAML file with the detector's options");
-  cmd->add_option("--frames,-n", args->frames, "Frames (scenario: at the device rate; folder: at most)")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--frames,-n", args->frames,
+                  "Frames (scenario: at the device rate; folder: at most)")
+      ->check(FiniteRange(1, 1000000));
   cmd->add_flag("--walk", args->walk, "Walk from walker.start towards walker.goal");
-  cmd->add_option("--start", args->start, "Time of the first frame, s")->check(CLI::Range(0.0, 1e6));
-  cmd->add_option("--seed", args->seed, "Seed for the sensor noise")->check(CLI::Range(int64_t(0), int64_t(1) << 53));
+  cmd->add_option("--start", args->start, "Time of the first frame, s")
+      ->check(FiniteRange(0.0, 1e6));
+  cmd->add_option("--seed", args->seed, "Seed for the sensor noise")
+      ->check(FiniteRange(int64_t(0), int64_t(1) << 53));
   cmd->add_flag("--clean", args->clean, "Detect on the true depth (an ideal sensor) instead of the Kinect's");
   cmd->add_option("--out,-o", args->out, "Output folder")->required();
-  cmd->add_option("--jobs,-j", args->jobs, "Threads (latency figures are honest at 1)")->check(CLI::Range(1, 1024));
-  cmd->add_option("--overlays", args->overlays, "Overlay PNGs spread over the run")->check(CLI::Range(0, 100000));
+  cmd->add_option("--jobs,-j", args->jobs, "Threads (latency figures are honest at 1)")
+      ->check(FiniteRange(1, 1024));
+  cmd->add_option("--overlays", args->overlays, "Overlay PNGs spread over the run")
+      ->check(FiniteRange(0, 100000));
   cmd->add_flag("--quiet,-q", args->quiet, "No progress or summary output");
   cmd->callback([args] { Detect(*args); });
 }

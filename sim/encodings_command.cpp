@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "scenes/scenario_loader.h"
+#include "sim/cli_checks.h"
 #include "sim/encoding_comparison.h"
 #include "sim/output_dir.h"
 #include "sim/progress.h"
@@ -209,12 +210,12 @@ void AddEncodingsCommand(CLI::App& app) {
                   "Scenario of the closed-loop trials (default: the built-in default)");
   cmp->add_option("--walkers,-n", args->walkers,
                   "Walkers per encoding; 0 = prediction only (default 10)")
-      ->check(CLI::Range(0, 100000));
+      ->check(FiniteRange(0, 100000));
   cmp->add_option("--profile", args->profile, "Walker profile (default: the scenario's)");
   cmp->add_option("--seed", args->seed, "Seed of the trials")
-      ->check(CLI::Range(int64_t(0), int64_t(1) << 53));
+      ->check(FiniteRange(int64_t(0), int64_t(1) << 53));
   cmp->add_option("--jobs,-j", args->jobs, "Threads (results do not depend on it)")
-      ->check(CLI::Range(1, 1024));
+      ->check(FiniteRange(1, 1024));
   cmp->add_option("--out,-o", args->out,
                   "Also write compare.json, confusion_<name>.csv and compare.html here");
   cmp->add_flag("--quiet,-q", args->quiet, "No progress");

@@ -13,6 +13,7 @@
 
 #include "scenes/scenario_loader.h"
 #include "sensors/tum_dataset.h"
+#include "sim/cli_checks.h"
 #include "sim/device_rig.h"
 #include "sim/image_previews.h"
 #include "sim/output_dir.h"
@@ -112,12 +113,16 @@ void AddRenderCommand(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "Render Kinect v1 frames with ground truth as a TUM RGB-D folder");
   cmd->add_option("scenario", args->scenario, "Scenario YAML (default or 'default': the built-in default scenario)");
-  cmd->add_option("--frames,-n", args->frames, "Number of frames, at the device rate")->check(CLI::Range(1, 100000));
-  cmd->add_option("--seed", args->seed, "Seed for all noise (default: the scenario's)")->check(CLI::Range(int64_t(0), int64_t(1) << 53));
+  cmd->add_option("--frames,-n", args->frames, "Number of frames, at the device rate")
+      ->check(FiniteRange(1, 100000));
+  cmd->add_option("--seed", args->seed, "Seed for all noise (default: the scenario's)")
+      ->check(FiniteRange(int64_t(0), int64_t(1) << 53));
   cmd->add_flag("--walk", args->walk, "Walk from walker.start towards walker.goal at the profile's speed");
-  cmd->add_option("--start", args->start, "Time of the first frame, s")->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--start", args->start, "Time of the first frame, s")
+      ->check(FiniteRange(0.0, 1e6));
   cmd->add_option("--out,-o", args->out, "Output folder (replaced atomically)")->required();
-  cmd->add_option("--jobs,-j", args->jobs, "Threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--jobs,-j", args->jobs, "Threads (default: all cores)")
+      ->check(FiniteRange(1, 1024));
   cmd->add_flag("--no-pcd", args->no_pcd, "Do not write PCD clouds");
   cmd->add_flag("--quiet,-q", args->quiet, "No progress output");
   cmd->callback([args] { Render(*args); });

@@ -13,6 +13,7 @@
 
 #include "detectors/evaluation.h"
 #include "scenes/asset_paths.h"
+#include "sim/cli_checks.h"
 #include "sim/frame_source.h"
 #include "sim/output_dir.h"
 #include "sim/progress.h"
@@ -167,9 +168,12 @@ void AddReproduceCommand(CLI::App& app) {
   rep->require_subcommand(1);
   auto args = std::make_shared<ReproduceArgs>();
   CLI::App* det = rep->add_subcommand("detection", "Seed 000 Table 3 (P/R/F per dataset, both detectors) and seed 004 Table I");
-  det->add_option("--frames", args->frames, "Frames per scenario of the seed 000 sets (5 scenarios each)")->check(CLI::Range(1, 10000));
-  det->add_option("--situation-frames", args->situation_frames, "Frames per seed 004 situation")->check(CLI::Range(1, 10000));
-  det->add_option("--jobs,-j", args->jobs, "Threads (default: all)")->check(CLI::Range(1, 1024));
+  det->add_option("--frames", args->frames,
+                  "Frames per scenario of the seed 000 sets (5 scenarios each)")
+      ->check(FiniteRange(1, 10000));
+  det->add_option("--situation-frames", args->situation_frames, "Frames per seed 004 situation")
+      ->check(FiniteRange(1, 10000));
+  det->add_option("--jobs,-j", args->jobs, "Threads (default: all)")->check(FiniteRange(1, 1024));
   det->add_option("--json", args->json, "Also write the tables as JSON to this file");
   det->add_flag("--quiet,-q", args->quiet, "No progress output");
   det->callback([args] { Reproduce(*args); });
@@ -184,9 +188,11 @@ void AddReproduceCommand(CLI::App& app) {
   CLI::App* tr = rep->add_subcommand("trials",
                                      "Seed 003 section V (belt vs cane, 0/2/5 obstacles), seed 004 Table II (smart walker vs "
                                      "walker and cane) and seed 002 section 3.9 (cane vs cane + voice) with simulated walkers");
-  tr->add_option("--walkers,-n", targs->o.walkers, "Walkers per condition (default 10)")->check(CLI::Range(1, 100000));
+  tr->add_option("--walkers,-n", targs->o.walkers, "Walkers per condition (default 10)")
+      ->check(FiniteRange(1, 100000));
   tr->add_option("--only", targs->o.only, "Run only these experiments: seed003, seed004, seed002");
-  tr->add_option("--jobs,-j", targs->jobs, "Threads (results do not depend on it)")->check(CLI::Range(1, 1024));
+  tr->add_option("--jobs,-j", targs->jobs, "Threads (results do not depend on it)")
+      ->check(FiniteRange(1, 1024));
   tr->add_option("--json", targs->json, "Also write the tables as JSON to this file");
   tr->add_flag("--quiet,-q", targs->quiet, "No progress output");
   tr->callback([targs] {

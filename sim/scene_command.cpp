@@ -7,6 +7,7 @@
 #include "scenes/gltf_io.h"
 #include "scenes/input_error.h"
 #include "scenes/scenario_loader.h"
+#include "sim/cli_checks.h"
 
 namespace etasim {
 namespace {
@@ -55,7 +56,8 @@ void AddSceneCommand(CLI::App& app) {
   CLI::App* exp = scene->add_subcommand("export", "Write the built scene as glTF 2.0 (.glb or .gltf) for any viewer");
   exp->add_option("scenario", args->scenario, "Scenario YAML ('default' for the built-in one)")->required();
   exp->add_option("out", args->out, "Output .glb or .gltf")->required();
-  exp->add_option("--time,-t", args->time, "Pose moving people and doors at this time, s")->check(CLI::Range(0.0, 1e6));
+  exp->add_option("--time,-t", args->time, "Pose moving people and doors at this time, s")
+      ->check(FiniteRange(0.0, 1e6));
   exp->callback([args] { Export(*args); });
   CLI::App* info = scene->add_subcommand("info", "List the instances, classes and triangle counts of a scenario");
   info->add_option("scenario", args->scenario, "Scenario YAML ('default' for the built-in one)")->required();

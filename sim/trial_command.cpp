@@ -8,6 +8,7 @@
 
 #include "scenes/input_error.h"
 #include "scenes/scenario_loader.h"
+#include "sim/cli_checks.h"
 #include "sim/output_dir.h"
 #include "sim/progress.h"
 #include "sim/trial_outputs.h"
@@ -98,18 +99,21 @@ void AddTrialCommand(CLI::App& app) {
   auto args = std::make_shared<TrialArgs>();
   CLI::App* cmd = app.add_subcommand("trial", "Closed-loop trials: simulated walkers wearing the device walk the scenario");
   cmd->add_option("scenario", args->scenario, "Scenario YAML (default: the built-in default scenario)");
-  cmd->add_option("--walkers,-n", args->walkers, "Walkers (default: the scenario's walker.count)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--walkers,-n", args->walkers, "Walkers (default: the scenario's walker.count)")
+      ->check(FiniteRange(1, 100000));
   cmd->add_option("--profile", args->profile, "Walker profile (assets/walkers): sighted, vi_cane_only, trained_vi_user, novice_vi_user");
   cmd->add_flag("--no-device", args->no_device, "Walk without the device (the profile's own senses only)");
   cmd->add_flag("--no-cane", args->no_cane, "The walker carries no white cane, whatever the profile says");
   cmd->add_option("--encoding", args->encoding, "Encoding: a built-in name (assets/encodings) or a YAML file");
   cmd->add_option("--detector", args->detector, "Detector name");
-  cmd->add_option("--seed", args->seed, "Seed of the trial")->check(CLI::Range(int64_t(0), int64_t(1) << 53));
+  cmd->add_option("--seed", args->seed, "Seed of the trial")
+      ->check(FiniteRange(int64_t(0), int64_t(1) << 53));
   cmd->add_option("--compute-time", args->compute_time,
                   "Detector compute time on the device, s (default 0.2: a laptop at 5 Hz; 1.0: a Raspberry Pi at 1 Hz), "
                   "or 'measured': the detector's own time on this machine, frame by frame (then not reproducible)");
   cmd->add_flag("--vga", args->vga, "Render 640x480 frames instead of the Kinect's 320x240 mode (4x slower)");
-  cmd->add_option("--jobs,-j", args->jobs, "Threads (results do not depend on it)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--jobs,-j", args->jobs, "Threads (results do not depend on it)")
+      ->check(FiniteRange(1, 1024));
   cmd->add_option("--out,-o", args->out, "Output folder")->required();
   cmd->add_flag("--quiet,-q", args->quiet, "No progress or table");
   cmd->callback([args] { Trial(*args); });

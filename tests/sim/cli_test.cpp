@@ -147,6 +147,92 @@ TEST(Cli, ZeroFramesIsAUsageError) {
   fs::remove_all(parent);
 }
 
+// Every numeric option of every command goes through sim/cli_checks.h: CLI::Range let NaN pass
+// (`--start nan` stamped every frame `nan`, issue 15) and an open range let infinity pass.
+struct BadNumber {
+  const char* args;      ///< OUT stands for an output path in a fresh folder
+  const char* expected;  ///< part of the one line
+};
+
+void PrintTo(const BadNumber& bad, std::ostream* os) {
+  *os << bad.args;
+}
+
+class BadNumberTest : public ::testing::TestWithParam<BadNumber> {};
+
+TEST_P(BadNumberTest, IsAUsageErrorOfOneLineNamingFlagValueAndRange) {
+  const std::string parent = TempDir("cli_bad_number");
+  std::string args = GetParam().args;
+  const size_t at = args.find("OUT");
+  if (at != std::string::npos) args.replace(at, 3, "'" + parent + "/out'");
+  std::string output;
+  EXPECT_EQ(RunEtasim(args, &output), 2) << output;
+  EXPECT_TRUE(IsOneLine(output));
+  EXPECT_EQ(output.rfind("etasim: ", 0), 0u) << output;
+  EXPECT_TRUE(Contains(output, GetParam().expected));
+  EXPECT_TRUE(List(parent).empty());  // nothing written, nothing staged
+  fs::remove_all(parent);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryCommand, BadNumberTest,
+    ::testing::Values(
+        BadNumber{"render --start nan --frames 1 --out OUT",
+                  "--start: 'nan' is not a finite number (allowed 0..1e+06)"},
+        BadNumber{"render --start inf --frames 1 --out OUT",
+                  "--start: 'inf' is not a finite number"},
+        BadNumber{"render --start -1 --frames 1 --out OUT",
+                  "--start: '-1' is out of range (allowed 0..1e+06)"},
+        BadNumber{"render --frames nan --out OUT",
+                  "--frames: 'nan' is not a finite number (allowed 1..100000)"},
+        BadNumber{"render -n 2.5 --out OUT",
+                  "--frames: '2.5' is not an integer (allowed 1..100000)"},
+        BadNumber{"detect default --frames 1e3 --out OUT",
+                  "--frames: '1e3' is not written in digits"},
+        BadNumber{"render --frames 1 --jobs ten --out OUT",
+                  "--jobs: 'ten' is not a number (allowed 1..1024)"},
+        BadNumber{"render --frames 1 --seed 9007199254740993 --out OUT",
+                  "--seed: '9007199254740993' is out of range (allowed 0..9007199254740992)"},
+        BadNumber{"detect default --start nan --frames 1 --out OUT",
+                  "--start: 'nan' is not a finite number"},
+        BadNumber{"detect default --overlays inf --out OUT",
+                  "--overlays: 'inf' is not a finite number"},
+        BadNumber{"scene export default OUT --time nan", "--time: 'nan' is not a finite number"},
+        BadNumber{"scene export default OUT -t -infinity",
+                  "--time: '-infinity' is not a finite number"},
+        BadNumber{"bench render --time nan", "--time: 'nan' is not a finite number"},
+        BadNumber{"bench detect --reps inf", "--reps: 'inf' is not a finite number"},
+        BadNumber{"trial --walkers 1e999 --out OUT", "--walkers: '1e999' is not a finite number"},
+        BadNumber{"trial --seed nan --out OUT", "--seed: 'nan' is not a finite number"},
+        BadNumber{"trial --compute-time nan --out OUT", "--compute-time"},
+        BadNumber{"encodings compare none --walkers nan --out OUT",
+                  "--walkers: 'nan' is not a finite number"},
+        BadNumber{"reproduce detection --frames nan --json OUT",
+                  "--frames: 'nan' is not a finite number"},
+        BadNumber{"reproduce trials --walkers -inf --json OUT",
+                  "--walkers: '-inf' is not a finite number"}));
+
+// Scenario files that YAML::Load read silently (a duplicate key, a start far outside any world)
+// stop the run with one line naming the file and line.
+TEST(Cli, DuplicateKeysAndHugePositionsInAScenarioAreInputErrors) {
+  const std::string parent = TempDir("cli_bad_values");
+  const std::string dup = parent + "/dup.yaml", far = parent + "/far.yaml";
+  std::ofstream(dup) << "world:\n  corridor:\n    length: 30\n    length: abc\n";
+  std::ofstream(far)
+      << "world:\n  obstacles:\n    - {kind: box, at: [0, 5]}\nwalker: {start: [0, 1e39]}\n";
+  std::string output;
+  EXPECT_EQ(RunEtasim("render '" + dup + "' --frames 1 --out '" + parent + "/out'", &output), 2);
+  EXPECT_TRUE(IsOneLine(output));
+  EXPECT_TRUE(Contains(output, dup + ":4: world.corridor.length: duplicate key (first on line 3;"));
+  EXPECT_EQ(RunEtasim("render '" + far + "' --walk --frames 1 --out '" + parent + "/out'", &output),
+            2);
+  EXPECT_TRUE(IsOneLine(output));
+  EXPECT_TRUE(
+      Contains(output, far + ":4: walker.start: '1e39' is out of range (allowed -1000..1000)"));
+  EXPECT_FALSE(fs::exists(parent + "/out"));
+  fs::remove_all(parent);
+}
+
 TEST(Cli, UnknownOptionAndMissingOutAreUsageErrors) {
   std::string output;
   EXPECT_EQ(RunEtasim("render --frobnicate", &output), 2);
