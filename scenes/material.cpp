@@ -17,7 +17,7 @@ Texture ReadTexture(YamlMap m) {
               : p == "tiles"   ? P::kTiles
               : p == "wood"    ? P::kWood
                                : P::kNone;
-  t.scale = m.Number("scale", 0.5, Range::Positive());
+  t.scale = m.Number("scale", 0.5, {0, 100, true});  // m, the feature size
   t.contrast = m.Number("contrast", 0.0, Range::Between(0, 1));
   m.Finish();
   return t;

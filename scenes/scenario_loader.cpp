@@ -19,6 +19,14 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+// Bounds of the lengths and positions in a scenario, with or without a corridor (README
+// "Scenario format"): a building's floor fits in them, and they stay far inside what the ray
+// caster's float rays handle (`walker.start: [0, 1e39]` was a non-finite ray and an abort).
+const Range kPosition = Range::Between(-1000, 1000);   // m, x or y of anything placed
+const Range kSize = {0, 100, true};                    // m, each side of an obstacle's box
+const Range kMeshScale = Range::Between(0.001, 1000);  // a mesh in mm .. in km
+const Range kTime = Range::Between(0, 1e6);            // s, as the CLI's --start
+
 CorridorSpec::Side ReadSide(YamlMap& m, const char* key) {
   const std::string v = m.Choice(key, "wall", {"wall", "windows", "open"});
   return v == "windows" ? CorridorSpec::Side::kWindows : v == "open" ? CorridorSpec::Side::kOpen : CorridorSpec::Side::kWall;
@@ -62,7 +70,7 @@ CorridorMaterials ReadMaterials(YamlMap m) {
 StairsSpec ReadStairs(YamlMap m) {
   StairsSpec s;
   s.line = m.line();
-  s.at = m.RequiredNumber("at", Range::AtLeast(0));
+  s.at = m.RequiredNumber("at", Range::Between(0, 500));  // fits the longest corridor
   s.direction = m.Choice("direction", "down", {"up", "down"}) == "up" ? StairsSpec::Direction::kUp
                                                                       : StairsSpec::Direction::kDown;
   s.steps = m.Integer("steps", s.steps, Range::Between(1, 60));
@@ -90,19 +98,19 @@ ObstacleSpec ReadObstacle(YamlMap m) {
     o.mesh = ResolveUserPath(raw, m.file());
     std::error_code ec;
     if (!std::filesystem::is_regular_file(o.mesh, ec)) m.Fail("mesh", "'" + raw + "': no such file");
-    o.scale = m.Number("scale", 1.0, Range::Positive());
+    o.scale = m.Number("scale", 1.0, kMeshScale);
   }
-  o.at = m.RequiredVector<2>("at");
+  o.at = m.RequiredVector<2>("at", kPosition);
   o.yaw = m.Number("yaw_deg", 0.0, Range::Between(-360, 360)) * kDeg;
   if (m.Has("size")) {
     if (!kind) m.Fail("size", "only built-in kinds have a size (use 'scale' for a mesh)");
-    o.size = m.RequiredVector<3>("size", Range::Positive());
+    o.size = m.RequiredVector<3>("size", kSize);
   }
   if (m.Has("bottom")) o.bottom = m.RequiredNumber("bottom", Range::Between(0, 10));
   o.material = m.String("material", "");
   if (kind && kind->cls == SemanticClass::kDoor) {
     o.open = m.Number("open_deg", 90.0, Range::Between(-180, 180)) * kDeg;
-    o.swing_period = m.Number("swing_period", 0.0, Range::AtLeast(0));
+    o.swing_period = m.Number("swing_period", 0.0, Range::Between(0, 3600));
     if (o.swing_period > 0 && o.swing_period < 1.0) m.Fail("swing_period", "below 1 s (allowed 0 = static, or >= 1)");
   }
   m.Finish();
@@ -112,9 +120,9 @@ ObstacleSpec ReadObstacle(YamlMap m) {
 PersonSpec ReadPerson(YamlMap m) {
   PersonSpec p;
   p.line = m.line();
-  p.path = m.Points2("path", 1);
+  p.path = m.Points2("path", 1, kPosition);
   p.speed = m.Number("speed", p.speed, Range::Between(0, 3));
-  p.start = m.Number("start", p.start, Range::AtLeast(0));
+  p.start = m.Number("start", p.start, kTime);
   p.height = m.Number("height", p.height, Range::Between(1.0, 2.2));
   p.loop = m.Bool("loop", p.loop);
   m.Finish();
@@ -161,8 +169,8 @@ WalkerSpec ReadWalker(YamlMap m, const Scenario& s) {
   w.profile = m.String("profile", w.profile);
   w.count = m.Integer("count", w.count, Range::Between(1, 100000));
   const double len = s.corridor ? s.corridor->length : 1e6;
-  w.start = m.Vector<2>("start", w.start);
-  w.goal = m.Vector<2>("goal", {w.goal[0], std::min(w.goal[1], len - 1.0)});
+  w.start = m.Vector<2>("start", w.start, kPosition);
+  w.goal = m.Vector<2>("goal", {w.goal[0], std::min(w.goal[1], len - 1.0)}, kPosition);
   if (s.corridor) {
     const double hw = s.corridor->width / 2;
     for (auto [key, p] : {std::pair{"start", w.start}, std::pair{"goal", w.goal}})

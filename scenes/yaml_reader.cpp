@@ -1,8 +1,12 @@
 #include "scenes/yaml_reader.h"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "scenes/input_error.h"
@@ -10,11 +14,107 @@
 namespace etasim {
 namespace {
 
+std::string JoinPath(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+// Checks, while the parser walks the text once, what YAML::Load passes silently: a key given
+// twice (Load keeps the first value), a second document (Load reads only the first) and explicit
+// tags (`!!int 5.5` reads as 5.5, `!secret x` as 'x'). Aliases are not expanded here, so a
+// document of nested aliases costs no more than its text. Messages name the key path as YamlMap's
+// do.
+class StrictStructure : public YAML::EventHandler {
+ public:
+  explicit StrictStructure(const std::string& file) : file_(file) {}
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1)
+      ThrowInputError(file_, mark.line + 1, "",
+                      "a second YAML document starts here (allowed: one document per file)");
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Place(mark, "?", nullptr); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { Place(mark, "?", nullptr); }
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
+                const std::string& value) override {
+    Place(mark, tag, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    frames_.push_back({false, Place(mark, tag, nullptr)});
+  }
+  void OnSequenceEnd() override { frames_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    frames_.push_back({true, Place(mark, tag, nullptr)});
+  }
+  void OnMapEnd() override { frames_.pop_back(); }
+
+ private:
+  struct Frame {
+    Frame(bool is_map, std::string key_path) : map(is_map), path(std::move(key_path)) {}
+    bool map = false;
+    std::string path;
+    size_t index = 0;    ///< next item of a sequence
+    bool at_key = true;  ///< a mapping expects a key next (else its value)
+    std::string key;     ///< the key whose value comes next
+    std::map<std::string, int> key_lines;
+  };
+
+  // Places a node in its parent, checks it, and returns its key path. `scalar` is its text
+  // (null for anything that is not a scalar: only scalars may be keys).
+  std::string Place(const YAML::Mark& mark, const std::string& tag, const std::string* scalar) {
+    const int line = mark.line + 1;
+    std::string path;
+    if (!frames_.empty()) {
+      Frame& f = frames_.back();
+      if (f.map && f.at_key) {
+        f.at_key = false;
+        if (!scalar)
+          ThrowInputError(file_, line, f.path,
+                          "a key that is not a name (a list, mapping, alias or empty key)");
+        const std::string key = JoinPath(f.path, *scalar);
+        CheckTag(line, key, tag);
+        const auto [first, fresh] = f.key_lines.emplace(*scalar, line);
+        if (!fresh)
+          ThrowInputError(file_, line, key,
+                          "duplicate key (first on line " + std::to_string(first->second) +
+                              "; allowed: each key once)");
+        f.key = *scalar;
+        return key;
+      }
+      if (f.map) {
+        f.at_key = true;
+        path = JoinPath(f.path, f.key);
+      } else {
+        path = f.path + "[" + std::to_string(f.index++) + "]";
+      }
+    }
+    CheckTag(line, path, tag);
+    return path;
+  }
+
+  // "?" (plain) and "!" (quoted) are the tags yaml-cpp gives untagged nodes.
+  void CheckTag(int line, const std::string& path, const std::string& tag) const {
+    if (tag == "?" || tag == "!") return;
+    const std::string core = "tag:yaml.org,2002:";
+    const std::string shown = tag.rfind(core, 0) == 0 ? "!!" + tag.substr(core.size()) : tag;
+    ThrowInputError(file_, line, path,
+                    "tag '" + shown + "' is not supported (allowed: untagged values)");
+  }
+
+  const std::string& file_;
+  int documents_ = 0;
+  std::vector<Frame> frames_;
+};
 
 std::string DescribeRange(const Range& r) {
   const bool has_min = r.min > -1e299, has_max = r.max < 1e299;
+  if (has_min && has_max && r.min_exclusive)
+    return "allowed > " + FormatValue(r.min) + " and <= " + FormatValue(r.max);
   if (has_min && has_max) return "allowed " + FormatValue(r.min) + ".." + FormatValue(r.max);
-  if (has_min) return std::string("allowed ") + (r.min_exclusive ? "> " : ">= ") + FormatValue(r.min);
+  if (has_min)
+    return std::string("allowed ") + (r.min_exclusive ? "> " : ">= ") + FormatValue(r.min);
   if (has_max) return "allowed <= " + FormatValue(r.max);
   return "allowed: a finite number";
 }
@@ -43,8 +143,7 @@ YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
 
 YamlMap YamlMap::LoadFile(const std::string& file) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    ThrowInputError(file, 0, "", "no such file");
+  if (!std::filesystem::is_regular_file(file, ec)) ThrowInputError(file, 0, "", "no such file");
   std::ifstream in(file);
   if (!in) ThrowInputError(file, 0, "", "cannot be read");
   std::stringstream text;
@@ -55,6 +154,11 @@ YamlMap YamlMap::LoadFile(const std::string& file) {
 YamlMap YamlMap::LoadString(const std::string& text, const std::string& name) {
   YAML::Node root;
   try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    StrictStructure check(name);
+    while (parser.HandleNextDocument(check)) {
+    }
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     ThrowInputError(name, e.mark.line + 1, "", "malformed YAML: " + e.msg);
@@ -76,9 +180,7 @@ int YamlMap::LineOf(const std::string& key) const {
 }
 
 std::string YamlMap::KeyPath(const std::string& key) const {
-  if (path_.empty()) return key;
-  if (key.empty()) return path_;
-  return path_ + "." + key;
+  return key.empty() ? path_ : JoinPath(path_, key);
 }
 
 void YamlMap::Fail(const std::string& key, const std::string& message) const {
@@ -108,9 +210,11 @@ double YamlMap::ToNumber(const YAML::Node& n, const std::string& key, Range rang
   } catch (const YAML::Exception&) {
     Fail(key, DescribeNode(n) + " is not a number (" + DescribeRange(range) + ")");
   }
-  if (!std::isfinite(v)) Fail(key, DescribeNode(n) + " is not finite (" + DescribeRange(range) + ")");
+  if (!std::isfinite(v))
+    Fail(key, DescribeNode(n) + " is not finite (" + DescribeRange(range) + ")");
   const bool below = range.min_exclusive ? v <= range.min : v < range.min;
-  if (below || v > range.max) Fail(key, DescribeNode(n) + " is out of range (" + DescribeRange(range) + ")");
+  if (below || v > range.max)
+    Fail(key, DescribeNode(n) + " is out of range (" + DescribeRange(range) + ")");
   return v;
 }
 
@@ -190,7 +294,8 @@ std::string YamlMap::Choice(const std::string& key, const std::string& default_v
   Fail(key, "'" + v + "' is not allowed (allowed: " + list + ")");
 }
 
-std::vector<std::array<double, 2>> YamlMap::Points2(const std::string& key, size_t min_count) {
+std::vector<std::array<double, 2>> YamlMap::Points2(const std::string& key, size_t min_count,
+                                                    Range range) {
   YAML::Node n = Get(key);
   if (!n || n.IsNull())
     Fail(key, "missing (a list of at least " + std::to_string(min_count) + " [x, y] points)");
@@ -199,17 +304,15 @@ std::vector<std::array<double, 2>> YamlMap::Points2(const std::string& key, size
                   " [x, y] points");
   std::vector<std::array<double, 2>> out;
   for (const auto& p : n) {
-    if (!p.IsSequence() || p.size() != 2)
-      Fail(key, DescribeNode(p) + " is not an [x, y] point");
-    out.push_back({ToNumber(p[0], key, {}), ToNumber(p[1], key, {})});
+    if (!p.IsSequence() || p.size() != 2) Fail(key, DescribeNode(p) + " is not an [x, y] point");
+    out.push_back({ToNumber(p[0], key, range), ToNumber(p[1], key, range)});
   }
   return out;
 }
 
 YamlMap YamlMap::Map(const std::string& key) {
   YAML::Node n = Get(key);
-  if (n && !n.IsNull() && !n.IsMap())
-    Fail(key, DescribeNode(n) + " is not a mapping of keys");
+  if (n && !n.IsNull() && !n.IsMap()) Fail(key, DescribeNode(n) + " is not a mapping of keys");
   return YamlMap(n && n.IsDefined() ? n : YAML::Node(), file_, KeyPath(key));
 }
 
@@ -221,7 +324,8 @@ std::vector<YamlMap> YamlMap::MapList(const std::string& key) {
   for (size_t i = 0; i < n.size(); ++i) {
     const std::string item = KeyPath(key) + "[" + std::to_string(i) + "]";
     if (!n[i].IsMap())
-      ThrowInputError(file_, n[i].Mark().line + 1, item, DescribeNode(n[i]) + " is not a mapping of keys");
+      ThrowInputError(file_, n[i].Mark().line + 1, item,
+                      DescribeNode(n[i]) + " is not a mapping of keys");
     out.emplace_back(n[i], file_, item);
   }
   return out;
@@ -234,8 +338,9 @@ void YamlMap::Finish() const {
     if (read_.count(key)) continue;
     std::string allowed;
     for (const auto& k : read_) allowed += (allowed.empty() ? "" : ", ") + k;
-    ThrowInputError(file_, kv.first.Mark().line + 1, KeyPath(key),
-                    "unknown key (allowed: " + (allowed.empty() ? std::string("none") : allowed) + ")");
+    ThrowInputError(
+        file_, kv.first.Mark().line + 1, KeyPath(key),
+        "unknown key (allowed: " + (allowed.empty() ? std::string("none") : allowed) + ")");
   }
 }
 

@@ -31,8 +31,9 @@ class YamlMap {
   /// `node` must be a mapping or null (an absent section reads as empty).
   YamlMap(YAML::Node node, std::string file, std::string path);
 
-  /// Parses `file` and returns its top-level mapping. Missing file, syntax errors and a
-  /// non-mapping document are InputErrors naming the file and line.
+  /// Parses `file` and returns its top-level mapping. Missing file, syntax errors, a
+  /// non-mapping document, a key given twice (the message names both lines), a second document
+  /// and explicit tags (`!!int 5.5`) are InputErrors naming the file and line.
   static YamlMap LoadFile(const std::string& file);
   /// Same for an in-memory document; `name` stands in for the file name in messages.
   static YamlMap LoadString(const std::string& text, const std::string& name);
@@ -58,7 +59,8 @@ class YamlMap {
   template <size_t N>
   std::array<double, N> RequiredVector(const std::string& key, Range range = {});
   /// Variable-length list of fixed-length number lists, e.g. a polyline [[x, y], ...].
-  std::vector<std::array<double, 2>> Points2(const std::string& key, size_t min_count);
+  std::vector<std::array<double, 2>> Points2(const std::string& key, size_t min_count,
+                                             Range range = {});
 
   /// Sub-mapping (empty when absent).
   YamlMap Map(const std::string& key);

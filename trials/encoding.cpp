@@ -102,10 +102,10 @@ uint32_t ChoiceSet(YamlMap& m, const std::string& key, const std::vector<std::st
 
 Waveform ReadWaveform(YamlMap& m, const Waveform& d) {
   Waveform w;
-  w.pulse_period = m.Number("pulse_period", d.pulse_period, Range::Positive());
-  w.pulse_width = m.Number("pulse_width", d.pulse_width, Range::Positive());
+  w.pulse_period = m.Number("pulse_period", d.pulse_period, {0, 60, true});
+  w.pulse_width = m.Number("pulse_width", d.pulse_width, {0, 60, true});
   w.pulses_per_burst = m.Integer("pulses_per_burst", d.pulses_per_burst, Range::Between(1, 1000));
-  w.burst_period = m.Number("burst_period", d.burst_period, Range::Positive());
+  w.burst_period = m.Number("burst_period", d.burst_period, {0, 600, true});
   w.bursts = m.Integer("bursts", d.bursts, Range::Between(1, 1000));
   w.code_period = m.Number("code_period", d.code_period, Range::Between(0, 600));
   w.stagger = m.Number("stagger", d.stagger, Range::Between(0, 60));
@@ -262,8 +262,8 @@ class EncodingParser {
 
   void ReadAcuity(YamlMap& root) {
     YamlMap a = root.Map("acuity");
-    e_.two_point_mm_ = a.Number("two_point_mm", 10.0, Range::Positive());
-    e_.intensity_resolution_ = a.Number("intensity_resolution", 0.2, Range::Positive());
+    e_.two_point_mm_ = a.Number("two_point_mm", 10.0, {0, 1000, true});
+    e_.intensity_resolution_ = a.Number("intensity_resolution", 0.2, {0, 10, true});
     a.Finish();
   }
 

@@ -63,7 +63,7 @@ WalkerProfile LoadWalkerProfile(const std::string& name, const std::string& refe
   p.body_radius = m.Number("body_radius", p.body_radius, Range::Between(0.1, 0.5));
   p.height = m.Number("height", p.height, Range::Between(1.0, 2.2));
   p.sighted = m.Bool("sighted", p.sighted);
-  p.sight_range = m.Number("sight_range", p.sight_range, Range::Positive());
+  p.sight_range = m.Number("sight_range", p.sight_range, {0, 100, true});
   p.cane = m.Bool("cane", p.cane);
   p.cane_reach = m.Number("cane_reach", p.cane_reach, Range::Between(0.1, 2));
   p.cane_height = m.Number("cane_height", p.cane_height, Range::Between(0.05, 1.2));
@@ -73,8 +73,8 @@ WalkerProfile LoadWalkerProfile(const std::string& name, const std::string& refe
   p.slow_factor = m.Number("slow_factor", p.slow_factor, {0, 1, true});
   p.scan_time = m.Number("scan_time", p.scan_time, Range::Between(0, 30));
   p.sidestep = m.Number("sidestep", p.sidestep, Range::Between(0, 3));
-  p.stairs_speed = m.Number("stairs_speed", p.stairs_speed, Range::Positive());
-  p.memory = m.Number("memory", p.memory, Range::Positive());
+  p.stairs_speed = m.Number("stairs_speed", p.stairs_speed, {0, 2.5, true});
+  p.memory = m.Number("memory", p.memory, {0, 600, true});
   p.veer = m.Number("veer", p.veer, Range::Between(0, 1));
   p.veer_time = m.Number("veer_time", p.veer_time, Range::Between(0.1, 120));
   m.Finish();

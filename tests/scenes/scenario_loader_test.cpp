@@ -196,7 +196,71 @@ TEST(ScenarioLoader, OutOfRangeValues) {
 TEST(ScenarioLoader, NegativeSizeOfABox) {
   EXPECT_EQ(
       ParseError("world:\n  obstacles:\n    - {kind: box, at: [0, 5], size: [0.5, -0.4, 0.4]}\n"),
-      "s.yaml:3: world.obstacles[0].size: '-0.4' is out of range (allowed > 0)");
+      "s.yaml:3: world.obstacles[0].size: '-0.4' is out of range (allowed > 0 and <= 100)");
+}
+
+// Positions and sizes have the same bounds with and without a corridor: a start at 1e39 m was a
+// non-finite ray in the ray caster (issue 15).
+TEST(ScenarioLoader, PositionsAndSizesAreBoundedWithOrWithoutACorridor) {
+  const std::string no_corridor = "world:\n  obstacles:\n    - {kind: box, at: [0, 5]}\n";
+  EXPECT_EQ(ParseError(no_corridor + "walker:\n  start: [0, 1e39]\n"),
+            "s.yaml:5: walker.start: '1e39' is out of range (allowed -1000..1000)");
+  EXPECT_EQ(ParseError(no_corridor + "walker:\n  goal: [-1e300, 3]\n"),
+            "s.yaml:5: walker.goal: '-1e300' is out of range (allowed -1000..1000)");
+  for (const std::string world : {"world:\n", "world:\n  corridor: {}\n"}) {
+    const int line = world == "world:\n" ? 3 : 4;
+    const std::string at = "s.yaml:" + std::to_string(line) + ": world.";
+    EXPECT_EQ(ParseError(world + "  obstacles:\n    - {kind: box, at: [1e300, 5]}\n"),
+              at + "obstacles[0].at: '1e300' is out of range (allowed -1000..1000)");
+    EXPECT_EQ(
+        ParseError(world + "  obstacles:\n    - {kind: box, at: [0, 5], size: [1, 1e300, 1]}\n"),
+        at + "obstacles[0].size: '1e300' is out of range (allowed > 0 and <= 100)");
+    EXPECT_EQ(
+        ParseError(world + "  obstacles:\n    - {mesh: assets/models/water_cooler.glb, at: [0, 5], "
+                           "scale: 1e300}\n"),
+        at + "obstacles[0].scale: '1e300' is out of range (allowed 0.001..1000)");
+    EXPECT_EQ(ParseError(world + "  people:\n    - {path: [[0, 1], [0, 1e300]]}\n"),
+              at + "people[0].path: '1e300' is out of range (allowed -1000..1000)");
+    EXPECT_EQ(ParseError(world + "  people:\n    - {path: [[0, 1]], start: 1e300}\n"),
+              at + "people[0].start: '1e300' is out of range (allowed 0..1e+06)");
+  }
+  // The bounds themselves are allowed.
+  const Scenario s = ParseScenario(
+      "world:\n  obstacles:\n    - {kind: box, at: [-1000, 1000], size: [100, 1, 1]}\n"
+      "  people:\n    - {path: [[1000, -1000]]}\nwalker:\n  start: [-1000, 0]\n  goal: [1000, 0]\n",
+      "s.yaml");
+  EXPECT_EQ(s.obstacles[0].at[1], 1000.0);
+  EXPECT_EQ(s.walker.start[0], -1000.0);
+}
+
+TEST(ScenarioLoader, NonFiniteValuesAreErrors) {
+  EXPECT_TRUE(Contains(ParseError("walker:\n  start: [0, .inf]\n"),
+                       "s.yaml:2: walker.start: '.inf' is not finite"));
+  EXPECT_TRUE(Contains(ParseError("world:\n  corridor: {length: .nan}\n"),
+                       "s.yaml:2: world.corridor.length: '.nan' is not finite (allowed 2..500)"));
+  EXPECT_TRUE(
+      Contains(ParseError("world:\n  obstacles:\n    - {kind: box, at: [0, 5], bottom: -.inf}\n"),
+               "s.yaml:3: world.obstacles[0].bottom: '-.inf' is not finite"));
+}
+
+// yaml-cpp keeps the first of two equal keys, reads only the first document and lets a tag
+// change a value's type; in a scenario each is an error naming where it is.
+TEST(ScenarioLoader, DuplicateKeysSecondDocumentsAndTagsAreErrors) {
+  EXPECT_EQ(
+      ParseError("world:\n  corridor:\n    length: 30\n    length: abc\n"),
+      "s.yaml:4: world.corridor.length: duplicate key (first on line 3; allowed: each key once)");
+  EXPECT_TRUE(
+      Contains(ParseError("world:\n  corridor: {length: 20}\nseed: 3\nworld:\n  corridor: {}\n"),
+               "s.yaml:4: world: duplicate key (first on line 1;"));
+  EXPECT_TRUE(
+      Contains(ParseError("device:\n  detector_options: {downsample: 2, downsample: 4}\n"),
+               "s.yaml:2: device.detector_options.downsample: duplicate key (first on line 2;"));
+  EXPECT_TRUE(Contains(ParseError("seed: 2\n---\nseed: 3\n"),
+                       "s.yaml:2: a second YAML document starts here"));
+  EXPECT_EQ(ParseError("seed: !!int 5.5\n"),
+            "s.yaml:1: seed: tag '!!int' is not supported (allowed: untagged values)");
+  EXPECT_TRUE(Contains(ParseError("world:\n  obstacles:\n    - !box {kind: box, at: [0, 5]}\n"),
+                       "s.yaml:3: world.obstacles[0]: tag '!box' is not supported"));
 }
 
 TEST(ScenarioLoader, UnknownObstacleKindListsTheBuiltInKinds) {

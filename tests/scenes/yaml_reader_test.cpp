@@ -86,6 +86,66 @@ TEST(YamlMap, NanAndInfinityAreRejected) {
                        "t.yaml:4: d: '.nan' is not finite"));
 }
 
+TEST(YamlMap, DuplicateKeyNamesBothLines) {
+  const std::string text =
+      "world:\n"            // 1
+      "  corridor:\n"       // 2
+      "    length: 30\n"    // 3
+      "    length: abc\n";  // 4
+  EXPECT_EQ(InputErrorOf([&] { YamlMap::LoadString(text, "t.yaml"); }),
+            "t.yaml:4: world.corridor.length: duplicate key (first on line 3; allowed: each key "
+            "once)");
+  // Two sections of the same name, with other keys between them.
+  EXPECT_TRUE(Contains(InputErrorOf([] {
+                         YamlMap::LoadString("world: {}\nseed: 1\nworld:\n  corridor: {}\n",
+                                             "w.yaml");
+                       }),
+                       "w.yaml:3: world: duplicate key (first on line 1;"));
+  // In a flow mapping inside a list, and with a quoted spelling of the same key.
+  EXPECT_TRUE(Contains(InputErrorOf([] {
+                         YamlMap::LoadString("items:\n  - {a: 1}\n  - {a: 1, \"a\": 2}\n",
+                                             "l.yaml");
+                       }),
+                       "l.yaml:3: items[1].a: duplicate key (first on line 3;"));
+}
+
+TEST(YamlMap, SameKeyInDifferentMapsAndAliasesAreFine) {
+  YamlMap root = YamlMap::LoadString("a: {x: 1}\nb: {x: 2}\nc: &n 3\nd: *n\n", "t.yaml");
+  EXPECT_EQ(root.Map("a").Number("x", 0), 1.0);
+  EXPECT_EQ(root.Map("b").Number("x", 0), 2.0);
+  EXPECT_EQ(root.Number("d", 0), 3.0);
+}
+
+TEST(YamlMap, SecondDocumentIsAnError) {
+  EXPECT_EQ(InputErrorOf([] { YamlMap::LoadString("a: 1\n---\nb: 2\n", "t.yaml"); }),
+            "t.yaml:2: a second YAML document starts here (allowed: one document per file)");
+  EXPECT_TRUE(
+      Contains(InputErrorOf([] { YamlMap::LoadString("a: 1\n---\n", "e.yaml"); }), "e.yaml:"));
+  // One document, with its optional start and end markers, is fine.
+  EXPECT_EQ(YamlMap::LoadString("---\na: 1\n...\n", "t.yaml").Number("a", 0), 1.0);
+}
+
+TEST(YamlMap, ExplicitTagsAreErrors) {
+  EXPECT_EQ(InputErrorOf([] { YamlMap::LoadString("x: 1\na: !!int 5.5\n", "t.yaml"); }),
+            "t.yaml:2: a: tag '!!int' is not supported (allowed: untagged values)");
+  EXPECT_TRUE(Contains(InputErrorOf([] { YamlMap::LoadString("s:\n  b: !secret x\n", "t.yaml"); }),
+                       "t.yaml:2: s.b: tag '!secret' is not supported"));
+  EXPECT_TRUE(Contains(InputErrorOf([] { YamlMap::LoadString("e: [1, !!float 2]\n", "t.yaml"); }),
+                       "t.yaml:1: e[1]: tag '!!float' is not supported"));
+  EXPECT_TRUE(Contains(InputErrorOf([] { YamlMap::LoadString("m: !!map {x: 1}\n", "t.yaml"); }),
+                       "t.yaml:1: m: tag '!!map' is not supported"));
+  EXPECT_TRUE(Contains(InputErrorOf([] { YamlMap::LoadString("!!str k: 1\n", "t.yaml"); }),
+                       "t.yaml:1: k: tag '!!str' is not supported"));
+  // Quoted and plain values carry no tag.
+  YamlMap root = YamlMap::LoadString("name: \"hello\"\nother: 'x'\n", "t.yaml");
+  EXPECT_EQ(root.String("name", ""), "hello");
+}
+
+TEST(YamlMap, KeysMustBeNames) {
+  EXPECT_TRUE(Contains(InputErrorOf([] { YamlMap::LoadString("a: 1\n? [1, 2]\n: x\n", "t.yaml"); }),
+                       "t.yaml:2: a key that is not a name"));
+}
+
 TEST(YamlMap, ChoiceListsAllowedValues) {
   YamlMap root = YamlMap::LoadString("mode: fast\nside: open\n", "t.yaml");
   EXPECT_EQ(InputErrorOf([&] {

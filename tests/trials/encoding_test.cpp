@@ -464,7 +464,20 @@ INSTANTIATE_TEST_SUITE_P(
                 "codes[2].actuators: actuator 'a' appears twice in the code"},
         BadCase{"meaning_class", "{class: stationary, direction: front",
                 "{class: chair, direction: front", "class: chair",
-                "codes[1].means.class: 'chair' is not allowed (allowed: obstacle"}),
+                "codes[1].means.class: 'chair' is not allowed (allowed: obstacle"},
+        BadCase{"duplicate_key", "modality: vibrotactile\n",
+                "modality: vibrotactile\nmodality: speech\n", "modality: speech",
+                "modality: duplicate key (first on line 2; allowed: each key once)"},
+        BadCase{"nan_value", "gap: 0.25", "gap: .nan", "gap: .nan",
+                "policy.gap: '.nan' is not finite (allowed 0..60)"},
+        BadCase{"inf_value", "{pulse_period: 0.2,", "{pulse_period: .inf,", "pulse_period: .inf",
+                "waveform.pulse_period: '.inf' is not finite"},
+        BadCase{"huge_value", "two_point_mm: 30", "two_point_mm: 1e300", "two_point_mm: 1e300",
+                "acuity.two_point_mm: '1e300' is out of range (allowed > 0 and <= 1000)"},
+        BadCase{"explicit_tag", "intensity: 0.9", "intensity: !!int 0.9", "intensity: !!int",
+                "codes[2].intensity: tag '!!int' is not supported (allowed: untagged values)"},
+        BadCase{"second_document", "map:\n", "---\nmap:\n", "---",
+                "a second YAML document starts here (allowed: one document per file)"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return std::string(i.param.name); });
 
 TEST(Encoding, MissingModalityIsAnInputError) {
