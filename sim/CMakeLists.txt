@@ -12,11 +12,13 @@ add_library(etasim_sim STATIC
   html_text.cpp
   image_previews.cpp
   output_dir.cpp
+  output_path.cpp
   pcd_export.cpp
   progress.cpp
   render_command.cpp
   reproduce_command.cpp
   scene_command.cpp
+  temporary_paths.cpp
   trial_command.cpp
   trial_replication.cpp
   trial_loop.cpp
@@ -26,6 +28,9 @@ add_library(etasim_sim STATIC
 )
 add_library(etasim::sim ALIAS etasim_sim)
 target_include_directories(etasim_sim PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/generated")
+# Outputs are refused inside the source tree (sim/output_path.cpp).
+set_source_files_properties(output_path.cpp PROPERTIES
+  COMPILE_DEFINITIONS "ETASIM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_include_directories(etasim_sim SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(etasim_sim
   PUBLIC etasim::trials etasim::detectors etasim::sensors etasim::scenes CLI11::CLI11

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "detectors/evaluation.h"
 #include "scenes/asset_paths.h"
@@ -75,6 +76,8 @@ EvaluationSummary Summarise(const std::vector<FrameEvaluation>& evals) {
 }
 
 void Reproduce(const ReproduceArgs& a) {
+  std::optional<OutputFile> json;  // checked before the run, not after it
+  if (!a.json.empty()) json.emplace(a.json, "--json");
   std::unique_ptr<tbb::global_control> threads;
   if (a.jobs > 0) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a.jobs);
   const auto set1 = ScenariosIn("scenarios/seed000_dataset1"), set2 = ScenariosIn("scenarios/seed000_dataset2");
@@ -157,7 +160,7 @@ void Reproduce(const ReproduceArgs& a) {
                 r.actual.c_str(), seed.count(r.name) ? seed.at(r.name).c_str() : "");
     j["table1"][r.name] = {{"reported", r.reported}, {"actual", r.actual}};
   }
-  if (!a.json.empty()) WriteFileAtomic(a.json, j.dump(2) + "\n");
+  if (json) json->Write(j.dump(2) + "\n");
 }
 
 }  // namespace
@@ -191,6 +194,8 @@ void AddReproduceCommand(CLI::App& app) {
   tr->add_flag("--quiet,-q", targs->quiet, "No progress output");
   tr->callback([targs] {
     targs->o.Validate();
+    std::optional<OutputFile> json;  // checked before the run, not after it
+    if (!targs->json.empty()) json.emplace(targs->json, "--json");
     std::unique_ptr<tbb::global_control> threads;
     if (targs->jobs > 0)
       threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, targs->jobs);
@@ -202,7 +207,7 @@ void AddReproduceCommand(CLI::App& app) {
     }
     j["etasim_version"] = kEtasimVersion;
     std::fputs(text.c_str(), stdout);
-    if (!targs->json.empty()) WriteFileAtomic(targs->json, j.dump(2) + "\n");
+    if (json) json->Write(j.dump(2) + "\n");
   });
 }
 

@@ -7,6 +7,7 @@
 #include "scenes/gltf_io.h"
 #include "scenes/input_error.h"
 #include "scenes/scenario_loader.h"
+#include "sim/output_dir.h"
 
 namespace etasim {
 namespace {
@@ -19,11 +20,13 @@ struct SceneArgs {
 Scenario Load(const std::string& path) { return path.empty() || path == "default" ? DefaultScenario() : LoadScenario(path); }
 
 void Export(const SceneArgs& a) {
+  const OutputFile out(a.out, "OUT");
+  const auto ext = std::filesystem::path(out.path()).extension();
+  if (ext != ".glb" && ext != ".gltf")
+    ThrowInputError("", 0, "OUT", "'" + a.out + "' must end in .glb or .gltf");
   const Scenario s = Load(a.scenario);
   const Scene scene = BuildScene(s);
-  const auto ext = std::filesystem::path(a.out).extension();
-  if (ext != ".glb" && ext != ".gltf") ThrowInputError("", 0, "OUT", "'" + a.out + "' must end in .glb or .gltf");
-  ExportGltf(scene, a.time, a.out);
+  out.Replace([&](const std::string& temporary) { ExportGltf(scene, a.time, temporary); });
   std::printf("%s: %zu instances, %zu triangles at t = %.2f s -> %s\n", s.name.c_str(), scene.instances.size() - 1,
               scene.TriangleCount(), a.time, a.out.c_str());
 }

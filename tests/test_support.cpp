@@ -2,10 +2,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "scenes/person.h"
 
@@ -102,8 +105,9 @@ Frame Capture(const std::shared_ptr<Scene>& scene, const Eigen::Isometry3d& X_WC
   return sensor.Capture(caster, AtRest(X_WC), Eigen::Isometry3d::Identity(), t, frame);
 }
 
-int RunEtasim(const std::string& args, std::string* output) {
-  const std::string cmd = std::string(ETASIM_BINARY) + " " + args + " 2>&1";
+namespace {
+// Runs `cmd` with popen; its exit code, stdout in *output.
+int Capture(const std::string& cmd, std::string* output) {
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return -1;
   std::array<char, 4096> buf;
@@ -113,12 +117,46 @@ int RunEtasim(const std::string& args, std::string* output) {
   if (output) *output = out;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
+}  // namespace
+
+int RunEtasim(const std::string& args, std::string* output) {
+  return Capture(std::string(ETASIM_BINARY) + " " + args + " 2>&1", output);
+}
+
+int RunEtasimIn(const std::string& folder, const std::string& args, std::string* output) {
+  return Capture("cd '" + folder + "' && " + ETASIM_BINARY + " " + args + " 2>&1", output);
+}
+
+int RunShell(const std::string& script, std::string* output) {
+  return Capture("{ " + script + "\n} 2>&1", output);
+}
 
 std::string TempDir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("etasim_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  EXPECT_TRUE(in) << "cannot read " << path;
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::vector<std::string> List(const std::string& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    names.push_back(e.path().filename());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+::testing::AssertionResult IsOneLine(const std::string& text) {
+  if (!text.empty() && text.back() == '\n' && std::count(text.begin(), text.end(), '\n') == 1)
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "not exactly one line: '" << text << "'";
 }
 
 }  // namespace etasim::test

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "scenes/input_error.h"
 #include "scenes/scene.h"
@@ -49,8 +50,18 @@ Frame Capture(const std::shared_ptr<Scene>& scene, const Eigen::Isometry3d& X_WC
 
 /// Runs `etasim ARGS` (a shell command line), returns its exit code; stdout+stderr in *output.
 int RunEtasim(const std::string& args, std::string* output);
+/// The same with `folder` as the current folder (for relative output paths).
+int RunEtasimIn(const std::string& folder, const std::string& args, std::string* output);
+/// Runs a `sh` script, returns its exit code; stdout+stderr in *output.
+int RunShell(const std::string& script, std::string* output);
 /// A fresh, empty temporary folder for one test.
 std::string TempDir(const std::string& name);
+/// The whole file (a failed expectation when it cannot be read).
+std::string ReadFile(const std::string& path);
+/// Sorted names in `dir`, hidden ones included.
+std::vector<std::string> List(const std::string& dir);
+/// Whether `text` is exactly one line (the CLI's error contract).
+::testing::AssertionResult IsOneLine(const std::string& text);
 
 }  // namespace etasim::test
 

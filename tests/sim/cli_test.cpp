@@ -23,32 +23,14 @@ namespace etasim {
 namespace {
 
 namespace fs = std::filesystem;
+using test::IsOneLine;
+using test::List;
+using test::ReadFile;
 using test::RunEtasim;
 using test::TempDir;
 
-::testing::AssertionResult IsOneLine(const std::string& text) {
-  if (!text.empty() && text.back() == '\n' && std::count(text.begin(), text.end(), '\n') == 1)
-    return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "not exactly one line: '" << text << "'";
-}
-
 std::string Data(const std::string& name) {
   return std::string(ETASIM_TEST_DATA) + "/" + name;
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  EXPECT_TRUE(in) << "cannot read " << path;
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-// Sorted names in `dir` (hidden ones included).
-std::vector<std::string> List(const std::string& dir) {
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) names.push_back(e.path().filename());
-  std::sort(names.begin(), names.end());
-  return names;
 }
 
 // Sorted file names in dir that end in `ext`.
@@ -367,19 +349,20 @@ TEST(Cli, ReplacesAnEarlierOutputAndAcceptsAnEmptyFolder) {
   ASSERT_EQ(RunEtasim("render --frames 1 --no-pcd --quiet --out '" + out + "'", &output), 0)
       << output;
   EXPECT_EQ(FilesWith(out + "/depth", ".png").size(), 1u);
-  std::ofstream(out + "/stale.txt") << "from an older run\n";
+  std::ofstream(out + "/metadata.json") << "from an older run\n";  // a file etasim wrote
 
   // A failing run leaves the earlier output alone.
   EXPECT_EQ(RunEtasim("render '" + Data("bad_wrong_type.yaml") + "' --frames 1 --out '" + out + "'",
                       &output),
             2);
-  EXPECT_TRUE(fs::exists(out + "/stale.txt"));
+  EXPECT_EQ(ReadFile(out + "/metadata.json"), "from an older run\n");
   EXPECT_EQ(FilesWith(out + "/depth", ".png").size(), 1u);
 
-  // A successful one replaces it entirely.
+  // A successful one replaces it entirely (files the user added are refused instead:
+  // tests/sim/output_paths_test.cpp).
   ASSERT_EQ(RunEtasim("render --frames 2 --no-pcd --quiet --out '" + out + "'", &output), 0)
       << output;
-  EXPECT_FALSE(fs::exists(out + "/stale.txt"));
+  EXPECT_NE(ReadFile(out + "/metadata.json"), "from an older run\n");
   EXPECT_EQ(FilesWith(out + "/depth", ".png").size(), 2u);
   EXPECT_EQ(Rows(out + "/depth.txt").size(), 2u);
   EXPECT_EQ(List(parent), std::vector<std::string>{"run"});
