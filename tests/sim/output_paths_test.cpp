@@ -69,11 +69,11 @@ void ExpectVictimUntouched(const std::string& parent, const std::string& what) {
   EXPECT_EQ(List(parent), (Names{"link", "victim"})) << what << ": a temporary was left beside it";
 }
 
-class EveryWriter : public ::testing::TestWithParam<Writer> {};
+class OutputPathsOfEveryWriter : public ::testing::TestWithParam<Writer> {};
 
 // The sequence: `--out victim/new/..` once deleted every file in victim. Each spelling
 // of the user's folder is refused with exit 2 and one line, before any work, leaving no temporary.
-TEST_P(EveryWriter, RefusesEverySpellingOfAUsersFolderAndKeepsItsFiles) {
+TEST_P(OutputPathsOfEveryWriter, RefusesEverySpellingOfAUsersFolderAndKeepsItsFiles) {
   const Writer& w = GetParam();
   const std::string parent = TempDir(std::string("paths_victim_") + w.name);
   MakeVictim(parent);
@@ -112,7 +112,7 @@ void ExpectRefused(const Writer& w, const std::string& cwd, const std::string& h
 }
 
 // `/`, the current folder and its parents, the home folder, the source tree.
-TEST_P(EveryWriter, RefusesTheRootHomeCurrentFolderAndSourceTree) {
+TEST_P(OutputPathsOfEveryWriter, RefusesTheRootHomeCurrentFolderAndSourceTree) {
   const Writer& w = GetParam();
   const std::string parent = TempDir(std::string("paths_places_") + w.name);
   fs::create_directories(parent + "/cwd/sub");
@@ -132,7 +132,7 @@ TEST_P(EveryWriter, RefusesTheRootHomeCurrentFolderAndSourceTree) {
   fs::remove_all(parent);
 }
 
-INSTANTIATE_TEST_SUITE_P(Commands, EveryWriter, ::testing::ValuesIn(kWriters),
+INSTANTIATE_TEST_SUITE_P(Commands, OutputPathsOfEveryWriter, ::testing::ValuesIn(kWriters),
                          [](const auto& info) { return std::string(info.param.name); });
 
 // More spellings of the same places, for one folder and one file writer.
