@@ -2,13 +2,18 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <cmath>
+#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
+#include <optional>
+#include <string_view>
 
 #include "scenes/input_error.h"
 
@@ -34,127 +39,493 @@ glm::mat4 LocalMatrix(const tinygltf::Node& n) {
   return m;
 }
 
+// Limits stated up front, so a crafted file is refused before the work it asks for.
+// JSON nesting: a real glTF nests about six deep (nodes[0].extras.x...). tinygltf parses
+// `extras` recursively, so 20 000 levels overflow the stack inside tinygltf: the text is
+// scanned before it is handed over.
+constexpr int kMaxJsonDepth = 64;
+// Node hierarchy depth (Visit recurses once per level).
+constexpr int kMaxNodeDepth = 64;
+// Nodes may be shared (a DAG: 30 nodes expand to 2^30 instances), so the expansion is counted
+// before anything is read. A whole building is thousands of instances and a few million
+// triangles; 20 million triangles of an unindexed mesh are about 1 GB of vertices.
+constexpr uint64_t kMaxInstances = 1'000'000;
+constexpr uint64_t kMaxTriangles = 20'000'000;
+constexpr uint64_t kMaxVertices = 3 * kMaxTriangles;  // an unindexed mesh has three per triangle
+// tinygltf takes the file's size as 32 bits.
+constexpr uint64_t kMaxFileBytes = uint64_t(1) << 31;
+
+// Counts that saturate: sums of expansions stay comparable with the limits.
+constexpr uint64_t kSaturated = uint64_t(1) << 62;
+uint64_t SatAdd(uint64_t a, uint64_t b) {
+  return std::min(a + b, kSaturated);
+}
+std::string CountText(uint64_t n) {
+  return n >= kSaturated ? "more than 4e18" : std::to_string(n);
+}
+
+std::string Range(size_t n) {
+  return n == 0 ? "none exist" : "allowed 0.." + std::to_string(n - 1);
+}
+
+// The glTF path where `json` first nests deeper than kMaxJsonDepth, from a scan of the
+// brackets outside strings (no parse, no recursion); nullopt when it does not.
+std::optional<std::string> TooDeeplyNested(std::string_view json) {
+  struct Level {
+    bool object;
+    bool expect_key;
+    size_t index;
+    std::string key;
+  };
+  std::vector<Level> stack;
+  bool in_string = false, escape = false;
+  std::string text;
+  for (const char c : json) {
+    if (in_string) {
+      if (escape)
+        escape = false;
+      else if (c == '\\')
+        escape = true;
+      else if (c == '"') {
+        in_string = false;
+        if (!stack.empty() && stack.back().object && stack.back().expect_key)
+          stack.back().key = text;
+      }
+      if (in_string && text.size() < 40) text += c;
+      continue;
+    }
+    switch (c) {
+      case '"':
+        in_string = true;
+        text.clear();
+        break;
+      case '{':
+      case '[':
+        if (int(stack.size()) >= kMaxJsonDepth) {
+          std::string where;
+          for (size_t i = 0; i < stack.size() && i < 6; ++i)
+            where += stack[i].object ? (where.empty() ? "" : ".") + stack[i].key
+                                     : "[" + std::to_string(stack[i].index) + "]";
+          return where + "...";
+        }
+        stack.push_back({c == '{', c == '{', 0, ""});
+        break;
+      case '}':
+      case ']':
+        if (!stack.empty()) stack.pop_back();
+        break;
+      case ':':
+        if (!stack.empty()) stack.back().expect_key = false;
+        break;
+      case ',':
+        if (!stack.empty()) ++stack.back().index, stack.back().expect_key = stack.back().object;
+        break;
+      default:
+        break;
+    }
+  }
+  return std::nullopt;
+}
+
+// Textures are not used: images are not decoded (no work, and no decoder fed untrusted bytes).
+bool SkipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+               const unsigned char*, int, void*) {
+  return true;
+}
+
+std::string TypeName(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR:
+      return "SCALAR";
+    case TINYGLTF_TYPE_VEC2:
+      return "VEC2";
+    case TINYGLTF_TYPE_VEC3:
+      return "VEC3";
+    case TINYGLTF_TYPE_VEC4:
+      return "VEC4";
+    case TINYGLTF_TYPE_MAT2:
+      return "MAT2";
+    case TINYGLTF_TYPE_MAT3:
+      return "MAT3";
+    case TINYGLTF_TYPE_MAT4:
+      return "MAT4";
+    default:
+      return std::to_string(type);
+  }
+}
+
+// Bytes per component of the component types read here (0: not one of them).
+size_t ComponentBytes(int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return 1;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return 4;
+    default:
+      return 0;
+  }
+}
+
+// The elements of one accessor, checked to lie inside its buffer.
+struct Elements {
+  const unsigned char* data = nullptr;
+  size_t stride = 0;
+  size_t count = 0;
+  size_t bytes = 0;  ///< of one element
+};
+
+// A triangle primitive, checked: positions and (when indexed) indices below their count.
+struct CheckedPrimitive {
+  const tinygltf::Primitive* prim = nullptr;
+  std::string key;  ///< meshes[m].primitives[p]
+  Elements positions;
+  Elements indices;  ///< count 0: unindexed
+  uint64_t triangles = 0;
+};
+
+struct MeshTotals {
+  std::vector<CheckedPrimitive> primitives;
+  uint64_t triangles = 0, vertices = 0;
+};
+
+// What a node expands to with everything below it.
+struct Expansion {
+  uint64_t instances = 0, triangles = 0, vertices = 0;
+  int height = 0;  ///< levels, the node's own included
+};
+
 class Reader {
  public:
   Reader(const std::string& path, SemanticClass cls, const std::string& material)
       : path_(path), default_class_(cls), default_material_(material) {}
 
   std::vector<ImportedMesh> Read() {
-    tinygltf::TinyGLTF loader;
-    std::string err, warn;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path_, ec)) ThrowInputError(path_, 0, "", "no such file");
-    const bool binary = std::filesystem::path(path_).extension() == ".glb";
-    const bool ok = binary ? loader.LoadBinaryFromFile(&model_, &err, &warn, path_)
-                           : loader.LoadASCIIFromFile(&model_, &err, &warn, path_);
-    if (!ok) {
-      std::string msg = err.empty() ? "not a readable glTF 2.0 file" : err;
-      ThrowInputError(path_, 0, "", "broken glTF: " + msg);
-    }
-    std::vector<int> roots;
-    if (model_.defaultScene >= 0 && model_.defaultScene < int(model_.scenes.size()))
-      roots = model_.scenes[model_.defaultScene].nodes;
-    else
-      for (const auto& s : model_.scenes) roots.insert(roots.end(), s.nodes.begin(), s.nodes.end());
-    if (roots.empty())  // no scene: every node without a parent is a root
-      for (size_t i = 0; i < model_.nodes.size(); ++i) roots.push_back(int(i));
-    for (int r : roots) Visit(r, glm::mat4(1.0f), default_class_, "", 0);
+    Parse();
+    for (size_t m = 0; m < model_.meshes.size(); ++m) meshes_.push_back(CheckMesh(int(m)));
+    const std::vector<int> roots = CheckNodesAndRoots();
+    for (int r : roots) Visit(r, glm::mat4(1.0f), default_class_, "", 1);
     if (out_.empty()) ThrowInputError(path_, 0, "", "broken glTF: no triangle meshes in the scene");
     return std::move(out_);
   }
 
  private:
-  [[noreturn]] void Fail(int node, const std::string& msg) const {
-    ThrowInputError(path_, 0, "nodes[" + std::to_string(node) + "]", msg);
+  [[noreturn]] void Fail(const std::string& key, const std::string& msg) const {
+    ThrowInputError(path_, 0, key, msg);
+  }
+  [[noreturn]] void FailNode(int node, const std::string& msg) const {
+    Fail("nodes[" + std::to_string(node) + "]", msg);
   }
 
-  void Visit(int index, const glm::mat4& parent, SemanticClass cls, std::string material, int depth) {
-    if (index < 0 || index >= int(model_.nodes.size()) || depth > 64)
-      ThrowInputError(path_, 0, "", "broken glTF: bad node reference " + std::to_string(index));
-    const tinygltf::Node& node = model_.nodes[index];
+  // Reads the file, refuses deep nesting before tinygltf recurses into it, then parses.
+  void Parse() {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path_, ec)) Fail("", "no such file");
+    const uint64_t size = std::filesystem::file_size(path_, ec);
+    if (ec || size > kMaxFileBytes)
+      Fail("", "file of " + std::to_string(size) + " bytes (allowed: at most 2 GiB)");
+    std::string bytes(size, '\0');
+    std::ifstream in(path_, std::ios::binary);
+    if (!in.read(bytes.data(), std::streamsize(size))) Fail("", "cannot read the file");
+
+    const bool binary = std::filesystem::path(path_).extension() == ".glb";
+    std::string_view json = bytes;
+    if (binary) {
+      // The JSON chunk, when the header is sound; else tinygltf refuses the header itself.
+      uint32_t chunk = 0;
+      if (size >= 20) std::memcpy(&chunk, bytes.data() + 12, 4);
+      json = size >= 20 && bytes.compare(0, 4, "glTF") == 0 && chunk <= size - 20
+                 ? json.substr(20, chunk)
+                 : std::string_view();
+    }
+    if (const auto where = TooDeeplyNested(json))
+      Fail(*where, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) +
+                       " levels (allowed: at most " + std::to_string(kMaxJsonDepth) + ")");
+
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(&SkipImage, nullptr);
+    std::string err, warn;
+    const std::string base_dir = std::filesystem::path(path_).parent_path().string();
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+    const bool ok =
+        binary ? loader.LoadBinaryFromMemory(&model_, &err, &warn, data, unsigned(size), base_dir)
+               : loader.LoadASCIIFromString(&model_, &err, &warn, bytes.data(), unsigned(size),
+                                            base_dir);
+    if (!ok) Fail("", "broken glTF: " + (err.empty() ? "not a readable glTF 2.0 file" : err));
+  }
+
+  // Accessor `a` as used at `key`: of `type`, one of `components`, not normalized, and every
+  // element inside its buffer view and buffer. Checked before any byte is read.
+  Elements CheckAccessor(int a, const std::string& key, int type,
+                         std::initializer_list<int> components, const std::string& allowed) {
+    if (a < 0 || a >= int(model_.accessors.size()))
+      Fail(key, "accessor " + std::to_string(a) + " does not exist (" +
+                    Range(model_.accessors.size()) + ")");
+    const auto& acc = model_.accessors[size_t(a)];
+    const std::string name = "accessors[" + std::to_string(a) + "]";
+    if (acc.sparse.isSparse) Fail(key, name + ": sparse accessors are not supported");
+    if (acc.type != type)
+      Fail(key, name + ": type " + TypeName(acc.type) + " (allowed: " + TypeName(type) + ")");
+    if (std::find(components.begin(), components.end(), acc.componentType) == components.end())
+      Fail(key, name + ": componentType " + std::to_string(acc.componentType) +
+                    " (allowed: " + allowed + ")");
+    if (acc.normalized) Fail(key, name + ": normalized (allowed: false)");
+    if (acc.count < 1) Fail(key, name + ": count 0 (allowed: at least 1)");
+    if (acc.bufferView < 0 || acc.bufferView >= int(model_.bufferViews.size()))
+      Fail(key, name + ".bufferView: " + std::to_string(acc.bufferView) + " does not exist (" +
+                    Range(model_.bufferViews.size()) + ")");
+    const auto& view = model_.bufferViews[size_t(acc.bufferView)];
+    const std::string vname = "bufferViews[" + std::to_string(acc.bufferView) + "]";
+    if (view.buffer < 0 || view.buffer >= int(model_.buffers.size()))
+      Fail(key, vname + ".buffer: " + std::to_string(view.buffer) + " does not exist (" +
+                    Range(model_.buffers.size()) + ")");
+    const size_t have = model_.buffers[size_t(view.buffer)].data.size();
+    if (view.byteOffset > have || view.byteLength > have - view.byteOffset)
+      Fail(key, vname + ": byteOffset " + std::to_string(view.byteOffset) + " + byteLength " +
+                    std::to_string(view.byteLength) + " runs past buffers[" +
+                    std::to_string(view.buffer) + "] (" + std::to_string(have) + " bytes)");
+    Elements e;
+    e.bytes = ComponentBytes(acc.componentType) *
+              size_t(tinygltf::GetNumComponentsInType(uint32_t(acc.type)));
+    e.stride = view.byteStride ? view.byteStride : e.bytes;
+    if (e.stride < e.bytes || e.stride > 252)
+      Fail(key, vname + ".byteStride: " + std::to_string(view.byteStride) +
+                    " (allowed: " + std::to_string(e.bytes) + "..252 for " + name + ", or none)");
+    if (acc.byteOffset > view.byteLength || e.bytes > view.byteLength - acc.byteOffset)
+      Fail(key, name + ".byteOffset: " + std::to_string(acc.byteOffset) + " runs past " + vname +
+                    " (" + std::to_string(view.byteLength) + " bytes)");
+    const size_t fits = (view.byteLength - acc.byteOffset - e.bytes) / e.stride + 1;
+    if (acc.count > fits)
+      Fail(key, name + ": count " + std::to_string(acc.count) + " at stride " +
+                    std::to_string(e.stride) + " runs past " + vname + " (allowed: at most " +
+                    std::to_string(fits) + ")");
+    e.count = acc.count;
+    e.data = model_.buffers[size_t(view.buffer)].data.data() + view.byteOffset + acc.byteOffset;
+    return e;
+  }
+
+  MeshTotals CheckMesh(int m) {
+    MeshTotals t;
+    const auto& prims = model_.meshes[size_t(m)].primitives;
+    for (size_t p = 0; p < prims.size(); ++p) {
+      const tinygltf::Primitive& prim = prims[p];
+      const std::string key =
+          "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "]";
+      if (prim.mode >= TINYGLTF_MODE_POINTS && prim.mode <= TINYGLTF_MODE_LINE_STRIP)
+        continue;  // nothing to hit
+      if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1)
+        Fail(key + ".mode",
+             std::to_string(prim.mode) +
+                 " is not supported (allowed: 4 triangles; points and lines are skipped)");
+      if (prim.material < -1 || prim.material >= int(model_.materials.size()))
+        Fail(key + ".material", std::to_string(prim.material) + " does not exist (" +
+                                    Range(model_.materials.size()) + ")");
+      const auto pos = prim.attributes.find("POSITION");
+      if (pos == prim.attributes.end())
+        Fail(key + ".attributes", "no POSITION (a triangle primitive needs one)");
+      CheckedPrimitive c;
+      c.prim = &prim;
+      c.key = key;
+      c.positions = CheckAccessor(pos->second, key + ".attributes.POSITION", TINYGLTF_TYPE_VEC3,
+                                  {TINYGLTF_COMPONENT_TYPE_FLOAT}, "5126, float");
+      if (c.positions.count > kMaxVertices)
+        Fail(key + ".attributes.POSITION", std::to_string(c.positions.count) +
+                                               " vertices (allowed: at most " +
+                                               std::to_string(kMaxVertices) + ")");
+      for (size_t i = 0; i < c.positions.count; ++i) {
+        float v[3];
+        std::memcpy(v, c.positions.data + i * c.positions.stride, sizeof v);
+        if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+          Fail(key + ".attributes.POSITION",
+               "vertex " + std::to_string(i) + " is not finite (allowed: finite numbers)");
+      }
+      const uint64_t n = c.positions.count;
+      if (prim.indices >= 0) {
+        c.indices = CheckAccessor(
+            prim.indices, key + ".indices", TINYGLTF_TYPE_SCALAR,
+            {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+             TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+            "5121, 5123, 5125, unsigned integers");
+        // Every index below the vertex count, so no triangle ever names a vertex that is not there.
+        for (size_t i = 0; i < c.indices.count; ++i)
+          if (const uint32_t v = Index(c.indices, i); v >= n)
+            Fail(key + ".indices", "element " + std::to_string(i) + " is " + std::to_string(v) +
+                                       " (allowed: 0.." + std::to_string(n - 1) +
+                                       ", below the POSITION count)");
+      }
+      const uint64_t corners = prim.indices >= 0 ? c.indices.count : n;
+      if (corners % 3)
+        Fail(key + (prim.indices >= 0 ? ".indices" : ".attributes.POSITION"),
+             "count " + std::to_string(corners) +
+                 " is not a multiple of 3 (allowed: whole triangles)");
+      c.triangles = corners / 3;
+      t.triangles = SatAdd(t.triangles, c.triangles);
+      t.vertices = SatAdd(t.vertices, n);
+      t.primitives.push_back(c);
+    }
+    return t;
+  }
+
+  static uint32_t Index(const Elements& e, size_t i) {
+    uint32_t v = 0;
+    std::memcpy(&v, e.data + i * e.stride, e.bytes);  // little-endian, as glTF requires
+    return v;
+  }
+
+  // Checks every node's mesh and children, the node graph (no cycles, at most kMaxNodeDepth
+  // levels) and what the scene expands to; returns the root nodes.
+  std::vector<int> CheckNodesAndRoots() {
+    const size_t n = model_.nodes.size();
+    std::vector<bool> is_child(n, false);
+    for (size_t i = 0; i < n; ++i) {
+      const auto& node = model_.nodes[i];
+      if (node.mesh < -1 || node.mesh >= int(model_.meshes.size()))
+        Fail("nodes[" + std::to_string(i) + "].mesh",
+             std::to_string(node.mesh) + " does not exist (" + Range(model_.meshes.size()) + ")");
+      for (size_t k = 0; k < node.children.size(); ++k) {
+        const int c = node.children[k];
+        if (c < 0 || c >= int(n))
+          Fail("nodes[" + std::to_string(i) + "].children[" + std::to_string(k) + "]",
+               std::to_string(c) + " does not exist (" + Range(n) + ")");
+        is_child[size_t(c)] = true;
+      }
+    }
+    std::vector<int> roots;
+    std::string roots_key = "scenes";
+    const int scenes = int(model_.scenes.size());
+    if (model_.defaultScene >= scenes)
+      Fail("scene", std::to_string(model_.defaultScene) + " does not exist (" +
+                        Range(model_.scenes.size()) + ")");
+    for (int s = 0; s < scenes; ++s) {
+      if (model_.defaultScene >= 0 && s != model_.defaultScene) continue;
+      const auto& nodes = model_.scenes[size_t(s)].nodes;
+      for (size_t k = 0; k < nodes.size(); ++k) {
+        if (nodes[k] < 0 || nodes[k] >= int(n))
+          Fail("scenes[" + std::to_string(s) + "].nodes[" + std::to_string(k) + "]",
+               std::to_string(nodes[k]) + " does not exist (" + Range(n) + ")");
+        roots.push_back(nodes[k]);
+      }
+    }
+    if (scenes == 0) {  // no scene: every node without a parent is a root
+      roots_key = "nodes";
+      for (size_t i = 0; i < n; ++i)
+        if (!is_child[i]) roots.push_back(int(i));
+    }
+    // Every node, so a cycle is found even where no scene reaches it.
+    state_.assign(n, 0);
+    expansion_.assign(n, {});
+    for (size_t i = 0; i < n; ++i) Expand(int(i), 1, "nodes[" + std::to_string(i) + "]");
+    Expansion total;
+    for (int r : roots) {
+      const Expansion& e = expansion_[size_t(r)];
+      total.instances = SatAdd(total.instances, e.instances);
+      total.triangles = SatAdd(total.triangles, e.triangles);
+      total.vertices = SatAdd(total.vertices, e.vertices);
+    }
+    auto limit = [&](uint64_t have, uint64_t allowed, const char* what) {
+      if (have > allowed)
+        Fail(roots_key, "the scene expands to " + CountText(have) + " " + what +
+                            " (allowed: at most " + std::to_string(allowed) + ")");
+    };
+    limit(total.instances, kMaxInstances, "node instances");
+    limit(total.triangles, kMaxTriangles, "triangles");
+    limit(total.vertices, kMaxVertices, "vertices");
+    return roots;
+  }
+
+  // What node i expands to (memoised); `key` names the reference that led here.
+  const Expansion& Expand(int i, int depth, const std::string& key) {
+    const size_t u = size_t(i);
+    if (state_[u] == 2) return expansion_[u];
+    if (state_[u] == 1)
+      Fail(key, "node " + std::to_string(i) +
+                    " is its own ancestor (allowed: a node tree without cycles)");
+    if (depth > kMaxNodeDepth)
+      Fail(key, "nodes nested deeper than " + std::to_string(kMaxNodeDepth) +
+                    " levels (allowed: at most " + std::to_string(kMaxNodeDepth) + ")");
+    state_[u] = 1;
+    const auto& node = model_.nodes[u];
+    Expansion e;
+    e.instances = 1;
+    e.height = 1;
+    if (node.mesh >= 0)
+      e.triangles = meshes_[size_t(node.mesh)].triangles,
+      e.vertices = meshes_[size_t(node.mesh)].vertices;
+    for (size_t k = 0; k < node.children.size(); ++k) {
+      const std::string child_key =
+          "nodes[" + std::to_string(i) + "].children[" + std::to_string(k) + "]";
+      const Expansion& c = Expand(node.children[k], depth + 1, child_key);
+      if (depth + c.height > kMaxNodeDepth)  // a shared subtree, reached here at a greater depth
+        Fail(child_key, "nodes nested deeper than " + std::to_string(kMaxNodeDepth) +
+                            " levels (allowed: at most " + std::to_string(kMaxNodeDepth) + ")");
+      e.instances = SatAdd(e.instances, c.instances);
+      e.triangles = SatAdd(e.triangles, c.triangles);
+      e.vertices = SatAdd(e.vertices, c.vertices);
+      e.height = std::max(e.height, c.height + 1);
+    }
+    state_[u] = 2;
+    expansion_[u] = e;
+    return expansion_[u];
+  }
+
+  // Nodes, meshes and limits are checked by now: this only composes and copies.
+  void Visit(int index, const glm::mat4& parent, SemanticClass cls, std::string material,
+             int depth) {
+    if (depth > kMaxNodeDepth) FailNode(index, "nested too deeply");  // checked in Expand already
+    const tinygltf::Node& node = model_.nodes[size_t(index)];
     const glm::mat4 M = parent * LocalMatrix(node);
     if (node.extras.IsObject()) {
       if (node.extras.Has("class")) {
         const auto& v = node.extras.Get("class");
         const auto c = v.IsString() ? ClassFromName(v.Get<std::string>()) : std::nullopt;
         if (!c || *c == SemanticClass::kNone)
-          Fail(index, "extras.class: '" + (v.IsString() ? v.Get<std::string>() : std::string("?")) +
-                          "' is not a class (allowed: " + std::string(AllClassNames()) + ")");
+          FailNode(index, "extras.class: '" +
+                              (v.IsString() ? v.Get<std::string>() : std::string("?")) +
+                              "' is not a class (allowed: " + std::string(AllClassNames()) + ")");
         cls = *c;
       }
       if (node.extras.Has("material")) {
         const auto& v = node.extras.Get("material");
-        if (!v.IsString()) Fail(index, "extras.material: is not a string");
+        if (!v.IsString()) FailNode(index, "extras.material: is not a string");
         material = v.Get<std::string>();
       }
     }
-    if (node.mesh >= 0) {
-      if (node.mesh >= int(model_.meshes.size())) Fail(index, "broken glTF: bad mesh reference");
-      for (const auto& prim : model_.meshes[node.mesh].primitives) ReadPrimitive(index, node, prim, M, cls, material);
-    }
+    if (node.mesh >= 0)
+      for (const auto& prim : meshes_[size_t(node.mesh)].primitives)
+        ReadPrimitive(index, node, prim, M, cls, material);
     for (int c : node.children) Visit(c, M, cls, material, depth + 1);
   }
 
-  // Reads `count` elements of an accessor as uint32 indices or float vec3 positions.
-  const unsigned char* AccessorData(int node, int accessor_index, size_t* stride, size_t elem_size) {
-    if (accessor_index < 0 || accessor_index >= int(model_.accessors.size())) Fail(node, "broken glTF: bad accessor");
-    const auto& acc = model_.accessors[accessor_index];
-    if (acc.sparse.isSparse) Fail(node, "sparse accessors are not supported");
-    if (acc.bufferView < 0 || acc.bufferView >= int(model_.bufferViews.size())) Fail(node, "broken glTF: bad buffer view");
-    const auto& view = model_.bufferViews[acc.bufferView];
-    if (view.buffer < 0 || view.buffer >= int(model_.buffers.size())) Fail(node, "broken glTF: bad buffer");
-    const auto& buf = model_.buffers[view.buffer];
-    *stride = view.byteStride ? view.byteStride : elem_size;
-    const size_t begin = view.byteOffset + acc.byteOffset;
-    if (acc.count > 0 && begin + (acc.count - 1) * *stride + elem_size > buf.data.size())
-      Fail(node, "broken glTF: accessor reads past the end of its buffer");
-    return buf.data.data() + begin;
-  }
-
-  void ReadPrimitive(int index, const tinygltf::Node& node, const tinygltf::Primitive& prim, const glm::mat4& M,
-                     SemanticClass cls, const std::string& material) {
-    if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) return;  // points/lines: nothing to hit
-    const auto pos = prim.attributes.find("POSITION");
-    if (pos == prim.attributes.end()) Fail(index, "primitive without POSITION");
-    const auto& pacc = model_.accessors.at(pos->second);
-    if (pacc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || pacc.type != TINYGLTF_TYPE_VEC3)
-      Fail(index, "POSITION must be float VEC3");
-    size_t stride = 0;
-    const unsigned char* p = AccessorData(index, pos->second, &stride, 12);
+  void ReadPrimitive(int index, const tinygltf::Node& node, const CheckedPrimitive& c,
+                     const glm::mat4& M, SemanticClass cls, const std::string& material) {
     ImportedMesh im;
     im.name = node.name.empty() ? "node_" + std::to_string(index) : node.name;
     im.cls = cls;
     im.line_node = index;
     im.material = material;
-    if (im.material.empty() && prim.material >= 0 && prim.material < int(model_.materials.size()))
-      im.material = model_.materials[prim.material].name;
+    if (im.material.empty() && c.prim->material >= 0)
+      im.material = model_.materials[size_t(c.prim->material)].name;
     if (im.material.empty()) im.material = default_material_;
-    for (size_t i = 0; i < pacc.count; ++i) {
+    im.mesh.vertices.reserve(c.positions.count);
+    for (size_t i = 0; i < c.positions.count; ++i) {
       float v[3];
-      std::memcpy(v, p + i * stride, 12);
-      if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) Fail(index, "non-finite vertex position");
+      std::memcpy(v, c.positions.data + i * c.positions.stride, sizeof v);
       const glm::vec4 w = M * glm::vec4(v[0], v[1], v[2], 1.0f);
+      if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z))
+        FailNode(index, c.key + " vertex " + std::to_string(i) +
+                            " is not finite after the node transforms (allowed: finite positions)");
       im.mesh.vertices.push_back(GltfToWorld(glm::vec3(w)));
     }
-    const int n = int(pacc.count);
-    if (prim.indices >= 0) {
-      const auto& iacc = model_.accessors.at(prim.indices);
-      const int ct = iacc.componentType;
-      const size_t es = ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ? 1 : ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
-                        : ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT ? 4 : 0;
-      if (es == 0 || iacc.type != TINYGLTF_TYPE_SCALAR) Fail(index, "indices must be unsigned scalar integers");
-      size_t istride = 0;
-      const unsigned char* q = AccessorData(index, prim.indices, &istride, es);
-      std::vector<int> idx(iacc.count);
-      for (size_t i = 0; i < iacc.count; ++i) {
-        uint32_t v = 0;
-        std::memcpy(&v, q + i * istride, es);  // little-endian, as glTF requires
-        if (int(v) >= n) Fail(index, "index " + std::to_string(v) + " out of range (" + std::to_string(n) + " vertices)");
-        idx[i] = int(v);
-      }
-      for (size_t i = 0; i + 2 < idx.size(); i += 3) im.mesh.triangles.emplace_back(idx[i], idx[i + 1], idx[i + 2]);
-    } else {
-      for (int i = 0; i + 2 < n; i += 3) im.mesh.triangles.emplace_back(i, i + 1, i + 2);
+    im.mesh.triangles.reserve(c.triangles);
+    for (size_t t = 0; t < c.triangles; ++t) {
+      const size_t i = 3 * t;
+      if (c.indices.count)
+        im.mesh.triangles.emplace_back(int(Index(c.indices, i)), int(Index(c.indices, i + 1)),
+                                       int(Index(c.indices, i + 2)));
+      else
+        im.mesh.triangles.emplace_back(int(i), int(i + 1), int(i + 2));
     }
     // A mirroring transform flips winding; keep outward normals.
     if (glm::determinant(glm::mat3(M)) < 0)
@@ -166,6 +537,9 @@ class Reader {
   SemanticClass default_class_;
   std::string default_material_;
   tinygltf::Model model_;
+  std::vector<MeshTotals> meshes_;
+  std::vector<uint8_t> state_;  ///< per node: 0 not expanded, 1 being expanded, 2 done
+  std::vector<Expansion> expansion_;
   std::vector<ImportedMesh> out_;
 };
 

@@ -27,6 +27,13 @@ Aabb TriangleMesh::Bounds() const {
   return b;
 }
 
+bool TriangleMesh::IndicesInRange() const {
+  const int n = int(vertices.size());
+  for (const auto& t : triangles)
+    if ((t.array() < 0).any() || (t.array() >= n).any()) return false;
+  return true;
+}
+
 TriangleMesh MakeBox(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
   TriangleMesh m;
   for (int i = 0; i < 8; ++i)

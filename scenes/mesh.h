@@ -34,6 +34,8 @@ struct TriangleMesh {
   TriangleMesh& Scale(const Eigen::Vector3f& s);
   Aabb Bounds() const;
   bool Empty() const { return triangles.empty(); }
+  /// Whether every triangle names vertices that exist (loaders check; consumers may assert).
+  bool IndicesInRange() const;
 };
 
 // Primitive builders. All are closed surfaces unless stated, in their own frame.

@@ -2,12 +2,17 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace etasim {
 namespace {
 
 // Uploads a mesh as an Embree triangle geometry into `scene`; returns its geomID.
 unsigned AddTriangles(const EmbreeDevice& device, RTCScene scene, const TriangleMesh& mesh, unsigned mask) {
+  // Loaders refuse such meshes (scenes/gltf_io.cpp); this keeps a bug from reading memory in
+  // Embree's build and in TriangleNormals, which both follow.
+  if (!mesh.IndicesInRange())
+    throw std::invalid_argument("a triangle index is beyond the mesh's vertices");
   RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                         3 * sizeof(float), mesh.vertices.size()));
