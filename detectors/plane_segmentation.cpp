@@ -104,6 +104,12 @@ PlaneSegmentation::PlaneSegmentation(PlaneSegmentationOptions options) : options
 }
 
 Detections PlaneSegmentation::Detect(const SensorFrame& f) {
+  // The player mask is indexed by depth pixel; readers check their images
+  // (sensors/tum_dataset.cpp), this keeps any other caller from reading past one.
+  if (f.depth.type() != CV_32FC1 ||
+      (!f.player.empty() && (f.player.size() != f.depth.size() || f.player.type() != CV_8UC1)))
+    throw std::invalid_argument(
+        "plane_segmentation: depth must be float, the player mask 8-bit at the depth's size");
   const PlaneSegmentationOptions& o = options_;
   Detections d;
   d.timestamp = f.timestamp;

@@ -83,6 +83,40 @@ const T* Nearest(const std::vector<std::pair<double, T>>& v, double t) {
   return best;
 }
 
+// How people name an OpenCV image type: "16-bit 1-channel".
+std::string TypeText(int type) {
+  const int depth = CV_MAT_DEPTH(type);
+  const char* bits = depth == CV_8U    ? "8-bit"
+                     : depth == CV_16U ? "16-bit"
+                     : depth == CV_16S ? "signed 16-bit"
+                     : depth == CV_32F ? "32-bit float"
+                                       : "other";
+  return std::string(bits) + " " + std::to_string(CV_MAT_CN(type)) + "-channel";
+}
+
+// An image a frame lists, of exactly `type` and `size`; an InputError naming the file otherwise.
+cv::Mat ReadImage(const std::string& path, int flags, int type, const cv::Size& size,
+                  const char* what) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    ThrowInputError(path, 0, "", std::string("no such file (the frame's ") + what + " image)");
+  cv::Mat img = cv::imread(path, flags);
+  if (img.empty())
+    ThrowInputError(path, 0, "",
+                    std::string("not a readable image (the frame's ") + what + " image)");
+  if (img.type() != type)
+    ThrowInputError(
+        path, 0, "",
+        TypeText(img.type()) + " image (allowed: " + TypeText(type) + " " + what + " PNG)");
+  if (img.size() != size)
+    ThrowInputError(path, 0, "",
+                    std::to_string(img.cols) + "x" + std::to_string(img.rows) +
+                        " pixels (allowed: " + std::to_string(size.width) + "x" +
+                        std::to_string(size.height) +
+                        ", the intrinsics' size: metadata.json's, else the Kinect's)");
+  return img;
+}
+
 }  // namespace
 
 TumWriter::TumWriter(std::string folder, TumWriteOptions options) : folder_(std::move(folder)), options_(options) {}
@@ -175,30 +209,57 @@ bool TumReader::has_truth() const { return fs::is_directory(folder_ + "/truth/cl
 TumFrame TumReader::Read(size_t i, const PinholeIntrinsics& K) const {
   TumFrame out;
   const Entry& e = depth_.at(i);
-  const std::string path = folder_ + "/" + e.file;
-  cv::Mat raw = cv::imread(path, cv::IMREAD_ANYDEPTH);
-  if (raw.empty() || raw.type() != CV_16U) ThrowInputError(path, 0, "", "not a 16-bit depth PNG");
+  // Every image of the frame has the intrinsics' size (metadata.json's, else the Kinect's
+  // 640x480) and its own type, checked before any pixel is read: the detectors index the
+  // player mask and the truth by depth pixel.
+  const cv::Size size(K.width, K.height);
+  cv::Mat raw = ReadImage(folder_ + "/" + e.file, cv::IMREAD_UNCHANGED, CV_16UC1, size, "depth");
   SensorFrame& s = out.observed;
   s.index = i;
   s.timestamp = e.t;
   s.intrinsics = K;
-  s.intrinsics.width = raw.cols, s.intrinsics.height = raw.rows;
   s.depth = FromTumDepth(raw);
   const Entry* best = nullptr;
   for (const auto& r : rgb_)
     if (!best || std::abs(r.t - e.t) < std::abs(best->t - e.t)) best = &r;
-  if (best) s.rgb = cv::imread(folder_ + "/" + best->file, cv::IMREAD_COLOR);
+  if (best)
+    s.rgb = ReadImage(folder_ + "/" + best->file, cv::IMREAD_COLOR, CV_8UC3, size, "colour");
   if (const auto* a = Nearest(accel_, e.t)) s.accel = *a;
   const std::string stamp = fs::path(e.file).filename().string();
-  if (fs::exists(folder_ + "/player/" + stamp)) s.player = cv::imread(folder_ + "/player/" + stamp, cv::IMREAD_UNCHANGED);
+  if (fs::exists(folder_ + "/player/" + stamp))
+    s.player = ReadImage(folder_ + "/player/" + stamp, cv::IMREAD_UNCHANGED, CV_8UC1, size,
+                         "player index");
   if (has_truth()) {
     out.has_truth = true;
-    out.truth.depth = FromTumDepth(cv::imread(folder_ + "/truth/depth/" + stamp, cv::IMREAD_ANYDEPTH));
-    out.truth.cls = cv::imread(folder_ + "/truth/class/" + stamp, cv::IMREAD_UNCHANGED);
-    out.truth.instance = cv::imread(folder_ + "/truth/instance/" + stamp, cv::IMREAD_UNCHANGED);
+    const std::string truth = folder_ + "/truth/";
+    out.truth.depth = FromTumDepth(
+        ReadImage(truth + "depth/" + stamp, cv::IMREAD_UNCHANGED, CV_16UC1, size, "true depth"));
+    out.truth.cls =
+        ReadImage(truth + "class/" + stamp, cv::IMREAD_UNCHANGED, CV_8UC1, size, "class");
+    out.truth.instance =
+        ReadImage(truth + "instance/" + stamp, cv::IMREAD_UNCHANGED, CV_16UC1, size, "instance");
     if (const auto* X = Nearest(poses_, e.t)) out.truth.X_WC = *X;
   }
   return out;
+}
+
+void CheckTumMetadata(const PinholeIntrinsics& K, double sensor_height, const std::string& file) {
+  auto need = [&](bool ok, const char* key, double v, const char* allowed) {
+    if (!ok)
+      ThrowInputError(file, 0, key,
+                      "'" + FormatValue(v) + "' is out of range (allowed " + allowed + ")");
+  };
+  need(K.width >= 1 && K.width <= kMaxImageSide, "sensor.intrinsics.width", K.width, "1..16384 px");
+  need(K.height >= 1 && K.height <= kMaxImageSide, "sensor.intrinsics.height", K.height,
+       "1..16384 px");
+  need(std::isfinite(K.fx) && K.fx > 0, "sensor.intrinsics.fx", K.fx, "> 0 px, finite");
+  need(std::isfinite(K.fy) && K.fy > 0, "sensor.intrinsics.fy", K.fy, "> 0 px, finite");
+  need(std::isfinite(K.cx) && K.cx >= -0.5 && K.cx <= K.width - 0.5, "sensor.intrinsics.cx", K.cx,
+       "-0.5..width - 0.5 px");
+  need(std::isfinite(K.cy) && K.cy >= -0.5 && K.cy <= K.height - 0.5, "sensor.intrinsics.cy", K.cy,
+       "-0.5..height - 0.5 px");
+  need(std::isfinite(sensor_height) && sensor_height > 0 && sensor_height <= 10, "sensor.height_m",
+       sensor_height, "0..10 m, above 0");
 }
 
 }  // namespace etasim

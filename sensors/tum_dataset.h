@@ -50,12 +50,20 @@ struct TumFrame {
   GroundTruth truth;
 };
 
+/// Largest image side a TUM folder's metadata may give, px.
+inline constexpr int kMaxImageSide = 16384;
+
+/// Checks a folder's metadata.json values (`file`): image size 1..kMaxImageSide, focal lengths
+/// > 0, the principal point inside the image, all finite, sensor height in (0, 10] m.
+void CheckTumMetadata(const PinholeIntrinsics& K, double sensor_height, const std::string& file);
+
 class TumReader {
  public:
   /// Opens a folder; InputError when depth.txt is missing or malformed.
   explicit TumReader(const std::string& folder);
   size_t size() const { return depth_.size(); }
-  /// Frame i: depth matched with the nearest rgb and accelerometer sample in time.
+  /// Frame i: depth matched with the nearest rgb and accelerometer sample in time. Every image
+  /// must have the size of `intrinsics` and its own type (InputError naming the file).
   TumFrame Read(size_t i, const PinholeIntrinsics& intrinsics) const;
   bool has_truth() const;
 

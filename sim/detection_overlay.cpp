@@ -1,5 +1,6 @@
 #include "sim/detection_overlay.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
@@ -15,14 +16,18 @@ cv::Mat DetectionOverlay(const SensorFrame& f, const Detections& d, double near_
   cv::cvtColor(base, grey, cv::COLOR_BGR2GRAY);
   cv::cvtColor(grey, base, cv::COLOR_GRAY2BGR);
   const cv::Vec3b tint[] = {{0, 0, 0}, {255, 120, 0}, {0, 0, 230}, {160, 160, 160}, {0, 220, 255}, {255, 0, 255}, {0, 200, 0}};
-  if (!d.labels.empty())
-    for (int v = 0; v < base.rows; ++v)
-      for (int u = 0; u < base.cols; ++u) {
-        const uint8_t l = d.labels.at<uint8_t>(v, u);
-        if (l == 0 || l > 6) continue;
-        cv::Vec3b& px = base.at<cv::Vec3b>(v, u);
-        for (int k = 0; k < 3; ++k) px[k] = uint8_t((px[k] + 2 * tint[l][k]) / 3);
-      }
+  // Labels come at the detector's block size: an odd-sized depth image has a last row or column
+  // they do not cover, which stays untinted.
+  const bool labelled = !d.labels.empty() && d.labels.type() == CV_8UC1;
+  const int rows = labelled ? std::min(base.rows, d.labels.rows) : 0;
+  const int cols = labelled ? std::min(base.cols, d.labels.cols) : 0;
+  for (int v = 0; v < rows; ++v)
+    for (int u = 0; u < cols; ++u) {
+      const uint8_t l = d.labels.at<uint8_t>(v, u);
+      if (l == 0 || l > 6) continue;
+      cv::Vec3b& px = base.at<cv::Vec3b>(v, u);
+      for (int k = 0; k < 3; ++k) px[k] = uint8_t((px[k] + 2 * tint[l][k]) / 3);
+    }
   char text[128];
   for (const auto& o : d.obstacles) {
     const cv::Scalar c = o.moving ? cv::Scalar(255, 0, 255) : cv::Scalar(0, 255, 255);

@@ -77,6 +77,7 @@ class TumSource final : public FrameSource {
       } catch (const std::exception& e) {
         ThrowInputError(folder + "/metadata.json", 0, "sensor", std::string("unreadable: ") + e.what());
       }
+      CheckTumMetadata(K_, mount_.sensor_height, folder + "/metadata.json");
     }
     std::ifstream inst(folder + "/instances.json");
     if (inst && reader_.has_truth()) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <stdexcept>
+
 #include "test_support.h"
 
 namespace etasim {
@@ -95,6 +98,15 @@ TEST(RayCaster, TheNearerOfAPersonAndAWallWinsInRaysAndPackets) {
       EXPECT_NEAR(p.t, h.t, 0.03) << wall << " lane " << i;
       EXPECT_EQ(shadow.tfar[i] < 0, i < 8 ? !person_first : true) << wall << " lane " << i;
     }
+  }
+}
+
+TEST(RayCaster, RefusesTriangleIndicesBeyondTheVertices) {
+  // The glTF loader refuses such meshes; the caster must not read past its vertices either.
+  for (const int bad : {8, -1, std::numeric_limits<int>::min()}) {  // the wall box has 8 vertices
+    auto scene = test::WallScene(2.0);
+    scene->static_meshes.front().mesh.triangles.emplace_back(0, 1, bad);
+    EXPECT_THROW(SceneGeometry geometry(scene), std::invalid_argument) << bad;
   }
 }
 

@@ -3,7 +3,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "test_support.h"
@@ -51,6 +53,57 @@ TEST(DetectCli, TumFolderRunsWithAndWithoutGroundTruth) {
   ASSERT_EQ(test::RunEtasim("detect " + base + "/tum --out " + base + "/b -q", &out), 0) << out;
   EXPECT_EQ(ReadJsonl(base + "/b/detections.jsonl").size(), 3u);
   EXPECT_FALSE(fs::exists(base + "/b/evaluation.json"));
+}
+
+// A rendered one-frame folder, copied and corrupted one way per case: each is exit 2, one line
+// naming the file, and no output folder.
+TEST(DetectCli, CorruptTumFoldersExitTwoNamingTheFile) {
+  const std::string base = test::TempDir("detect_tum_bad");
+  std::string out;
+  ASSERT_EQ(test::RunEtasim("render default --frames 1 --no-pcd -q --out " + base + "/tum", &out),
+            0)
+      << out;
+  std::string stamp;
+  for (const auto& e : fs::directory_iterator(base + "/tum/depth"))
+    stamp = e.path().filename().string();
+  ASSERT_FALSE(stamp.empty());
+  int n = 0;
+  auto expect_refused = [&](const std::function<void(const std::string&)>& corrupt,
+                            const std::string& file, const std::string& message) {
+    const std::string tum = base + "/case" + std::to_string(++n);
+    fs::copy(base + "/tum", tum, fs::copy_options::recursive);
+    corrupt(tum);
+    EXPECT_EQ(test::RunEtasim("detect " + tum + " --out " + tum + "-out -q", &out), 2)
+        << file << ": " << out;
+    EXPECT_TRUE(Contains(out, tum + "/" + file + ": " + message));
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+    EXPECT_FALSE(fs::exists(tum + "-out"));
+  };
+  auto image = [&](const std::string& sub, const cv::Mat& img) {
+    return [=](const std::string& tum) {
+      ASSERT_TRUE(cv::imwrite(tum + "/" + sub + "/" + stamp, img));
+    };
+  };
+  auto metadata = [&](const std::string& key, double v) {
+    return [=](const std::string& tum) {
+      std::ifstream in(tum + "/metadata.json");
+      auto j = nlohmann::json::parse(in);
+      j["sensor"]["intrinsics"][key] = v;
+      std::ofstream(tum + "/metadata.json") << j.dump(2);
+    };
+  };
+  expect_refused(image("player", cv::Mat(240, 320, CV_8UC1, cv::Scalar(0))), "player/" + stamp,
+                 "320x240 pixels (allowed: 640x480");
+  expect_refused(image("depth", cv::Mat(481, 641, CV_16UC1, cv::Scalar(9000))), "depth/" + stamp,
+                 "641x481 pixels (allowed: 640x480");
+  expect_refused(image("truth/depth", cv::Mat(480, 640, CV_8UC1, cv::Scalar(90))),
+                 "truth/depth/" + stamp,
+                 "8-bit 1-channel image (allowed: 16-bit 1-channel true depth PNG)");
+  expect_refused(metadata("fx", -1), "metadata.json",
+                 "sensor.intrinsics.fx: '-1' is out of range (allowed > 0 px, finite)");
+  expect_refused(metadata("width", -1), "metadata.json",
+                 "sensor.intrinsics.width: '-1' is out of range (allowed 1..16384 px)");
+  fs::remove_all(base);
 }
 
 TEST(DetectCli, BadDetectorNamesAndOptionsExitTwoListingWhatIsAllowed) {
