@@ -192,15 +192,20 @@ TumReader::TumReader(const std::string& folder) : folder_(folder) {
   for (const auto& r : ReadTable(folder + "/depth.txt", 2, true)) depth_.push_back({ToDouble(r[0], folder + "/depth.txt"), r[1]});
   if (depth_.empty()) ThrowInputError(folder + "/depth.txt", 0, "", "lists no depth images");
   for (const auto& r : ReadTable(folder + "/rgb.txt", 2, false)) rgb_.push_back({ToDouble(r[0], folder + "/rgb.txt"), r[1]});
-  for (const auto& r : ReadTable(folder + "/accelerometer.txt", 4, false))
-    accel_.push_back({ToDouble(r[0], folder), {ToDouble(r[1], folder), ToDouble(r[2], folder), ToDouble(r[3], folder)}});
-  for (const auto& r : ReadTable(folder + "/groundtruth.txt", 8, false)) {
+  const std::string acc = folder + "/accelerometer.txt", gt = folder + "/groundtruth.txt";
+  for (const auto& r : ReadTable(acc, 4, false))
+    accel_.push_back(
+        {ToDouble(r[0], acc), {ToDouble(r[1], acc), ToDouble(r[2], acc), ToDouble(r[3], acc)}});
+  for (const auto& r : ReadTable(gt, 8, false)) {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = Eigen::Vector3d(ToDouble(r[1], folder), ToDouble(r[2], folder), ToDouble(r[3], folder));
-    X.linear() = Eigen::Quaterniond(ToDouble(r[7], folder), ToDouble(r[4], folder), ToDouble(r[5], folder), ToDouble(r[6], folder))
-                     .normalized()
-                     .toRotationMatrix();
-    poses_.push_back({ToDouble(r[0], folder), X});
+    X.translation() = Eigen::Vector3d(ToDouble(r[1], gt), ToDouble(r[2], gt), ToDouble(r[3], gt));
+    const Eigen::Quaterniond q(ToDouble(r[7], gt), ToDouble(r[4], gt), ToDouble(r[5], gt),
+                               ToDouble(r[6], gt));
+    // A zero quaternion would normalise to NaN and pass as a pose.
+    if (!(q.norm() > 1e-9))
+      ThrowInputError(gt, 0, "", "'" + r[0] + "': quaternion of length 0 (allowed: a rotation)");
+    X.linear() = q.normalized().toRotationMatrix();
+    poses_.push_back({ToDouble(r[0], gt), X});
   }
 }
 

@@ -110,6 +110,16 @@ TEST_F(TumFolder, AnRgbImageOfAnotherSize) {
   EXPECT_TRUE(Contains(ErrorOf(), File("rgb") + ": 16x12 pixels (allowed: 8x6"));
 }
 
+TEST_F(TumFolder, TablesNameTheirFileAndRefuseAZeroQuaternion) {
+  std::ofstream(dir_ + "/accelerometer.txt") << "1.0 0 nan 0\n";
+  EXPECT_EQ(InputErrorOf([&] { TumReader r(dir_); }),
+            dir_ + "/accelerometer.txt: 'nan' is not a finite number");
+  std::ofstream(dir_ + "/accelerometer.txt") << "1.0 0 9.81 0\n";
+  std::ofstream(dir_ + "/groundtruth.txt") << "1.0 0 0 0 0 0 0 0\n";
+  EXPECT_EQ(InputErrorOf([&] { TumReader r(dir_); }),
+            dir_ + "/groundtruth.txt: '1.0': quaternion of length 0 (allowed: a rotation)");
+}
+
 TEST(TumMetadata, IntrinsicsOutOfRangeAreErrorsNamingTheKey) {
   const std::string file = "rec/metadata.json";
   auto error = [&](auto edit, double height = 1.0) {
