@@ -1,6 +1,7 @@
 #include "sensors/ray_caster.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -141,6 +142,7 @@ RayCaster::RayCaster(std::shared_ptr<const SceneGeometry> geometry)
       static_first_(geometry_->static_first_.data()),
       static_(geometry_->static_scene_.get()) {
   const EmbreeDevice& dev = geometry_->device();
+  split8_ = dev.native_packet_width() == 8;
   if (geometry_->parts_.empty()) {
     SetTime(0.0);
     return;
@@ -218,16 +220,75 @@ void CheckPacket(const char* query, const int* valid, const RTCRay16& r) {
   const std::string problem = PacketProblem(valid, r);
   if (!problem.empty()) throw std::logic_error(std::string("RayCaster::") + query + ": " + problem);
 }
+
+// Embree's packets are arrays of 32-bit words, field after field (RTCRay16: 12 fields, RTCHit16:
+// 8 at one instance level), 16 or 8 lanes wide: half h of a 16-wide packet is lanes 8h..8h+7
+// of every field.
+template <class Wide, class Narrow>
+void TakeHalf(const Wide& w, int half, Narrow& n) {
+  static_assert(sizeof(Wide) == 2 * sizeof(Narrow) && sizeof(Narrow) % 32 == 0);
+  const auto* src = reinterpret_cast<const unsigned char*>(&w);
+  auto* dst = reinterpret_cast<unsigned char*>(&n);
+  for (size_t f = 0; f < sizeof(Narrow) / 32; ++f) std::memcpy(dst + 32 * f, src + 64 * f + 32 * half, 32);
+}
+template <class Wide, class Narrow>
+void PutHalf(const Narrow& n, int half, Wide& w) {
+  const auto* src = reinterpret_cast<const unsigned char*>(&n);
+  auto* dst = reinterpret_cast<unsigned char*>(&w);
+  for (size_t f = 0; f < sizeof(Narrow) / 32; ++f) std::memcpy(dst + 64 * f + 32 * half, src + 32 * f, 32);
+}
+static_assert(RTC_MAX_INSTANCE_LEVEL_COUNT == 1, "TakeHalf assumes one instance level");
+
+bool AnyActive(const int* valid, int n) {
+  int any = 0;
+  for (int i = 0; i < n; ++i) any |= valid[i];
+  return any != 0;
+}
+
+// A 16-wide query in Embree's native 8-wide packets: each half with an active lane is copied
+// out, traced and copied back.
+void Intersect8x2(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRayHit16& rh) {
+  for (int half = 0; half < 2; ++half) {
+    if (!AnyActive(valid + 8 * half, 8)) continue;
+    alignas(32) RTCRayHit8 h;
+    TakeHalf(rh, half, h);
+    rtcIntersect8(valid + 8 * half, scene, ctx, &h);
+    PutHalf(h, half, rh);
+  }
+}
+void Occluded8x2(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRay16& r) {
+  for (int half = 0; half < 2; ++half) {
+    if (!AnyActive(valid + 8 * half, 8)) continue;
+    alignas(32) RTCRay8 h;
+    TakeHalf(r, half, h);
+    rtcOccluded8(valid + 8 * half, scene, ctx, &h);
+    PutHalf(h, half, r);
+  }
+}
+
 }  // namespace
+
+void RayCaster::Trace(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRayHit16& rh) const {
+  if (split8_)
+    Intersect8x2(valid, scene, ctx, rh);
+  else
+    rtcIntersect16(valid, scene, ctx, &rh);
+}
+void RayCaster::Trace(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRay16& r) const {
+  if (split8_)
+    Occluded8x2(valid, scene, ctx, r);
+  else
+    rtcOccluded16(valid, scene, ctx, &r);
+}
 
 void RayCaster::Intersect16(const int* valid, RTCRayHit16& rayhit, bool may_hit_people) const {
   CheckPacket("Intersect16", valid, rayhit.ray);
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  rtcIntersect16(valid, static_, &ctx, &rayhit);
+  Trace(valid, static_, &ctx, rayhit);
   const bool people = people_ && may_hit_people;
-  if (people) rtcIntersect16(valid, people_.get(), &ctx, &rayhit);
+  if (people) Trace(valid, people_.get(), &ctx, rayhit);
   if (!geometry_->static_first_.empty())
     StaticDistances(valid, &rayhit, static_first_, static_normals_, geometry_->static_vertex0_.data());
   if (people) ExactDistances(valid, rayhit);
@@ -266,12 +327,12 @@ void RayCaster::Occluded16(const int* valid, RTCRay16& ray) const {
   // Keep the default (incoherent) traversal here: Embree 3.13.5's coherent packet path never
   // returned on shadow packets from a wall towards the projector (seen on the default
   // scenario; the same rays as single rays or incoherent packets finish in microseconds).
-  rtcOccluded16(valid, static_, &ctx, &ray);
+  Trace(valid, static_, &ctx, ray);
   if (!people_) return;
   alignas(64) int open[16];
   bool any = false;
   for (int i = 0; i < 16; ++i) any |= (open[i] = valid[i] && ray.tfar[i] >= 0 ? -1 : 0) != 0;
-  if (any) rtcOccluded16(open, people_.get(), &ctx, &ray);
+  if (any) Trace(open, people_.get(), &ctx, ray);
 }
 
 HitRecord RayCaster::Cast(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, float tfar,

@@ -116,6 +116,10 @@ class RayCaster {
   /// frame even where no person was in view).
   void Intersect16(const int* valid, RTCRayHit16& rayhit, bool may_hit_people = true) const;
   void Occluded16(const int* valid, RTCRay16& ray) const;
+  /// Whether 16-wide queries are traced as two 8-wide packets (the default where Embree's
+  /// native width is 8, i.e. the avx2 path: see Trace); settable for benchmarks.
+  bool split_into_8() const { return split8_; }
+  void set_split_into_8(bool on) { split8_ = on; }
   /// Labels and world normal of lane `i` of an intersected packet (inline: hot path).
   HitRecord Decode(const RTCRayHit16& rh, int i) const {
     if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) return {};
@@ -148,7 +152,15 @@ class RayCaster {
     return h;
   }
 
+  // One 16-wide query of `scene`: rtcIntersect16/rtcOccluded16, or, with split8_, two 8-wide
+  // ones (Embree runs a 16-wide call on a native 8-wide ISA through a generic path; a bare
+  // Embree loop measured 9.4 ms per VGA frame in 16-wide packets on an AVX2 EPYC, 8.2 ms in
+  // 8-wide ones, issue 11). Same hits either way.
+  void Trace(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRayHit16& rh) const;
+  void Trace(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRay16& r) const;
+
   std::shared_ptr<const SceneGeometry> geometry_;
+  bool split8_ = false;
   // The geometry's static tables, cached: Label() runs for every ray.
   const SceneGeometry::Label* static_labels_ = nullptr;
   const Eigen::Vector3f* static_normals_ = nullptr;

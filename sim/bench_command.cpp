@@ -117,6 +117,13 @@ void BenchRender(const BenchArgs& a) {
       ApplyKinectDepthModel(g, scene->materials, rig.kinect, rng, depth);
     });
     t.Add("primary_only_ms", [&] { RunGeometryPass(caster, rays, cam.X_WC, bare, g); });
+    // The same primary rays with the other packet width (RayCaster::Trace): 16-wide calls
+    // against two 8-wide ones, whichever the path does not use by default.
+    t.Add("primary_only_other_width_ms", [&] {
+      caster.set_split_into_8(!caster.split_into_8());
+      RunGeometryPass(caster, rays, cam.X_WC, bare, g);
+      caster.set_split_into_8(!caster.split_into_8());
+    });
     t.Add("primary_shadows_ms", [&] { RunGeometryPass(caster, rays, cam.X_WC, no_sun, g); });
     t.Add("geometry_pass_ms", [&] { RunGeometryPass(caster, rays, cam.X_WC, gopt, g); });
     t.Add("depth_model_ms", [&] { ApplyKinectDepthModel(g, scene->materials, rig.kinect, rng, depth); });
@@ -155,6 +162,9 @@ void BenchRender(const BenchArgs& a) {
            {"full_model_ms", t.Median("full_model_ms")},
            {"ratio", t.Median("full_model_ms") / t.Median("raw_cast_ms")},
            {"primary_only_ms", t.Median("primary_only_ms")},
+           {"packets", caster.split_into_8() ? "2x8" : "16"},
+           {caster.split_into_8() ? "primary_only_16wide_ms" : "primary_only_2x8_ms",
+            t.Median("primary_only_other_width_ms")},
            {"projector_shadows_epipolar_ms", t.Median("primary_shadows_ms") - t.Median("primary_only_ms")},
            {"projector_shadows_rays_ms", t.Median("geometry_pass_shadow_rays_ms") - t.Median("geometry_pass_ms")},
            {"sun_rays_ms", t.Median("geometry_pass_ms") - t.Median("primary_shadows_ms")},

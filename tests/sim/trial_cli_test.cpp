@@ -2,11 +2,13 @@
 // one-line exit-2 answers to bad input.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "scenes/isa_path.h"
 #include "test_support.h"
 
 namespace etasim {
@@ -14,7 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Data(const std::string& name) { return std::string(ETASIM_SOURCE_DIR) + "/tests/data/trials/" + name; }
+std::string Data(const std::string& name) {
+  return std::string(ETASIM_SOURCE_DIR) + "/tests/data/trials/" + name;
+}
 
 std::string Slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -67,6 +71,27 @@ TEST(TrialCli, SameSeedSameTrialsBytesAtOneAndTwoJobs) {
   };
   EXPECT_EQ(strip(nlohmann::json::parse(Slurp(base + "/a/results.json"))),
             strip(nlohmann::json::parse(Slurp(base + "/b/results.json"))));
+}
+
+// The default trial's records are the same bytes on the AVX-512 path and on the path of a CPU
+// without AVX-512 (scenes/isa_path.h): each run is a child with ETASIM_ISA set.
+TEST(TrialCli, SameTrialsBytesOnTheAvx512AndAvx2Paths) {
+  if (CpuIsa() < IsaPath::kAvx512) GTEST_SKIP() << "this CPU has no AVX-512: only its own path runs";
+  const std::string base = test::TempDir("trial_isa");
+  const char* saved = std::getenv("ETASIM_ISA");
+  const std::string restore = saved ? saved : "";
+  std::string out;
+  const std::string args = "trial default --walkers 2 --jobs 2 -q --seed 5 ";
+  setenv("ETASIM_ISA", "avx512", 1);
+  const int native = test::RunEtasim(args + "--out " + base + "/avx512", &out);
+  setenv("ETASIM_ISA", "avx2", 1);
+  const int baseline = test::RunEtasim(args + "--out " + base + "/avx2", &out);
+  if (saved) setenv("ETASIM_ISA", restore.c_str(), 1); else unsetenv("ETASIM_ISA");
+  ASSERT_EQ(native, 0);
+  ASSERT_EQ(baseline, 0) << out;
+  const std::string a = Slurp(base + "/avx512/trials.jsonl"), b = Slurp(base + "/avx2/trials.jsonl");
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
 }
 
 struct BadTrial {
