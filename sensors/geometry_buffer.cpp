@@ -392,6 +392,7 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
     PoisonPacket(shadow);
     alignas(64) int sensed_valid[16];
     alignas(64) int glass_valid[16];
+    float glass_t[16];  ///< distance of each glass lane's pane
     TileDirs d;
     // Raw pointers: stores through uint8_t would otherwise make the compiler reload every
     // vector's data pointer after each one (char stores may alias anything).
@@ -487,6 +488,7 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
           if (is_glass[h.material]) {
             any_glass = true;  // the pattern passes the pane: what is behind it is measured
             glass_valid[i] = -1;
+            glass_t[i] = h.t;
             sense_nothing(p);
           } else {
             sense(i, h);
@@ -497,7 +499,7 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
           FillPrimary(behind, d);
           behind_packet.Deactivate(glass_valid);
           for (int i = 0; i < 16; ++i)
-            if (glass_valid[i]) behind.ray.tnear[i] = rh.ray.tfar[i] + 1e-4f;
+            if (glass_valid[i]) behind.ray.tnear[i] = glass_t[i] + 1e-4f;
           caster.Intersect16(glass_valid, behind, may_hit_people);
           for (int i = 0; i < 16; ++i) {
             if (!glass_valid[i] || behind.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;

@@ -6,7 +6,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "scenes/isa_dispatch.h"
 #include "sensors/ray_packet.h"
 
 namespace etasim {
@@ -42,38 +41,6 @@ std::vector<Eigen::Vector3f> FirstVertices(const TriangleMesh& m) {
   return v;
 }
 
-// Distance along d from o to the plane through v0 with normal n: n.(v0 - o) / n.d, summed left
-// to right (every caller writes it so, scalar or vectorised). `fallback` where the ray runs
-// along the plane (Embree hit an edge; no plane distance exists).
-inline float PlaneDistance(float nx, float ny, float nz, float vx, float vy, float vz, float ox, float oy, float oz,
-                           float dx, float dy, float dz, float fallback) {
-  const float nd = nx * dx + ny * dy + nz * dz;
-  const float num = nx * (vx - ox) + ny * (vy - oy) + nz * (vz - oz);
-  return std::abs(nd) > 1e-20f ? num / nd : fallback;
-}
-
-// The static lanes of an intersected packet: lane i's distance from its triangle's plane.
-// Branch-free over the 16 lanes (lanes that are not static hits read triangle 0 and keep
-// their value), so each ISA's version gathers the tables 16 or 8 lanes at once.
-ETASIM_DISPATCH_BODY void StaticDistancesBody(const int* valid, RTCRayHit16* rh, const uint32_t* first,
-                                              const Eigen::Vector3f* normals, const Eigen::Vector3f* vertex0) {
-  const float* const n = normals->data();
-  const float* const v = vertex0->data();
-  for (int i = 0; i < 16; ++i) {
-    const bool is_static = valid[i] != 0 && rh->hit.geomID[i] != RTC_INVALID_GEOMETRY_ID &&
-                           rh->hit.instID[0][i] == RTC_INVALID_GEOMETRY_ID;
-    const unsigned g = is_static ? rh->hit.geomID[i] : 0u, prim = is_static ? rh->hit.primID[i] : 0u;
-    const size_t k = 3 * size_t(first[g] + prim);
-    const float t = PlaneDistance(n[k], n[k + 1], n[k + 2], v[k], v[k + 1], v[k + 2], rh->ray.org_x[i],
-                                  rh->ray.org_y[i], rh->ray.org_z[i], rh->ray.dir_x[i], rh->ray.dir_y[i],
-                                  rh->ray.dir_z[i], rh->ray.tfar[i]);
-    rh->ray.tfar[i] = is_static ? t : rh->ray.tfar[i];
-  }
-}
-ETASIM_DISPATCH(void, StaticDistances,
-                (const int* valid, RTCRayHit16* rh, const uint32_t* first, const Eigen::Vector3f* normals,
-                 const Eigen::Vector3f* vertex0),
-                (valid, rh, first, normals, vertex0), StaticDistancesBody)
 
 std::vector<Eigen::Vector3f> TriangleNormals(const TriangleMesh& m) {
   std::vector<Eigen::Vector3f> n(m.triangles.size());
@@ -140,9 +107,9 @@ RayCaster::RayCaster(std::shared_ptr<const SceneGeometry> geometry)
       static_labels_(geometry_->static_labels_.data()),
       static_normals_(geometry_->static_normals_.data()),
       static_first_(geometry_->static_first_.data()),
+      static_vertex0_(geometry_->static_vertex0_.data()),
       static_(geometry_->static_scene_.get()) {
   const EmbreeDevice& dev = geometry_->device();
-  split8_ = dev.native_packet_width() == 8;
   if (geometry_->parts_.empty()) {
     SetTime(0.0);
     return;
@@ -188,7 +155,7 @@ void RayCaster::SetTime(double t) {
       rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, M.data());
       rtcCommitGeometry(g);
       part_rotation_[next] = poses[p].linear();
-      // The part's planes in the world, for ExactDistance (a person is a few thousand
+      // The part's planes in the world, for the hit distances (a person is a few thousand
       // triangles: microseconds per tick).
       const SceneGeometry::Part& part = geometry_->parts_[next];
       const Eigen::Vector3f p_W = poses[p].translation();
@@ -289,36 +256,8 @@ void RayCaster::Intersect16(const int* valid, RTCRayHit16& rayhit, bool may_hit_
   Trace(valid, static_, &ctx, rayhit);
   const bool people = people_ && may_hit_people;
   if (people) Trace(valid, people_.get(), &ctx, rayhit);
-  if (!geometry_->static_first_.empty())
-    StaticDistances(valid, &rayhit, static_first_, static_normals_, geometry_->static_vertex0_.data());
-  if (people) ExactDistances(valid, rayhit);
 }
 
-void RayCaster::ExactDistances(const int* valid, RTCRayHit16& rh) const {
-  for (int i = 0; i < 16; ++i) {
-    if (!valid[i] || rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID || rh.hit.instID[0][i] == RTC_INVALID_GEOMETRY_ID)
-      continue;
-    const Eigen::Vector3f o(rh.ray.org_x[i], rh.ray.org_y[i], rh.ray.org_z[i]);
-    const Eigen::Vector3f d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
-    rh.ray.tfar[i] = ExactDistance(rh.hit.instID[0][i], rh.hit.geomID[i], rh.hit.primID[i], o, d, rh.ray.tfar[i]);
-  }
-}
-
-float RayCaster::ExactDistance(unsigned inst, unsigned geom, unsigned prim, const Eigen::Vector3f& o,
-                               const Eigen::Vector3f& d, float embree_t) const {
-  const Eigen::Vector3f *n, *v;
-  if (inst == RTC_INVALID_GEOMETRY_ID) {
-    const size_t k = geometry_->static_first_[geom] + prim;
-    n = &static_normals_[k], v = &geometry_->static_vertex0_[k];
-  } else if (inst < part_of_instance_.size() && part_of_instance_[inst] >= 0) {
-    const int part = part_of_instance_[inst];
-    n = &part_normals_W_[part][prim], v = &part_vertex0_W_[part][prim];
-  } else {
-    return embree_t;
-  }
-  return PlaneDistance(n->x(), n->y(), n->z(), v->x(), v->y(), v->z(), o.x(), o.y(), o.z(), d.x(), d.y(), d.z(),
-                       embree_t);
-}
 
 void RayCaster::Occluded16(const int* valid, RTCRay16& ray) const {
   CheckPacket("Occluded16", valid, ray);
@@ -349,8 +288,9 @@ HitRecord RayCaster::Cast(const Eigen::Vector3f& o, const Eigen::Vector3f& d, fl
   rtcIntersect1(static_, &ctx, &rh);
   if (people_) rtcIntersect1(people_.get(), &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
-  HitRecord h = Label(rh.hit.instID[0], rh.hit.geomID, rh.hit.primID);
-  h.t = ExactDistance(rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, o, d, rh.ray.tfar);
+  const Eigen::Vector3f* v0 = nullptr;
+  HitRecord h = Label(rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, &v0);
+  h.t = v0 ? PlaneDistance(h.normal_W, *v0, o, d, rh.ray.tfar) : rh.ray.tfar;
   return h;
 }
 

@@ -25,6 +25,19 @@ namespace etasim {
 /// Ray masks: glass is its own class so the IR pattern and sun rays can pass it.
 enum RayMask : unsigned { kMaskOpaque = 1u, kMaskGlass = 2u, kMaskAll = 0xffffffffu };
 
+/// Distance along d from o to the plane through v0 with unit normal n: n.(v0 - o) / n.d, each
+/// dot product summed left to right (the static-tile kernel, sensors/static_tile_avx512.cpp,
+/// evaluates the same expression 16 lanes at once). `fallback` where the ray runs along the
+/// plane (Embree hit an edge; the plane gives no distance). Embree's own hit distance is not
+/// used: its kernels round it differently per ISA (AVX-512 and AVX2 disagreed in the last bit
+/// on 9 % of a default frame's pixels, measured), and etasim gives the same bytes on every CPU.
+inline float PlaneDistance(const Eigen::Vector3f& n, const Eigen::Vector3f& v0, const Eigen::Vector3f& o,
+                           const Eigen::Vector3f& d, float fallback) {
+  const float nd = n.x() * d.x() + n.y() * d.y() + n.z() * d.z();
+  const float num = n.x() * (v0.x() - o.x()) + n.y() * (v0.y() - o.y()) + n.z() * (v0.z() - o.z());
+  return std::abs(nd) > 1e-20f ? num / nd : fallback;
+}
+
 /// What a ray hit, with labels; `hit` false when it escaped.
 struct HitRecord {
   bool hit = false;
@@ -68,7 +81,7 @@ class SceneGeometry {
   std::vector<Eigen::Vector3f> static_normals_;
   std::vector<uint32_t> static_first_;
   /// First vertex of every static triangle, indexed as static_normals_: with the normal, the
-  /// triangle's plane, from which every reported hit distance is computed (ExactDistance).
+  /// triangle's plane, from which every reported hit distance is computed (PlaneDistance).
   std::vector<Eigen::Vector3f> static_vertex0_;
   /// The same labels as 32-bit words, for 16-wide gathers (sensors/static_tile_avx512.h):
   /// instance | cls << 16 | glass << 24, and the material, by geomID.
@@ -94,37 +107,40 @@ class RayCaster {
 
   /// The static meshes' label and normal tables as flat arrays, for 16-wide gathers: by
   /// geomID, `label_words` = instance | cls << 16 | glass << 24, `materials` = material and
-  /// `first` = index of the mesh's first triangle in `normals` (x, y, z per triangle).
+  /// `first` = index of the mesh's first triangle in `normals` and `vertex0` (x, y, z per
+  /// triangle: its unit normal and first vertex).
   struct StaticTables {
     const uint32_t* label_words;
     const uint32_t* materials;
     const uint32_t* first;
     const float* normals;
+    const float* vertex0;
   };
   StaticTables static_tables() const {
     return {geometry_->static_label_words_.data(), geometry_->static_material_words_.data(), static_first_,
-            static_normals_->data()};
+            static_normals_->data(), static_vertex0_->data()};
   }
 
   /// Raw 16-wide packets (64-byte aligned), for hot loops. `valid[i]` = -1 active, 0 not;
-  /// every lane written, active or not (sensors/ray_packet.h). The distance (tfar) of every
-  /// hit is the exact plane distance of the hit triangle, not Embree's: Embree's kernels
-  /// round it differently per ISA (AVX-512 and AVX2 disagreed in the last bit on 9 % of a
-  /// default frame's pixels), and etasim gives the same bytes on every CPU.
+  /// every lane written, active or not (sensors/ray_packet.h). tfar is Embree's distance:
+  /// Decode() reports the plane distance (PlaneDistance), the same on every ISA path.
   /// `may_hit_people` false skips the people: only for packets the caller knows to miss
   /// people_bounds() (the answer is then the same; the people query cost a sixth of a primary
   /// frame even where no person was in view).
   void Intersect16(const int* valid, RTCRayHit16& rayhit, bool may_hit_people = true) const;
   void Occluded16(const int* valid, RTCRay16& ray) const;
-  /// Whether 16-wide queries are traced as two 8-wide packets (the default where Embree's
-  /// native width is 8, i.e. the avx2 path: see Trace); settable for benchmarks.
+  /// Whether 16-wide queries are traced as two 8-wide packets (off by default: see Trace);
+  /// `etasim bench render` times both.
   bool split_into_8() const { return split8_; }
   void set_split_into_8(bool on) { split8_ = on; }
   /// Labels and world normal of lane `i` of an intersected packet (inline: hot path).
   HitRecord Decode(const RTCRayHit16& rh, int i) const {
     if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) return {};
-    HitRecord h = Label(rh.hit.instID[0][i], rh.hit.geomID[i], rh.hit.primID[i]);
-    h.t = rh.ray.tfar[i];
+    const Eigen::Vector3f* v0 = nullptr;
+    HitRecord h = Label(rh.hit.instID[0][i], rh.hit.geomID[i], rh.hit.primID[i], &v0);
+    const Eigen::Vector3f o(rh.ray.org_x[i], rh.ray.org_y[i], rh.ray.org_z[i]);
+    const Eigen::Vector3f d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
+    h.t = v0 ? PlaneDistance(h.normal_W, *v0, o, d, rh.ray.tfar[i]) : rh.ray.tfar[i];
     return h;
   }
 
@@ -135,27 +151,34 @@ class RayCaster {
                 unsigned mask = kMaskAll) const;
 
  private:
-  HitRecord Label(unsigned inst, unsigned geom, unsigned prim) const {
+  // Labels and world normal of a hit; *v0 = the triangle's first vertex in the world (nullptr
+  // for an unknown instance).
+  HitRecord Label(unsigned inst, unsigned geom, unsigned prim, const Eigen::Vector3f** v0) const {
     HitRecord h;
     h.hit = true;
     const SceneGeometry::Label* l = nullptr;
     if (inst == RTC_INVALID_GEOMETRY_ID) {  // static meshes are not instanced
       l = &static_labels_[geom];
-      h.normal_W = static_normals_[static_first_[geom] + prim];
+      const size_t k = static_first_[geom] + prim;
+      h.normal_W = static_normals_[k];
+      *v0 = &static_vertex0_[k];
     } else if (inst < part_of_instance_.size() && part_of_instance_[inst] >= 0) {
-      // Part normals live in the part's frame: rotate them into the world.
+      // Part normals live in the part's frame: SetTime() rotated them into the world.
       const int part = part_of_instance_[inst];
       l = &geometry_->parts_[part].label;
-      h.normal_W = Rotate3(part_rotation_[part], geometry_->parts_[part].normals[prim]);
+      h.normal_W = part_normals_W_[part][prim];
+      *v0 = &part_vertex0_W_[part][prim];
     }
     if (l) h.instance = l->instance, h.cls = l->cls, h.material = l->material;
     return h;
   }
 
   // One 16-wide query of `scene`: rtcIntersect16/rtcOccluded16, or, with split8_, two 8-wide
-  // ones (Embree runs a 16-wide call on a native 8-wide ISA through a generic path; a bare
-  // Embree loop measured 9.4 ms per VGA frame in 16-wide packets on an AVX2 EPYC, 8.2 ms in
-  // 8-wide ones, issue 11). Same hits either way.
+  // ones copied out of and back into the 16-wide packet. A bare Embree loop in native 8-wide
+  // packets was 13 % faster than in 16-wide ones on an AVX2 EPYC (issue 11), but with the
+  // copies the split is slower: on the avx2 path of this project's AVX-512 machine the QVGA
+  // primary pass took 3.61-3.72 ms split, 3.38-3.46 ms in 16-wide calls (bench render --qvga,
+  // 3 interleaved runs). Same hits either way.
   void Trace(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRayHit16& rh) const;
   void Trace(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRay16& r) const;
 
@@ -165,6 +188,7 @@ class RayCaster {
   const SceneGeometry::Label* static_labels_ = nullptr;
   const Eigen::Vector3f* static_normals_ = nullptr;
   const uint32_t* static_first_ = nullptr;
+  const Eigen::Vector3f* static_vertex0_ = nullptr;
   RTCScene static_ = nullptr;  ///< the geometry's static BVH
   ScenePtr people_;            ///< instances of the actor parts, posed by SetTime()
   std::vector<unsigned> part_instance_ids_;      ///< geomID of each part in people_
@@ -172,10 +196,6 @@ class RayCaster {
   std::vector<Eigen::Matrix3f> part_rotation_;   ///< current rotation of each part, for normals
   /// Each part's triangle planes in the world at the current time: normal and first vertex.
   std::vector<std::vector<Eigen::Vector3f>> part_normals_W_, part_vertex0_W_;
-  /// Replaces Embree's distance of every hit lane by the plane distance (see Intersect16).
-  void ExactDistances(const int* valid, RTCRayHit16& rayhit) const;
-  float ExactDistance(unsigned inst, unsigned geom, unsigned prim, const Eigen::Vector3f& o, const Eigen::Vector3f& d,
-                      float embree_t) const;
   std::vector<GeometryPtr> instances_;
   Eigen::AlignedBox3f people_bounds_;  ///< empty until SetTime() poses someone
   double time_ = -1.0;

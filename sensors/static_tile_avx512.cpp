@@ -117,12 +117,22 @@ ETASIM_AVX512 bool ShadeStaticTile(const StaticTileInputs& in, const StaticTileO
                dz = _mm512_load_ps(in.dir_z);
   // Faced towards the camera: the scalar loop's (nx dx + ny dy) + nz dz > 0 flips the sign.
   const __m512 facing_away = Dot3LeftToRight(nx, ny, nz, dx, dy, dz);
+  // The hit distance from the triangle's plane, as PlaneDistance (sensors/ray_caster.h) with
+  // the normal as stored: n.d is facing_away, n.(v0 - o) summed left to right, Embree's tfar
+  // where |n.d| is not above 1e-20.
+  const __m512 vx = _mm512_mask_i32gather_ps(zero, hit, at, in.tables.vertex0, 4);
+  const __m512 vy = _mm512_mask_i32gather_ps(zero, hit, at, in.tables.vertex0 + 1, 4);
+  const __m512 vz = _mm512_mask_i32gather_ps(zero, hit, at, in.tables.vertex0 + 2, 4);
+  const __m512 num = Dot3LeftToRight(nx, ny, nz, _mm512_sub_ps(vx, _mm512_loadu_ps(rh.ray.org_x)),
+                                     _mm512_sub_ps(vy, _mm512_loadu_ps(rh.ray.org_y)),
+                                     _mm512_sub_ps(vz, _mm512_loadu_ps(rh.ray.org_z)));
+  const __mmask16 has_plane = _mm512_cmp_ps_mask(_mm512_abs_ps(facing_away), _mm512_set1_ps(1e-20f), _CMP_GT_OQ);
+  const __m512 t = _mm512_mask_div_ps(_mm512_loadu_ps(rh.ray.tfar), has_plane, num, facing_away);
   const __mmask16 flip = _mm512_cmp_ps_mask(facing_away, zero, _CMP_GT_OQ);
   const __m512 sign = _mm512_set1_ps(-0.0f);
   nx = _mm512_mask_xor_ps(nx, flip, nx, sign), ny = _mm512_mask_xor_ps(ny, flip, ny, sign);
   nz = _mm512_mask_xor_ps(nz, flip, nz, sign);
 
-  const __m512 t = _mm512_loadu_ps(rh.ray.tfar);
   const __m512 z = _mm512_mask_blend_ps(hit, nan, _mm512_mul_ps(t, _mm512_load_ps(in.dir_z_C)));
   const __m512i instance = _mm512_and_si512(word, _mm512_set1_epi32(0xffff));
   const __m512i cls = _mm512_and_si512(_mm512_srli_epi32(word, 16), _mm512_set1_epi32(0xff));

@@ -129,6 +129,11 @@ void BenchRender(const BenchArgs& a) {
     t.Add("depth_model_ms", [&] { ApplyKinectDepthModel(g, scene->materials, rig.kinect, rng, depth); });
     t.Add("depth_model_ir_ms", [&] { ApplyKinectDepthModel(g, scene->materials, rig.kinect, rng, depth, &ir); });
     t.Add("geometry_pass_shadow_rays_ms", [&] { RunGeometryPass(caster, rays, cam.X_WC, ray_shadows, g); });
+    // The scalar lane loop for every tile (what the avx2 and sse2 paths run): the static-tile
+    // kernel's gain on the avx512 path.
+    GeometryPassOptions scalar_tiles = gopt;
+    scalar_tiles.simd_tiles = false;
+    t.Add("geometry_pass_scalar_tiles_ms", [&] { RunGeometryPass(caster, rays, cam.X_WC, scalar_tiles, g); });
     t.Add("rgb_ms", [&] {
       RunGeometryPass(caster, rays, cam.X_WC, gopt, g);  // restore the default geometry first
       ShadeRgb(g, *scene, rays, cam.X_WC, rng, rgb);
@@ -169,6 +174,7 @@ void BenchRender(const BenchArgs& a) {
            {"projector_shadows_rays_ms", t.Median("geometry_pass_shadow_rays_ms") - t.Median("geometry_pass_ms")},
            {"sun_rays_ms", t.Median("geometry_pass_ms") - t.Median("primary_shadows_ms")},
            {"geometry_pass_ms", t.Median("geometry_pass_ms")},
+           {"geometry_pass_scalar_tiles_ms", t.Median("geometry_pass_scalar_tiles_ms")},
            {"depth_model_ms", t.Median("depth_model_ms")},
            {"ir_image_ms", std::max(0.0, t.Median("depth_model_ir_ms") - t.Median("depth_model_ms"))},
            {"rgb_ms", std::max(0.0, rgb_ms)},
