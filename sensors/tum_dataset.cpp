@@ -158,7 +158,7 @@ void TumWriter::Finish(const Scene& scene) {
       acc(folder_ + "/accelerometer.txt");
   rgb << "# color images\n# file: etasim\n# timestamp filename\n";
   depth << "# depth maps\n# file: etasim\n# timestamp filename\n";
-  gt << "# ground truth trajectory (camera in world, DESIGN.md frames)\n# file: etasim\n# timestamp tx ty tz qx qy qz qw\n";
+  gt << "# ground truth trajectory (camera in world, frames of docs/ARCHITECTURE.md §2)\n# file: etasim\n# timestamp tx ty tz qx qy qz qw\n";
   acc << "# accelerometer data (m/s^2, camera frame: gravity minus acceleration)\n# file: etasim\n# timestamp ax ay az\n";
   char line[256];
   for (const auto& [index, r] : rows_) {
