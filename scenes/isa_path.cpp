@@ -61,10 +61,10 @@ IsaPath ParseIsa(std::string_view value, IsaPath cpu, std::string_view source) {
   if (value == "avx512") return Require(IsaPath::kAvx512, cpu, source, value);
   if (value == "avx2" || value == "baseline") return Require(IsaPath::kAvx2, cpu, source, value);
   if (value == "sse2") return IsaPath::kSse2;
-  ThrowInputError(
-      source, 0, "",
-      "'" + std::string(value) +
-          "' is not an ISA path (allowed: native, avx512, avx2, baseline = avx2, sse2)");
+  // Appended, not `"'" + std::string(value)`: GCC 12 warns falsely (-Wrestrict) on that form.
+  std::string message = "'";
+  message.append(value).append("' is not an ISA path (allowed: native, avx512, avx2, baseline = avx2, sse2)");
+  ThrowInputError(source, 0, "", message);
 }
 
 IsaPath ActiveIsa() {
