@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -233,6 +234,27 @@ TEST(Cli, HelpExitsZero) {
   EXPECT_TRUE(Contains(output, "--frames"));
   EXPECT_TRUE(Contains(output, "--out"));
   EXPECT_TRUE(Contains(output, "--seed"));
+}
+
+// A bad ETASIM_ISA (scenes/isa_path.h) is an input error before any work; --version names the path.
+TEST(Cli, IsaPathFromTheEnvironment) {
+  const char* saved = std::getenv("ETASIM_ISA");
+  const std::string restore = saved ? saved : "";
+  std::string bad, sse2;
+  setenv("ETASIM_ISA", "avx3", 1);
+  const int bad_rc = RunEtasim("--version", &bad);
+  setenv("ETASIM_ISA", "sse2", 1);
+  const int sse2_rc = RunEtasim("--version", &sse2);
+  if (saved)
+    setenv("ETASIM_ISA", restore.c_str(), 1);
+  else
+    unsetenv("ETASIM_ISA");
+  EXPECT_EQ(bad_rc, 2);
+  EXPECT_TRUE(Contains(bad, "ETASIM_ISA: 'avx3' is not an ISA path (allowed: native, avx512, avx2"));
+  EXPECT_TRUE(IsOneLine(bad)) << bad;
+  EXPECT_EQ(sse2_rc, 0);
+  EXPECT_TRUE(Contains(sse2, "isa path sse2"));
+  EXPECT_TRUE(Contains(sse2, "native packets of 4"));
 }
 
 TEST(Cli, SceneExportWritesTheScene) {
