@@ -7,6 +7,7 @@ add_library(etasim_sensors STATIC
   embree_device.cpp
   geometry_buffer.cpp
   isa_report.cpp
+  static_tile_avx2.cpp
   static_tile_avx512.cpp
   kinect_depth_model.cpp
   kinect_options.cpp

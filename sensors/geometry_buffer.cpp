@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "scenes/isa_path.h"
 #include "scenes/rotate3.h"
 #include "sensors/ray_packet.h"
 #include "sensors/static_tile_avx512.h"
@@ -382,6 +383,7 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
   SunScratch& S = sun_scratch;
   if (sunlight) S.Resize(K.width, K.height);
   const bool simd_tiles = opt.simd_tiles && !shadow_rays && StaticTileKernelAvailable();
+  const bool avx512_tiles = simd_tiles && ActiveIsa() == IsaPath::kAvx512;
   const RayCaster::StaticTables tables = caster.static_tables();
 
   tbb::parallel_for(Rows(0, rays.tiles_y()), [&](const Rows& tile_rows) {
@@ -420,7 +422,7 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
         const int* valid = rays.valid(tx, ty);
         const float* dz_C = rays.z(tx, ty);
         primary.Restore();
-        if (simd_tiles) {
+        if (avx512_tiles) {
           FillPrimaryPacket(R_WC, rays.x(tx, ty), rays.y(tx, ty), rays.z(tx, ty), d.x, d.y, d.z, rh);
         } else {
           d.Rotate(R_WC, rays, tx, ty);
@@ -440,7 +442,7 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
           }
           bool face[16];
           InstanceId id[16];
-          if (ShadeStaticTile(in, o, face, id)) {
+          if (avx512_tiles ? ShadeStaticTile(in, o, face, id) : ShadeStaticTileAvx2(in, o, face, id)) {
             if (sunlight) SunTileBlocks(rays, tx, ty, K.width, K.height, face, id, S);
             continue;
           }

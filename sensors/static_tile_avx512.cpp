@@ -13,9 +13,9 @@
 namespace etasim {
 
 #if defined(__x86_64__) && defined(__GNUC__)
-// The kernel runs on the AVX-512 path only (scenes/isa_path.h): on a CPU without AVX-512, or
-// with ETASIM_ISA forcing a lower path, every tile goes to the scalar loop.
-bool StaticTileKernelAvailable() { return ActiveIsa() == IsaPath::kAvx512; }
+// A kernel runs on the avx512 and avx2 paths (scenes/isa_path.h); on the sse2 path every
+// tile goes to the scalar loop.
+bool StaticTileKernelAvailable() { return ActiveIsa() >= IsaPath::kAvx2; }
 
 // The kernel alone is compiled for AVX-512 (a target attribute, not a file flag: the rest of
 // etasim, and the Eigen it shares with Debian's PCL, stay at the baseline ISA). No FMA is

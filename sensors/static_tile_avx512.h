@@ -18,8 +18,8 @@
 
 namespace etasim {
 
-/// True when the active ISA path (scenes/isa_path.h) is AVX-512: the CPU runs the kernel and
-/// ETASIM_ISA does not force a lower path.
+/// True when the active ISA path (scenes/isa_path.h) has a kernel: avx512 (ShadeStaticTile)
+/// or avx2 (ShadeStaticTileAvx2, sensors/static_tile_avx2.cpp).
 bool StaticTileKernelAvailable();
 
 /// Where the tile's results go: the GeometryBuffer's arrays (pixel-indexed).
@@ -66,5 +66,9 @@ void FillPrimaryPacket(const Eigen::Matrix3f& R_WC, const float* cam_x, const fl
 /// the sensed instance (what PrepareSunTile's block flags need), when the sun is on.
 bool ShadeStaticTile(const StaticTileInputs& in, const StaticTileOutputs& out, bool face[16],
                      InstanceId id[16]);
+
+/// The same for the avx2 path: 8 lanes at once, the same bytes (requires AVX2).
+bool ShadeStaticTileAvx2(const StaticTileInputs& in, const StaticTileOutputs& out, bool face[16],
+                         InstanceId id[16]);
 
 }  // namespace etasim
