@@ -192,11 +192,12 @@ void BenchRender(const BenchArgs& a) {
   }
   std::printf("etasim bench render  (%s, %dx%d, 1 thread, median of %d)\n", s.name.c_str(), rig.kinect.intrinsics.width,
               rig.kinect.intrinsics.height, a.reps);
-  for (const char* k : {"raw_cast_ms", "full_model_ms", "ratio", "primary_only_ms", "projector_shadows_epipolar_ms",
-                        "projector_shadows_rays_ms", "sun_rays_ms", "geometry_pass_ms", "depth_model_ms", "ir_image_ms",
-                        "rgb_ms", "player_mask_ms", "capture_all_channels_ms", "single_ray_primary_ms", "actor_update_ms",
-                        "bvh_build_ms"})
-    std::printf("  %-34s %8.3f\n", k, out[k].get<double>());
+  for (const char* k : {"raw_cast_ms", "full_model_ms", "ratio", "primary_only_ms", "primary_only_16wide_ms",
+                        "primary_only_2x8_ms", "projector_shadows_epipolar_ms", "projector_shadows_rays_ms",
+                        "sun_rays_ms", "geometry_pass_ms", "geometry_pass_scalar_tiles_ms", "depth_model_ms",
+                        "ir_image_ms", "rgb_ms", "player_mask_ms", "capture_all_channels_ms", "single_ray_primary_ms",
+                        "actor_update_ms", "bvh_build_ms"})
+    if (out.contains(k)) std::printf("  %-34s %8.3f\n", k, out[k].get<double>());
   for (const auto& [k, v] : out["fastest"].items()) std::printf("  fastest %-26s %8.3f\n", k.c_str(), v.get<double>());
 }
 
