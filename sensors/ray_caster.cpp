@@ -213,23 +213,15 @@ bool AnyActive(const int* valid, int n) {
 }
 
 // A 16-wide query in Embree's native 8-wide packets: each half with an active lane is copied
-// out, traced and copied back.
-void Intersect8x2(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRayHit16& rh) {
+// out, traced by `query(valid, half_packet)` and copied back.
+template <class Narrow, class Wide, class Query>
+void Trace8x2(const int* valid, Wide& packet, Query query) {
   for (int half = 0; half < 2; ++half) {
     if (!AnyActive(valid + 8 * half, 8)) continue;
-    alignas(32) RTCRayHit8 h;
-    TakeHalf(rh, half, h);
-    rtcIntersect8(valid + 8 * half, scene, ctx, &h);
-    PutHalf(h, half, rh);
-  }
-}
-void Occluded8x2(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRay16& r) {
-  for (int half = 0; half < 2; ++half) {
-    if (!AnyActive(valid + 8 * half, 8)) continue;
-    alignas(32) RTCRay8 h;
-    TakeHalf(r, half, h);
-    rtcOccluded8(valid + 8 * half, scene, ctx, &h);
-    PutHalf(h, half, r);
+    alignas(32) Narrow h;
+    TakeHalf(packet, half, h);
+    query(valid + 8 * half, &h);
+    PutHalf(h, half, packet);
   }
 }
 
@@ -237,13 +229,13 @@ void Occluded8x2(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTC
 
 void RayCaster::Trace(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRayHit16& rh) const {
   if (split8_)
-    Intersect8x2(valid, scene, ctx, rh);
+    Trace8x2<RTCRayHit8>(valid, rh, [&](const int* v, RTCRayHit8* h) { rtcIntersect8(v, scene, ctx, h); });
   else
     rtcIntersect16(valid, scene, ctx, &rh);
 }
 void RayCaster::Trace(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRay16& r) const {
   if (split8_)
-    Occluded8x2(valid, scene, ctx, r);
+    Trace8x2<RTCRay8>(valid, r, [&](const int* v, RTCRay8* h) { rtcOccluded8(v, scene, ctx, h); });
   else
     rtcOccluded16(valid, scene, ctx, &r);
 }

@@ -165,3 +165,31 @@ TEST(IsaPaths, ParseAcceptsThePathsAndRejectsTheRest) {
 
 }  // namespace
 }  // namespace etasim
+
+namespace etasim {
+namespace {
+
+// RayCaster::Trace's two packet widths (16-wide calls, or two 8-wide ones copied out and back)
+// find the same hits: the geometry pass of a default view is the same bytes either way.
+TEST(IsaPaths, SplittingPacketsIntoEightsChangesNothing) {
+  const Scenario s = DefaultScenario();
+  auto scene = std::make_shared<Scene>(BuildScene(s));
+  RayCaster caster(std::make_shared<SceneGeometry>(scene, 1));
+  caster.SetTime(9.0);
+  const StraightWalk body(s, *scene, 0.8, true);
+  const DeviceRig rig = MakeDeviceRig(s);
+  const MountedCamera cam = body.Camera(rig.mount, 9.0);
+  const KinectV1 kinect(rig.kinect, 1);
+  test::BufferPair pair;
+  caster.set_split_into_8(false);
+  RunGeometryPass(caster, kinect.rays(), cam.X_WC, kinect.geometry_options(), pair.reference);
+  caster.set_split_into_8(true);
+  RunGeometryPass(caster, kinect.rays(), cam.X_WC, kinect.geometry_options(), pair.candidate);
+  test::ExpectSameBuffers(pair, "16-wide against 2x8 packets");
+  int surfaces = 0;
+  for (float r : pair.reference.range) surfaces += r > 0;
+  EXPECT_GT(surfaces, int(pair.reference.size() / 2));
+}
+
+}  // namespace
+}  // namespace etasim
