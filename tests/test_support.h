@@ -11,10 +11,12 @@
 #include <vector>
 
 #include "scenes/input_error.h"
+#include "scenes/scenario_loader.h"
 #include "scenes/scene.h"
 #include "sensors/geometry_buffer.h"
 #include "sensors/kinect_v1.h"
 #include "sensors/ray_caster.h"
+#include "sim/device_rig.h"
 
 namespace etasim::test {
 
@@ -43,6 +45,19 @@ BufferPair RenderTwice(const RayCaster& caster, const Eigen::Isometry3d& X_WC,
                        const std::function<void(GeometryPassOptions&)>& candidate);
 /// Expects every array of the pair to be the same bytes; a failure names the array and `what`.
 void ExpectSameBuffers(const BufferPair& pair, const std::string& what);
+
+/// The built-in default scenario with its scene, device rig and a walk along it (0.8 m/s, gait
+/// on): what the tests of whole default frames start from. Not copyable (the walk refers to
+/// the scenario and the scene).
+struct DefaultCorridor {
+  Scenario scenario = DefaultScenario();
+  std::shared_ptr<Scene> scene = std::make_shared<Scene>(BuildScene(scenario));
+  DeviceRig rig = MakeDeviceRig(scenario);
+  StraightWalk body{scenario, *scene, 0.8, true};
+  DefaultCorridor() = default;
+  DefaultCorridor(const DefaultCorridor&) = delete;
+  DefaultCorridor& operator=(const DefaultCorridor&) = delete;
+};
 
 /// Renders one frame of `scene` at time t.
 Frame Capture(const std::shared_ptr<Scene>& scene, const Eigen::Isometry3d& X_WC, uint64_t seed = 1,

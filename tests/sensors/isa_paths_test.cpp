@@ -55,20 +55,17 @@ int DifferingPixels(const cv::Mat& a, const cv::Mat& b) {
 // Frames of the default corridor at t = 3, 6, 9 s on the active path: the person, the sunlit
 // windows, the glass and the stairs come into view, on one thread (the trial's arrangement).
 std::vector<Frame> RenderDefault() {
-  const Scenario s = DefaultScenario();
-  auto scene = std::make_shared<Scene>(BuildScene(s));
-  const DeviceRig rig = MakeDeviceRig(s);
+  const test::DefaultCorridor d;
   std::vector<Frame> frames;
   tbb::task_arena arena(1);
   arena.execute([&] {
-    RayCaster caster(std::make_shared<SceneGeometry>(scene, 1));
-    const StraightWalk body(s, *scene, 0.8, true);
-    const KinectV1 kinect(rig.kinect, s.seed);
+    RayCaster caster(std::make_shared<SceneGeometry>(d.scene, 1));
+    const KinectV1 kinect(d.rig.kinect, d.scenario.seed);
     for (int k = 1; k <= 3; ++k) {
       const double t = 3.0 * k;
       caster.SetTime(t);
       frames.push_back(
-          kinect.Capture(caster, body.Camera(rig.mount, t), body.X_WB(t), t, uint64_t(k)));
+          kinect.Capture(caster, d.body.Camera(d.rig.mount, t), d.body.X_WB(t), t, uint64_t(k)));
     }
   });
   return frames;
@@ -163,23 +160,14 @@ TEST(IsaPaths, ParseAcceptsThePathsAndRejectsTheRest) {
   EXPECT_TRUE(Contains(bad, "allowed: native, avx512, avx2"));
 }
 
-}  // namespace
-}  // namespace etasim
-
-namespace etasim {
-namespace {
-
 // RayCaster::Trace's two packet widths (16-wide calls, or two 8-wide ones copied out and back)
 // find the same hits: the geometry pass of a default view is the same bytes either way.
 TEST(IsaPaths, SplittingPacketsIntoEightsChangesNothing) {
-  const Scenario s = DefaultScenario();
-  auto scene = std::make_shared<Scene>(BuildScene(s));
-  RayCaster caster(std::make_shared<SceneGeometry>(scene, 1));
+  const test::DefaultCorridor d;
+  RayCaster caster(std::make_shared<SceneGeometry>(d.scene, 1));
   caster.SetTime(9.0);
-  const StraightWalk body(s, *scene, 0.8, true);
-  const DeviceRig rig = MakeDeviceRig(s);
-  const MountedCamera cam = body.Camera(rig.mount, 9.0);
-  const KinectV1 kinect(rig.kinect, 1);
+  const MountedCamera cam = d.body.Camera(d.rig.mount, 9.0);
+  const KinectV1 kinect(d.rig.kinect, 1);
   test::BufferPair pair;
   caster.set_split_into_8(false);
   RunGeometryPass(caster, kinect.rays(), cam.X_WC, kinect.geometry_options(), pair.reference);

@@ -54,11 +54,10 @@ TEST_F(PacketChecks, AnUnwrittenLaneIsCaught) {
 // glass, projector shadows as rays and epipolar, a person; an image size that is no multiple
 // of the 4x4 tile puts inactive lanes into the primary packets too.
 TEST_F(PacketChecks, EveryFillSiteWritesEveryLane) {
-  const Scenario s = DefaultScenario();
-  auto scene = std::make_shared<Scene>(BuildScene(s));
-  const DeviceRig rig = MakeDeviceRig(s);
-  RayCaster caster(std::make_shared<SceneGeometry>(scene, 1));
-  const StraightWalk body(s, *scene, 0.8, true);
+  const test::DefaultCorridor d;
+  const DeviceRig& rig = d.rig;
+  const StraightWalk& body = d.body;
+  RayCaster caster(std::make_shared<SceneGeometry>(d.scene, 1));
   for (const bool odd_size : {false, true}) {
     KinectOptions o = rig.kinect;
     if (odd_size)
