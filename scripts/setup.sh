@@ -10,6 +10,7 @@ packages=(
   libembree-dev libpcl-dev libopencv-dev libopencv-contrib-dev libeigen3-dev libglm-dev
   libtinygltf-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  opencv-doc  # real chessboard stereo pairs for the calibration test (examples/data/left01.jpg)
 )
 missing=()
 for p in "${packages[@]}"; do
