@@ -4,11 +4,13 @@
 // same code runs on recorded Kinect sequences.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "detectors/detections.h"
+#include "sensors/sensor_channels.h"
 #include "sensors/sensor_frame.h"
 
 namespace etasim {
@@ -25,12 +27,27 @@ class Detector {
 /// What a detector may know about the device beyond the frame itself: how it is worn.
 struct DeviceMounting {
   double sensor_height = 1.0;  ///< m above the floor (the ground check is scaled to it)
+  /// What the device's sensor delivers; when set, a detector needing more is refused.
+  std::optional<SensorChannels> channels;
+  std::string sensor_model;  ///< for that message
 };
+
+/// One detector of the registry (detectors/detector_registry.cpp).
+struct DetectorEntry {
+  const char* name;
+  SensorChannels needs;  ///< refused on a sensor without these
+  SensorChannels reads;  ///< what it uses when present: trials render only these
+  std::unique_ptr<Detector> (*make)(YamlMap* options, const DeviceMounting& mounting);
+  const char* summary;
+};
+const std::vector<DetectorEntry>& DetectorRegistry();
+/// The entry named `name`, or null.
+const DetectorEntry* FindDetector(const std::string& name);
 
 /// Names of the built-in detectors.
 const std::vector<std::string>& DetectorNames();
 /// Builds detector `name` with options from `options` (may be null: all defaults). Unknown
-/// names and bad options are InputErrors listing what is allowed.
+/// names, bad options and a sensor without the channels it needs are InputErrors (one line).
 std::unique_ptr<Detector> MakeDetector(const std::string& name, YamlMap* options, const DeviceMounting& mounting,
                                        const std::string& file = "", int line = 0);
 

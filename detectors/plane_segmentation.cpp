@@ -50,49 +50,65 @@ struct Level {
 
 }  // namespace
 
+const OptionTable<PlaneSegmentationOptions>& PlaneSegmentationOptions::Table() {
+  using P = PlaneSegmentationOptions;
+  using Planes = PlaneSegmentationOptions::Planes;
+  const Range count = Range::Between(1, 1e7), height = {0, 3, true}, rise = {0, 1, true};
+  const Range angle = {0, 60, true};  // deg: beyond 60 a "horizontal" plane is a wall
+  static const auto t =
+      OptionTable<P>()
+          .Choice<Planes>("planes", &P::planes, {{"fast", Planes::kFast}, {"pcl", Planes::kPcl}},
+                          "plane path: etasim's cell extractor or PCL's OMPS (the seed's)")
+          .Integer("downsample", &P::downsample, "px", Range::Between(1, 8), "block size of the downsampling")
+          .Integer("min_plane_inliers", [](P& o) -> int& { return o.extraction.min_inliers; }, "points",
+                   Range::Between(3, 1e7), "smallest plane, in points of the downsampled cloud")
+          .Angle("angular_threshold_deg", [](P& o) -> double& { return o.extraction.angular_threshold; }, angle,
+                 "largest angle between normals of one plane")
+          .Number("distance_threshold", [](P& o) -> double& { return o.extraction.distance_threshold; }, "m",
+                  {0, 0.5, true}, "largest point-to-plane distance of plane members")
+          .Angle("ground_angle_deg", &P::ground_angle, angle, "ground: normal within this angle of gravity")
+          .Integer("ground_min_points", &P::ground_min_points, "points", count, "ground: at least this many points")
+          .Number("ground_height_min", &P::ground_height_min, "m", height, "ground: at least this far below the sensor")
+          .Number("ground_height_max", &P::ground_height_max, "m", height, "ground: at most this far below the sensor")
+          .Angle("wall_angle_deg", &P::wall_angle, angle, "walls: normal within this angle of horizontal")
+          .Integer("wall_min_points", &P::wall_min_points, "points", count, "walls: at least this many points")
+          .Number("wall_min_extent", &P::wall_min_extent, "m", Range::Between(0, 10), "walls: vertical extent")
+          .Number("wall_min_width", &P::wall_min_width, "m", Range::Between(0, 50), "walls: horizontal extent")
+          .Number("refine_distance", &P::refine_distance, "m", Range::Between(0, 0.5), "points this close join the ground")
+          .Number("wall_refine_distance", &P::wall_refine_distance, "m", Range::Between(0, 0.5),
+                  "points this close join a wall")
+          .Number("drop_hole_fraction", &P::drop_hole_fraction, "", {0, 1, true},
+                  "share of the expected floor that must be missing for a drop")
+          .Number("cluster_distance", &P::cluster_distance, "m", {0, 1, true}, "clustering: neighbour distance")
+          .Integer("min_obstacle_points", &P::min_obstacle_points, "points", count, "obstacles: at least this many points")
+          .Number("min_obstacle_height", &P::min_obstacle_height, "m", Range::Between(0, 2), "obstacle points: lowest height")
+          .Number("max_obstacle_height", &P::max_obstacle_height, "m", Range::Between(0.1, 10),
+                  "obstacle points: highest height")
+          .Number("step_min_rise", &P::step_min_rise, "m", rise, "stairs: smallest rise")
+          .Number("step_max_rise", &P::step_max_rise, "m", rise, "stairs: largest rise (beyond: a drop)")
+          .Number("drop_min_depth", &P::drop_min_depth, "m", height, "drop: planes this far below the ground")
+          .Bool("use_player_mask", &P::use_player_mask, "people from the Kinect SDK's player mask")
+          .Number("assumed_sensor_height", &P::assumed_sensor_height, "m", height, "sensor height when no ground is seen")
+          .Section<WarningOptions>("warning", &P::warning, WarningOptions::Table(), "quantisation of the warning")
+          .Rule([](const P& o) { return Need(o.ground_height_max > o.ground_height_min, "ground_height_max", o.ground_height_max, "> ground_height_min = " + FormatValue(o.ground_height_min)); })
+          .Rule([](const P& o) { return Need(o.max_obstacle_height > o.min_obstacle_height, "max_obstacle_height", o.max_obstacle_height, "> min_obstacle_height = " + FormatValue(o.min_obstacle_height)); })
+          .Rule([](const P& o) { return Need(o.step_max_rise > o.step_min_rise, "step_max_rise", o.step_max_rise, "> step_min_rise = " + FormatValue(o.step_min_rise)); });
+  return t;
+}
+
 void PlaneSegmentationOptions::Validate() const {
-  std::ostringstream bad;
-  auto need = [&](bool ok, const char* name, double v, const char* allowed) {
-    if (!ok) bad << (bad.tellp() > 0 ? "; " : "") << name << " = " << v << " (allowed " << allowed << ")";
-  };
-  auto angle = [](double a) { return std::isfinite(a) && a > 0 && a < 1.5708; };
-  need(downsample >= 1 && downsample <= 8, "downsample", downsample, "1..8");
-  need(angle(ground_angle), "ground_angle", ground_angle, "0..pi/2 rad");
-  need(ground_min_points >= 1, "ground_min_points", ground_min_points, ">= 1");
-  need(std::isfinite(ground_height_min) && ground_height_min > 0, "ground_height_min", ground_height_min, "> 0 m");
-  need(std::isfinite(ground_height_max) && ground_height_max > ground_height_min, "ground_height_max", ground_height_max,
-       "> ground_height_min");
-  need(angle(wall_angle), "wall_angle", wall_angle, "0..pi/2 rad");
-  need(wall_min_points >= 1, "wall_min_points", wall_min_points, ">= 1");
-  need(std::isfinite(wall_min_extent) && wall_min_extent >= 0, "wall_min_extent", wall_min_extent, ">= 0 m");
-  need(std::isfinite(wall_min_width) && wall_min_width >= 0, "wall_min_width", wall_min_width, ">= 0 m");
-  need(std::isfinite(refine_distance) && refine_distance >= 0 && refine_distance < 0.5, "refine_distance", refine_distance,
-       "0..0.5 m");
-  need(std::isfinite(cluster_distance) && cluster_distance > 0 && cluster_distance < 1, "cluster_distance", cluster_distance,
-       "0..1 m");
-  need(min_obstacle_points >= 1, "min_obstacle_points", min_obstacle_points, ">= 1");
-  need(std::isfinite(min_obstacle_height) && min_obstacle_height >= 0, "min_obstacle_height", min_obstacle_height, ">= 0 m");
-  need(std::isfinite(max_obstacle_height) && max_obstacle_height > min_obstacle_height, "max_obstacle_height",
-       max_obstacle_height, "> min_obstacle_height");
-  need(std::isfinite(step_min_rise) && step_min_rise > 0, "step_min_rise", step_min_rise, "> 0 m");
-  need(std::isfinite(step_max_rise) && step_max_rise > step_min_rise, "step_max_rise", step_max_rise, "> step_min_rise");
-  need(std::isfinite(drop_min_depth) && drop_min_depth > 0, "drop_min_depth", drop_min_depth, "> 0 m");
-  need(drop_hole_fraction > 0 && drop_hole_fraction <= 1, "drop_hole_fraction", drop_hole_fraction, "0..1");
-  need(std::isfinite(wall_refine_distance) && wall_refine_distance >= 0 && wall_refine_distance < 0.5,
-       "wall_refine_distance", wall_refine_distance, "0..0.5 m");
-  need(std::isfinite(assumed_sensor_height) && assumed_sensor_height > 0, "assumed_sensor_height", assumed_sensor_height,
-       "> 0 m");
-  try {
-    extraction.Validate();
-  } catch (const std::invalid_argument& e) {
-    bad << (bad.tellp() > 0 ? "; " : "") << e.what();
-  }
-  try {
-    warning.Validate();
-  } catch (const std::invalid_argument& e) {
-    bad << (bad.tellp() > 0 ? "; " : "") << e.what();
-  }
-  if (bad.tellp() > 0) throw std::invalid_argument(bad.str());
+  Table().Validate(*this);
+  extraction.Validate();  // the extractor's internal fields (curvature, smoothing)
+}
+
+std::unique_ptr<Detector> PlaneSegmentation::Make(YamlMap* m, const DeviceMounting& mount) {
+  PlaneSegmentationOptions o;
+  // Seed 000's 0.8-1.2 m band is for a belt at ~1 m: keep its +-0.2 m around the mount height.
+  o.ground_height_min = mount.sensor_height - 0.2;
+  o.ground_height_max = mount.sensor_height + 0.2;
+  o.assumed_sensor_height = mount.sensor_height;
+  if (m) PlaneSegmentationOptions::Table().Read(*m, o);
+  return std::make_unique<PlaneSegmentation>(o);
 }
 
 PlaneSegmentation::PlaneSegmentation(PlaneSegmentationOptions options) : options_(std::move(options)) {

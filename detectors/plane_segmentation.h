@@ -71,12 +71,16 @@ struct PlaneSegmentationOptions {
   double assumed_sensor_height = 1.0;
   WarningOptions warning;
 
+  /// The user-facing schema (`device.detector_options`), declared once.
+  static const OptionTable<PlaneSegmentationOptions>& Table();
   void Validate() const;  ///< std::invalid_argument naming every bad field
 };
 
 class PlaneSegmentation final : public Detector {
  public:
   explicit PlaneSegmentation(PlaneSegmentationOptions options);
+  /// The detector of a device worn at `mounting`, options read from `options` (may be null).
+  static std::unique_ptr<Detector> Make(YamlMap* options, const DeviceMounting& mounting);
   std::string_view name() const override { return "plane_segmentation"; }
   Detections Detect(const SensorFrame& frame) override;
   const PlaneSegmentationOptions& options() const { return options_; }

@@ -55,34 +55,39 @@ bool FitPlane(const Cloud::Ptr& cloud, int model, const Eigen::Vector3f& axis, d
 
 }  // namespace
 
-void RansacVlaminckOptions::Validate() const {
-  std::ostringstream bad;
-  auto need = [&](bool ok, const char* name, double v, const char* allowed) {
-    if (!ok) bad << (bad.tellp() > 0 ? "; " : "") << name << " = " << v << " (allowed " << allowed << ")";
-  };
-  auto angle = [](double a) { return std::isfinite(a) && a > 0 && a < 1.5708; };
-  need(std::isfinite(voxel) && voxel >= 0.005 && voxel <= 0.5, "voxel", voxel, "0.005..0.5 m");
-  need(std::isfinite(max_depth) && max_depth > 0, "max_depth", max_depth, "> 0 m");
-  need(std::isfinite(ransac_distance) && ransac_distance > 0, "ransac_distance", ransac_distance, "> 0 m");
-  need(ransac_iterations >= 1, "ransac_iterations", ransac_iterations, ">= 1");
-  need(angle(ground_angle), "ground_angle", ground_angle, "0..pi/2 rad");
-  need(std::isfinite(ground_height_min) && ground_height_min > 0, "ground_height_min", ground_height_min, "> 0 m");
-  need(std::isfinite(ground_height_max) && ground_height_max > ground_height_min, "ground_height_max", ground_height_max,
-       "> ground_height_min");
-  need(ground_min_voxels >= 1, "ground_min_voxels", ground_min_voxels, ">= 1");
-  need(angle(wall_angle), "wall_angle", wall_angle, "0..pi/2 rad");
-  need(wall_min_voxels >= 1, "wall_min_voxels", wall_min_voxels, ">= 1");
-  need(max_walls >= 0, "max_walls", max_walls, ">= 0");
-  need(std::isfinite(cluster_tolerance) && cluster_tolerance > 0, "cluster_tolerance", cluster_tolerance, "> 0 m");
-  need(min_obstacle_voxels >= 1, "min_obstacle_voxels", min_obstacle_voxels, ">= 1");
-  need(std::isfinite(max_obstacle_height) && max_obstacle_height > min_obstacle_height, "max_obstacle_height",
-       max_obstacle_height, "> min_obstacle_height");
-  try {
-    warning.Validate();
-  } catch (const std::invalid_argument& e) {
-    bad << (bad.tellp() > 0 ? "; " : "") << e.what();
-  }
-  if (bad.tellp() > 0) throw std::invalid_argument(bad.str());
+const OptionTable<RansacVlaminckOptions>& RansacVlaminckOptions::Table() {
+  using R = RansacVlaminckOptions;
+  const Range count = Range::Between(1, 1e7), height = {0, 3, true}, angle = {0, 60, true};
+  static const auto t =
+      OptionTable<R>()
+          .Number("voxel", &R::voxel, "m", Range::Between(0.005, 0.5), "voxel grid leaf")
+          .Number("max_depth", &R::max_depth, "m", {0, 10, true}, "points are used up to this depth")
+          .Number("ransac_distance", &R::ransac_distance, "m", {0, 0.5, true}, "RANSAC inlier distance")
+          .Integer("ransac_iterations", &R::ransac_iterations, "", Range::Between(1, 1e6), "RANSAC iterations per plane")
+          .Angle("ground_angle_deg", &R::ground_angle, angle, "ground: normal within this angle of gravity")
+          .Number("ground_height_min", &R::ground_height_min, "m", height, "ground: at least this far below the sensor")
+          .Number("ground_height_max", &R::ground_height_max, "m", height, "ground: at most this far below the sensor")
+          .Integer("ground_min_voxels", &R::ground_min_voxels, "voxels", count, "ground: at least this many voxels")
+          .Angle("wall_angle_deg", &R::wall_angle, angle, "walls: normal within this angle of horizontal")
+          .Integer("wall_min_voxels", &R::wall_min_voxels, "voxels", count, "walls: at least this many voxels")
+          .Integer("max_walls", &R::max_walls, "", Range::Between(0, 100), "at most this many walls are removed")
+          .Number("cluster_tolerance", &R::cluster_tolerance, "m", {0, 1, true}, "Euclidean clustering tolerance")
+          .Integer("min_obstacle_voxels", &R::min_obstacle_voxels, "voxels", count, "obstacles: at least this many voxels")
+          .Number("min_obstacle_height", &R::min_obstacle_height, "m", Range::Between(0, 2), "obstacle points: lowest height")
+          .Number("max_obstacle_height", &R::max_obstacle_height, "m", Range::Between(0.1, 10),
+                  "obstacle points: highest height")
+          .Section<WarningOptions>("warning", &R::warning, WarningOptions::Table(), "quantisation of the warning")
+          .Rule([](const R& o) { return Need(o.ground_height_max > o.ground_height_min, "ground_height_max", o.ground_height_max, "> ground_height_min = " + FormatValue(o.ground_height_min)); })
+          .Rule([](const R& o) { return Need(o.max_obstacle_height > o.min_obstacle_height, "max_obstacle_height", o.max_obstacle_height, "> min_obstacle_height = " + FormatValue(o.min_obstacle_height)); });
+  return t;
+}
+
+std::unique_ptr<Detector> RansacVlaminck::Make(YamlMap* m, const DeviceMounting& mount) {
+  RansacVlaminckOptions o;
+  o.ground_height_min = mount.sensor_height - 0.2;
+  o.ground_height_max = mount.sensor_height + 0.2;
+  if (m) RansacVlaminckOptions::Table().Read(*m, o);
+  return std::make_unique<RansacVlaminck>(o);
 }
 
 RansacVlaminck::RansacVlaminck(RansacVlaminckOptions options) : options_(std::move(options)) { options_.Validate(); }

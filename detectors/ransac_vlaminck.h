@@ -35,12 +35,16 @@ struct RansacVlaminckOptions {
   double max_obstacle_height = 2.0;
   WarningOptions warning;
 
-  void Validate() const;
+  /// The user-facing schema (`device.detector_options`), declared once.
+  static const OptionTable<RansacVlaminckOptions>& Table();
+  void Validate() const { Table().Validate(*this); }  ///< std::invalid_argument naming every bad field
 };
 
 class RansacVlaminck final : public Detector {
  public:
   explicit RansacVlaminck(RansacVlaminckOptions options);
+  /// The detector of a device worn at `mounting`, options read from `options` (may be null).
+  static std::unique_ptr<Detector> Make(YamlMap* options, const DeviceMounting& mounting);
   std::string_view name() const override { return "ransac_vlaminck"; }
   Detections Detect(const SensorFrame& frame) override;
 

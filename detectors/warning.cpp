@@ -1,7 +1,6 @@
 #include "detectors/warning.h"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace etasim {
@@ -27,18 +26,23 @@ std::string_view ToString(Warning::Level l) {
   return l == Warning::Level::kNear ? "near" : l == Warning::Level::kMedium ? "medium" : "far";
 }
 
-void WarningOptions::Validate() const {
-  std::ostringstream bad;
-  auto need = [&](bool ok, const char* name, double v, const char* allowed) {
-    if (!ok) bad << (bad.tellp() > 0 ? "; " : "") << name << " = " << v << " (allowed " << allowed << ")";
-  };
-  need(std::isfinite(near_max) && near_max > 0, "near_max", near_max, "> 0");
-  need(std::isfinite(medium_max) && medium_max > near_max, "medium_max", medium_max, "> near_max");
-  need(std::isfinite(far_max) && far_max > medium_max, "far_max", far_max, "> medium_max");
-  need(std::isfinite(front_half_width) && front_half_width > 0 && front_half_width < 5, "front_half_width",
-       front_half_width, "0..5 m");
-  need(std::isfinite(blocked_distance) && blocked_distance > 0, "blocked_distance", blocked_distance, "> 0");
-  if (bad.tellp() > 0) throw std::invalid_argument(bad.str());
+const OptionTable<WarningOptions>& WarningOptions::Table() {
+  using W = WarningOptions;
+  // Lengths go a little past the Kinect's 10 m at most.
+  const Range distance = {0, 20, true};
+  static const auto t = OptionTable<W>()
+                            .Number("near_max", &W::near_max, "m", distance, "upper bound of near")
+                            .Number("medium_max", &W::medium_max, "m", distance, "upper bound of medium")
+                            .Number("far_max", &W::far_max, "m", distance, "nothing farther is warned about")
+                            .Number("front_half_width", &W::front_half_width, "m", Range::Between(0.05, 5),
+                                    "half width of the front sector")
+                            .Number("blocked_distance", &W::blocked_distance, "m", distance,
+                                    "a wall across the path closer than this blocks it")
+                            .Number("head_height_min", &W::head_height_min, "m", Range::Between(0.3, 2.5),
+                                    "an obstacle whose lowest point is this high is at head height")
+                            .Rule([](const W& o) { return Need(o.medium_max > o.near_max, "medium_max", o.medium_max, "> near_max = " + FormatValue(o.near_max)); })
+                            .Rule([](const W& o) { return Need(o.far_max > o.medium_max, "far_max", o.far_max, "> medium_max = " + FormatValue(o.medium_max)); });
+  return t;
 }
 
 Warning::Level WarningOptions::LevelOf(double d) const {

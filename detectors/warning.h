@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "scenes/option_table.h"
+
 namespace etasim {
 
 struct Warning {
@@ -47,7 +49,9 @@ struct WarningOptions {
       (above the knee-to-waist zone a long cane sweeps). */
   double head_height_min = 1.0;
 
-  void Validate() const;  ///< throws std::invalid_argument naming the field
+  /// The user-facing schema (`warning:` in detector_options), declared once.
+  static const OptionTable<WarningOptions>& Table();
+  void Validate() const { Table().Validate(*this); }  ///< std::invalid_argument naming the field
   Warning::Level LevelOf(double distance) const;
   /// Direction of something whose lateral extent (m, + right, gravity-aligned user frame)
   /// spans [x_min, x_max]: front when it overlaps the walking corridor.

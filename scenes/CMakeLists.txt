@@ -29,5 +29,5 @@ target_include_directories(etasim_scenes PUBLIC
   "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_compile_definitions(etasim_scenes PRIVATE ETASIM_ASSET_DIR="${ETASIM_ASSET_DIR}")
 target_link_libraries(etasim_scenes
-  PUBLIC Eigen3::Eigen yaml-cpp
-  PRIVATE etasim::warnings TinyGLTF::TinyGLTF glm::glm nlohmann_json::nlohmann_json)
+  PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json  # option_table.h writes JSON
+  PRIVATE etasim::warnings TinyGLTF::TinyGLTF glm::glm)

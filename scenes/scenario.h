@@ -87,15 +87,20 @@ struct LightingSpec {
   double indoor = 0.6;
 };
 
+/// `device.sensor`: the keys every model shares. The model's own keys (`min_range`, `baseline`,
+/// ...) are read by the sensor registry (sensors/sensor_registry.h) from `node`.
 struct SensorSpec {
   std::string model = "kinect_v1";
   std::string mount = "belt";       ///< belt | chest | head | walker
   std::optional<double> height;     ///< m above the floor; mount default when absent.
   std::optional<double> pitch;      ///< rad, negative looks down; mount default when absent.
   double rate = 10.0;               ///< Hz.
-  double max_range = 4.0;           ///< m.
-  double min_range = 0.8;           ///< m.
+  YAML::Node node;                  ///< the whole mapping (null: defaults)
+  int line = 0;
 };
+
+/// The `device.sensor` keys every model shares (SensorSpec's fields).
+const std::vector<std::string>& SharedSensorKeys();
 
 struct DeviceSpec {
   SensorSpec sensor;

@@ -142,17 +142,25 @@ LightingSpec ReadLighting(YamlMap m) {
   return l;
 }
 
+}  // namespace
+
+const std::vector<std::string>& SharedSensorKeys() {
+  static const std::vector<std::string> keys = {"model", "mount", "height", "pitch_deg", "rate"};
+  return keys;
+}
+
+namespace {
+
 DeviceSpec ReadDevice(YamlMap m) {
   DeviceSpec d;
   YamlMap s = m.Map("sensor");
-  d.sensor.model = s.Choice("model", "kinect_v1", {"kinect_v1"});
+  d.sensor.model = s.String("model", d.sensor.model);  // checked by the sensor registry
   d.sensor.mount = s.Choice("mount", "belt", {"belt", "chest", "head", "walker"});
   if (s.Has("height")) d.sensor.height = s.RequiredNumber("height", Range::Between(0.1, 2.5));
   if (s.Has("pitch_deg")) d.sensor.pitch = s.RequiredNumber("pitch_deg", Range::Between(-90, 90)) * kDeg;
   d.sensor.rate = s.Number("rate", d.sensor.rate, Range::Between(0.1, 30));  // Kinect v1 streams at <= 30 Hz
-  d.sensor.min_range = s.Number("min_range", d.sensor.min_range, Range::Between(0.3, 3.0));
-  d.sensor.max_range = s.Number("max_range", d.sensor.max_range, Range::Between(d.sensor.min_range + 0.1, 10.0));
-  s.Finish();
+  d.sensor.node = s.node();
+  d.sensor.line = s.line();  // the model's own keys are checked when the device is built
   d.detector = m.String("detector", d.detector);
   d.detector_line = m.LineOf("detector");
   if (m.Has("detector_options")) {

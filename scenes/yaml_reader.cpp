@@ -108,6 +108,16 @@ class StrictStructure : public YAML::EventHandler {
   std::vector<Frame> frames_;
 };
 
+
+YamlMap FromRoot(const YAML::Node& root, const std::string& name) {
+  if (root.IsNull()) ThrowInputError(name, 1, "", "empty document (expected a YAML mapping)");
+  if (!root.IsMap())
+    ThrowInputError(name, root.Mark().line + 1, "", "top level is not a mapping of keys");
+  return YamlMap(root, name, "");
+}
+
+}  // namespace
+
 std::string DescribeRange(const Range& r) {
   const bool has_min = r.min > -1e299, has_max = r.max < 1e299;
   if (has_min && has_max && r.min_exclusive)
@@ -118,15 +128,6 @@ std::string DescribeRange(const Range& r) {
   if (has_max) return "allowed <= " + FormatValue(r.max);
   return "allowed: a finite number";
 }
-
-YamlMap FromRoot(const YAML::Node& root, const std::string& name) {
-  if (root.IsNull()) ThrowInputError(name, 1, "", "empty document (expected a YAML mapping)");
-  if (!root.IsMap())
-    ThrowInputError(name, root.Mark().line + 1, "", "top level is not a mapping of keys");
-  return YamlMap(root, name, "");
-}
-
-}  // namespace
 
 std::string DescribeNode(const YAML::Node& node) {
   if (!node || node.IsNull()) return "(empty)";

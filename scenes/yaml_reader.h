@@ -24,6 +24,9 @@ struct Range {
   static Range Between(double lo, double hi) { return {lo, hi, false}; }
 };
 
+/// "allowed 0..1", "allowed > 0": the range as error messages and option docs state it.
+std::string DescribeRange(const Range& r);
+
 /// Reader over one YAML mapping. `path` is the dotted key path used in messages
 /// (e.g. "world.corridor").
 class YamlMap {
@@ -62,6 +65,9 @@ class YamlMap {
   std::vector<std::array<double, 2>> Points2(const std::string& key, size_t min_count,
                                              Range range = {});
 
+  /// Declares `key` read elsewhere: Finish() accepts it (a mapping read in two layers, such as
+  /// `device.sensor`: shared keys here, the model's own keys by the sensor registry).
+  void Ignore(const std::string& key) { read_.insert(key); }
   /// Sub-mapping (empty when absent).
   YamlMap Map(const std::string& key);
   /// List of mappings (empty when absent).

@@ -7,6 +7,18 @@
 
 namespace etasim {
 
+const OptionTable<KinectOptions>& KinectOptions::Table() {
+  using K = KinectOptions;
+  static const auto t =
+      OptionTable<K>()
+          .Number("min_range", &K::min_range, "m", Range::Between(0.3, 3.0), "closest reported depth")
+          .Number("max_range", &K::max_range, "m", Range::Between(0.4, 10.0), "farthest reported depth")
+          .Number("sun_gain", &K::sun_gain, "e-/(W/m^2)", Range::Between(0, 1000),
+                  "sunlight electrons in the 830 nm band per W/m^2 and unit reflectance")
+          .Rule([](const K& o) { return Need(o.max_range >= o.min_range + 0.1, "max_range", o.max_range, ">= min_range + 0.1 = " + FormatValue(o.min_range + 0.1)); });
+  return t;
+}
+
 KinectOptions KinectOptions::Qvga() const {
   KinectOptions q = *this;
   q.intrinsics = intrinsics.Downsampled(2);

@@ -4,7 +4,9 @@
 
 #include <string>
 
+#include "scenes/option_table.h"
 #include "sensors/pinhole.h"
+#include "sensors/sensor_channels.h"
 
 namespace etasim {
 
@@ -87,6 +89,20 @@ struct KinectOptions {
 
   /// Throws std::invalid_argument listing every bad field with its value.
   void Validate() const;
+
+  // --- What sensors/sensor_registry.cpp asks of every model's options ----------------------
+  static constexpr const char* kModel = "kinect_v1";
+  /// The keys a user sets under `device.sensor` for this model, declared once.
+  static const OptionTable<KinectOptions>& Table();
+  SensorChannels Channels() const {
+    return {.depth = true, .ir = render_ir, .rgb = render_rgb, .player = render_player, .stereo = false};
+  }
+  /// Renders only the channels `needed` asks for (depth always).
+  void KeepOnly(const SensorChannels& needed) {
+    render_ir = needed.ir, render_rgb = needed.rgb, render_player = needed.player;
+  }
+  /// What trials render: the 320x240 mode unless `full` (the trial's --full-resolution).
+  KinectOptions AtTrialResolution(bool full) const { return full ? *this : Qvga(); }
 
   /// The device's 320x240 depth mode: the same optics and disparity ladder (the 1/8 px steps of
   /// the VGA disparity are 1/16 px here), windows and correlation scaled by half.

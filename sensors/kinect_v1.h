@@ -5,20 +5,21 @@
 #include <memory>
 
 #include "sensors/camera_rays.h"
-#include "sensors/depth_sensor.h"
 #include "sensors/geometry_buffer.h"
 #include "sensors/kinect_depth_model.h"
 #include "sensors/kinect_options.h"
+#include "sensors/sensor.h"
 
 namespace etasim {
 
-class KinectV1 final : public DepthSensor {
+class KinectV1 final : public Sensor {
  public:
   /// Validates `options` (std::invalid_argument naming the bad field). `seed` keys all noise.
   KinectV1(KinectOptions options, uint64_t seed);
 
   std::string_view name() const override { return "kinect_v1"; }
   const PinholeIntrinsics& intrinsics() const override { return options_.intrinsics; }
+  SensorChannels channels() const override { return options_.Channels(); }
   const KinectOptions& options() const { return options_; }
 
   Frame Capture(const RayCaster& caster, const MountedCamera& camera, const Eigen::Isometry3d& X_WB, double t,

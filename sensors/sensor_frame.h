@@ -19,6 +19,11 @@ struct SensorFrame {
   cv::Mat ir;                    ///< CV_16U IR image (speckle pattern + sunlight); may be empty.
   cv::Mat rgb;                   ///< CV_8UC3 in OpenCV's BGR order; may be empty.
   cv::Mat player;                ///< CV_8U Kinect-SDK-like player index 0 = none, 1..6; may be empty.
+  /** A stereo pair: CV_8U grey, rectified, `left` registered to `intrinsics`; both empty for a
+      sensor without one. */
+  cv::Mat left;
+  cv::Mat right;
+  double stereo_baseline = 0.0;  ///< m between the rectified cameras; 0 without a pair.
   /** Accelerometer, m/s^2, camera frame: gravity minus linear acceleration, so a level camera
       at rest reads (0, +9.81, 0) (y is down). The Kinect SDK reports the same vector in g. */
   Eigen::Vector3d accel = Eigen::Vector3d(0, 9.81, 0);
@@ -31,6 +36,7 @@ struct GroundTruth {
   cv::Mat instance;  ///< CV_16U InstanceId, 0 = none.
   cv::Mat cls;       ///< CV_8U SemanticClass.
   cv::Mat normal;    ///< CV_32FC3 unit normal in camera frame C, facing the camera.
+  cv::Mat disparity;  ///< CV_32F true disparity of the left image, px (NaN = none); stereo only.
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< camera pose in world.
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< body pose in world.
 };

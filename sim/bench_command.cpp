@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "scenes/input_error.h"
 #include "scenes/scenario_loader.h"
 #include "detectors/fast_plane_extractor.h"
 #include "detectors/organized_cloud.h"
@@ -82,8 +83,13 @@ void ReportIsa(nlohmann::json& out, bool json) {
 
 void BenchRender(const BenchArgs& a) {
   const Scenario s = a.scenario.empty() || a.scenario == "default" ? DefaultScenario() : LoadScenario(a.scenario);
-  DeviceRig rig = MakeDeviceRig(s);
-  if (a.qvga) rig.kinect = rig.kinect.Qvga();  // the mode trials run in
+  const DeviceRig rig = MakeDeviceRig(s);
+  // The stages measured here are the Kinect model's (geometry pass, depth model, IR, RGB).
+  const auto* kinect_in = std::get_if<KinectOptions>(&rig.sensor);
+  if (!kinect_in)
+    ThrowInputError(s.file, s.device.sensor.line, "device.sensor.model",
+                    "'" + s.device.sensor.model + "': bench render measures the kinect_v1 model's stages (allowed: kinect_v1)");
+  const KinectOptions kinect = a.qvga ? kinect_in->Qvga() : *kinect_in;  // QVGA: the mode trials run in
   auto scene = std::make_shared<Scene>(BuildScene(s));
   nlohmann::json out;
   // One core: the figure the issue asks for, and comparable from machine to machine.
@@ -93,7 +99,7 @@ void BenchRender(const BenchArgs& a) {
     auto geometry = std::make_shared<SceneGeometry>(scene, 1);
     const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tb).count();
     RayCaster caster(geometry);
-    const KinectV1 sensor(rig.kinect, s.seed);
+    const KinectV1 sensor(kinect, s.seed);
     const StraightWalk body(s, *scene, 1.0, false);
     caster.SetTime(a.time);
     const MountedCamera cam = body.Camera(rig.mount, a.time);
@@ -114,7 +120,7 @@ void BenchRender(const BenchArgs& a) {
     t.Add("raw_cast_ms", [&] { RunRawCast(caster, rays, cam.X_WC, gopt.projector_C, raw); });
     t.Add("full_model_ms", [&] {
       RunGeometryPass(caster, rays, cam.X_WC, gopt, g);
-      ApplyKinectDepthModel(g, scene->materials, rig.kinect, rng, depth);
+      ApplyKinectDepthModel(g, scene->materials, kinect, rng, depth);
     });
     t.Add("primary_only_ms", [&] { RunGeometryPass(caster, rays, cam.X_WC, bare, g); });
     // The same primary rays with the other packet width (RayCaster::Trace): 16-wide calls
@@ -126,8 +132,8 @@ void BenchRender(const BenchArgs& a) {
     });
     t.Add("primary_shadows_ms", [&] { RunGeometryPass(caster, rays, cam.X_WC, no_sun, g); });
     t.Add("geometry_pass_ms", [&] { RunGeometryPass(caster, rays, cam.X_WC, gopt, g); });
-    t.Add("depth_model_ms", [&] { ApplyKinectDepthModel(g, scene->materials, rig.kinect, rng, depth); });
-    t.Add("depth_model_ir_ms", [&] { ApplyKinectDepthModel(g, scene->materials, rig.kinect, rng, depth, &ir); });
+    t.Add("depth_model_ms", [&] { ApplyKinectDepthModel(g, scene->materials, kinect, rng, depth); });
+    t.Add("depth_model_ir_ms", [&] { ApplyKinectDepthModel(g, scene->materials, kinect, rng, depth, &ir); });
     t.Add("geometry_pass_shadow_rays_ms", [&] { RunGeometryPass(caster, rays, cam.X_WC, ray_shadows, g); });
     // The scalar lane loop for every tile (what the avx2 and sse2 paths run): the static-tile
     // kernel's gain on the avx512 path.
@@ -143,7 +149,7 @@ void BenchRender(const BenchArgs& a) {
     t.Add("actor_update_ms", [&] { caster.SetTime(a.time); });
     t.Run(a.reps);
     // Single rays vs 16-ray packets for the same primary rays: why the geometry pass uses packets.
-    const PinholeIntrinsics& K = rig.kinect.intrinsics;
+    const PinholeIntrinsics& K = kinect.intrinsics;
     const Eigen::Matrix3f R = cam.X_WC.linear().cast<float>();
     const Eigen::Vector3f o = cam.X_WC.translation().cast<float>();
     Interleaved single;
@@ -190,8 +196,8 @@ void BenchRender(const BenchArgs& a) {
     std::printf("%s\n", out.dump(2).c_str());
     return;
   }
-  std::printf("etasim bench render  (%s, %dx%d, 1 thread, median of %d)\n", s.name.c_str(), rig.kinect.intrinsics.width,
-              rig.kinect.intrinsics.height, a.reps);
+  std::printf("etasim bench render  (%s, %dx%d, 1 thread, median of %d)\n", s.name.c_str(), kinect.intrinsics.width,
+              kinect.intrinsics.height, a.reps);
   for (const char* k : {"raw_cast_ms", "full_model_ms", "ratio", "primary_only_ms", "primary_only_16wide_ms",
                         "primary_only_2x8_ms", "projector_shadows_epipolar_ms", "projector_shadows_rays_ms",
                         "sun_rays_ms", "geometry_pass_ms", "geometry_pass_scalar_tiles_ms", "depth_model_ms",
@@ -216,7 +222,7 @@ void BenchTrial(const BenchArgs& a) {
   tbb::task_arena arena(1);
   arena.execute([&] {
     RayCaster caster(setup.geometry);
-    const KinectV1 sensor(setup.kinect, plan.seed);
+    const std::unique_ptr<Sensor> sensor = MakeSensor(setup.sensor, plan.seed);
     auto detector = MakeTrialDetector(setup);
     const StraightWalk body(plan.scenario, *setup.scene, 1.0, true);
     constexpr int kPoses = 30;
@@ -225,7 +231,7 @@ void BenchTrial(const BenchArgs& a) {
     for (int k = 0; k < kPoses; ++k) {
       const double t = 0.8 * k;
       caster.SetTime(t);
-      frames.push_back(sensor.Capture(caster, body.Camera(setup.mount, t), body.X_WB(t), t, k));
+      frames.push_back(sensor->Capture(caster, body.Camera(setup.mount, t), body.X_WB(t), t, k));
       dets.push_back(detector->Detect(frames.back().observed));
     }
     int ci = 0, di = 0, ei = 0;
@@ -233,7 +239,7 @@ void BenchTrial(const BenchArgs& a) {
     st.Add("capture_ms", [&] {
       const double t = 0.8 * (ci % kPoses);
       caster.SetTime(t);
-      (void)sensor.Capture(caster, body.Camera(setup.mount, t), body.X_WB(t), t, ci++ % kPoses);
+      (void)sensor->Capture(caster, body.Camera(setup.mount, t), body.X_WB(t), t, ci++ % kPoses);
     });
     st.Add("detect_ms", [&] { (void)detector->Detect(frames[di++ % kPoses].observed); });
     st.Add("evaluate_ms", [&] {
@@ -246,7 +252,8 @@ void BenchTrial(const BenchArgs& a) {
     out = {{"scenario", s.name},
            {"etasim_version", kEtasimVersion},
            {"threads", 1},
-           {"resolution", {setup.kinect.intrinsics.width, setup.kinect.intrinsics.height}},
+           {"sensor", ModelName(setup.sensor)},
+           {"resolution", {IntrinsicsOf(setup.sensor).width, IntrinsicsOf(setup.sensor).height}},
            {"detector", setup.detector},
            {"capture_ms", st.Median("capture_ms")},
            {"detect_ms", st.Median("detect_ms")},
@@ -280,8 +287,8 @@ void BenchDetect(const BenchArgs& a) {
     RayCaster caster(std::make_shared<SceneGeometry>(scene, 1));
     caster.SetTime(a.time);
     const StraightWalk body(s, *scene, 1.0, false);
-    const Frame f = KinectV1(rig.kinect, s.seed).Capture(caster, body.Camera(rig.mount, a.time), body.X_WB(a.time), a.time, 0);
-    const DeviceMounting mount{rig.mount.height};
+    const Frame f = MakeSensor(rig.sensor, s.seed)->Capture(caster, body.Camera(rig.mount, a.time), body.X_WB(a.time), a.time, 0);
+    const DeviceMounting mount{rig.mount.height, ChannelsOf(rig.sensor), std::string(ModelName(rig.sensor))};
     PlaneSegmentationOptions fast_opt, pcl_opt;
     for (auto* o : {&fast_opt, &pcl_opt}) {
       o->ground_height_min = mount.sensor_height - 0.2, o->ground_height_max = mount.sensor_height + 0.2;

@@ -6,6 +6,7 @@
 
 #include "scenes/input_error.h"
 #include "scenes/person.h"
+#include "scenes/yaml_reader.h"
 
 namespace etasim {
 
@@ -15,12 +16,12 @@ DeviceRig MakeDeviceRig(const Scenario& s) {
   rig.mount = BodyMountOptions::ForKind(BodyMountOptions::KindFromName(spec.mount));
   if (spec.height) rig.mount.height = *spec.height;
   if (spec.pitch) rig.mount.pitch = *spec.pitch;
-  rig.kinect.min_range = spec.min_range;
-  rig.kinect.max_range = spec.max_range;
   rig.rate = spec.rate;
+  YamlMap keys(spec.node, s.file, "device.sensor");
+  for (const auto& k : SharedSensorKeys()) keys.Ignore(k);
+  rig.sensor = ReadSensorOptions(spec.model, keys);
   try {
     rig.mount.Validate();
-    rig.kinect.Validate();
   } catch (const std::invalid_argument& e) {
     ThrowInputError(s.file, 0, "device.sensor", e.what());
   }

@@ -8,17 +8,17 @@
 #include "scenes/scenario.h"
 #include "scenes/scene.h"
 #include "sensors/body_mount.h"
-#include "sensors/kinect_v1.h"
+#include "sensors/sensor_registry.h"
 
 namespace etasim {
 
 struct DeviceRig {
-  KinectOptions kinect;
+  SensorOptions sensor;  ///< the model's options (sensors/sensor_registry.h)
   BodyMountOptions mount;
   double rate = 10.0;  ///< Hz
 };
 
-/// Validated rig of the scenario's `device.sensor` (InputError on bad values).
+/// Validated rig of the scenario's `device.sensor` (InputError at the key on bad values).
 DeviceRig MakeDeviceRig(const Scenario& scenario);
 
 /// A body that stands at `start` facing `goal`, or walks the straight line at `speed`.

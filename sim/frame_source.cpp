@@ -27,7 +27,7 @@ class ScenarioSource final : public FrameSource {
     const WalkerProfile profile = LoadWalkerProfile(s_.walker.profile, s_.file);
     scene_ = std::make_shared<Scene>(BuildScene(s_));
     geometry_ = std::make_shared<SceneGeometry>(scene_);
-    sensor_ = std::make_unique<KinectV1>(rig_.kinect, s_.seed);
+    sensor_ = MakeSensor(rig_.sensor, s_.seed);
     body_ = std::make_unique<StraightWalk>(s_, *scene_, profile.preferred_speed, o.walk);
   }
   size_t size() const override { return size_t(o_.frames); }
@@ -41,12 +41,14 @@ class ScenarioSource final : public FrameSource {
       // An ideal depth camera: the true depth wherever the real one could measure at all.
       f.observed.depth = f.truth.depth.clone();
       for (float& z : cv::Mat_<float>(f.observed.depth))
-        if (!(z >= rig_.kinect.min_range && z <= rig_.kinect.max_range)) z = std::numeric_limits<float>::quiet_NaN();
+        if (!(z >= MinRange(rig_.sensor) && z <= MaxRange(rig_.sensor))) z = std::numeric_limits<float>::quiet_NaN();
     }
     return {std::move(f.observed), std::move(f.truth)};
   }
   const Scene* scene() const override { return scene_.get(); }
-  DeviceMounting mounting() const override { return {rig_.mount.height}; }
+  DeviceMounting mounting() const override {
+    return {rig_.mount.height, ChannelsOf(rig_.sensor), std::string(ModelName(rig_.sensor))};
+  }
   std::string description() const override { return s_.name + " (" + s_.file + ")"; }
   const Scenario* scenario() const override { return &s_; }
 
@@ -56,7 +58,7 @@ class ScenarioSource final : public FrameSource {
   DeviceRig rig_;
   std::shared_ptr<Scene> scene_;
   std::shared_ptr<SceneGeometry> geometry_;
-  std::unique_ptr<KinectV1> sensor_;
+  std::unique_ptr<Sensor> sensor_;
   std::unique_ptr<StraightWalk> body_;
   mutable tbb::enumerable_thread_specific<std::unique_ptr<RayCaster>> casters_;
 };

@@ -48,7 +48,7 @@ void Render(const RenderArgs& a) {
   std::unique_ptr<tbb::global_control> threads;
   if (a.jobs > 0) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a.jobs);
   auto geometry = std::make_shared<SceneGeometry>(scene);
-  const KinectV1 sensor(rig.kinect, s.seed);
+  const std::unique_ptr<Sensor> sensor = MakeSensor(rig.sensor, s.seed);
   const StraightWalk body(s, *scene, profile.preferred_speed, a.walk);
   TumWriter writer(out.Path(""), {});
   tbb::enumerable_thread_specific<std::unique_ptr<RayCaster>> casters;
@@ -64,15 +64,15 @@ void Render(const RenderArgs& a) {
     if (!caster) caster = std::make_unique<RayCaster>(geometry);
     const double t = a.start + k / rig.rate;
     caster->SetTime(t);
-    const Frame f = sensor.Capture(*caster, body.Camera(rig.mount, t), body.X_WB(t), t, uint64_t(k));
+    const Frame f = sensor->Capture(*caster, body.Camera(rig.mount, t), body.X_WB(t), t, uint64_t(k));
     writer.Write(f);
     if (!a.no_pcd) WriteFramePcd(f.observed, out.Path("cloud/" + TumWriter::Stamp(t) + ".pcd"));
     if (previews.count(k)) {
       char name[64];
       std::snprintf(name, sizeof name, "%04d", k);
-      cv::imwrite(out.Path(std::string("preview/overview_") + name + ".png"), Overview(f, rig.kinect.min_range, rig.kinect.max_range));
+      cv::imwrite(out.Path(std::string("preview/overview_") + name + ".png"), Overview(f, MinRange(rig.sensor), MaxRange(rig.sensor)));
       cv::imwrite(out.Path(std::string("preview/depth_") + name + ".png"),
-                  ColorizeDepth(f.observed.depth, rig.kinect.min_range, rig.kinect.max_range));
+                  ColorizeDepth(f.observed.depth, MinRange(rig.sensor), MaxRange(rig.sensor)));
       cv::imwrite(out.Path(std::string("preview/labels_") + name + ".png"), ColorizeClasses(f.truth.cls));
     }
     progress.Advance();
@@ -89,18 +89,12 @@ void Render(const RenderArgs& a) {
       {"rate_hz", rig.rate},
       {"walk", a.walk},
       {"walker_speed_mps", a.walk ? profile.preferred_speed : 0.0},
-      {"sensor", {{"model", "kinect_v1"},
-                  {"mount", s.device.sensor.mount},
-                  {"height_m", rig.mount.height},
-                  {"pitch_rad", rig.mount.pitch},
-                  {"intrinsics", {{"width", rig.kinect.intrinsics.width}, {"height", rig.kinect.intrinsics.height},
-                                  {"fx", rig.kinect.intrinsics.fx}, {"fy", rig.kinect.intrinsics.fy},
-                                  {"cx", rig.kinect.intrinsics.cx}, {"cy", rig.kinect.intrinsics.cy}}},
-                  {"baseline_m", rig.kinect.baseline},
-                  {"min_range_m", rig.kinect.min_range},
-                  {"max_range_m", rig.kinect.max_range},
-                  {"depth_png_scale", 5000}}},
+      {"sensor", DescribeSensor(rig.sensor)},
   };
+  meta["sensor"].update({{"mount", s.device.sensor.mount},
+                         {"height_m", rig.mount.height},
+                         {"pitch_rad", rig.mount.pitch},
+                         {"depth_png_scale", 5000}});
   WriteFileAtomic(out.Path("metadata.json"), meta.dump(2) + "\n");
   out.Commit();
   if (!a.quiet)

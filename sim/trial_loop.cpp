@@ -9,7 +9,6 @@
 
 #include "scenes/yaml_reader.h"
 #include "sensors/counter_rng.h"
-#include "sensors/kinect_v1.h"
 #include "sim/detection_overlay.h"
 #include "trials/body_probe.h"
 #include "trials/walker_agent.h"
@@ -93,10 +92,14 @@ WalkerSeeds SeedsOf(uint64_t seed, const std::string& scenario_sha, const std::s
   return w;
 }
 
+DeviceMounting MountingOf(const TrialSetup& s) {
+  return {s.mount.height, ChannelsOf(s.sensor), std::string(ModelName(s.sensor))};
+}
+
 std::unique_ptr<Detector> MakeTrialDetector(const TrialSetup& s) {
   std::optional<YamlMap> opts;
   if (s.detector_options) opts.emplace(s.detector_options, s.detector_file, "device.detector_options");
-  return MakeDetector(s.detector, opts ? &*opts : nullptr, {s.mount.height}, s.detector_file);
+  return MakeDetector(s.detector, opts ? &*opts : nullptr, MountingOf(s), s.detector_file);
 }
 
 TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) {
@@ -118,13 +121,13 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
   RayCaster caster(s.geometry);
   BodyProbe probe(caster, ind);
   WalkerAgent agent(ind, *s.scene, start, goal, seeds.person, &probe);
-  std::unique_ptr<KinectV1> sensor;
+  std::unique_ptr<Sensor> sensor;
   std::unique_ptr<Detector> detector;
   std::unique_ptr<Encoder> encoder;
   std::unique_ptr<PerceptionModel> perception;
   const bool device = s.device && s.encoding;
   if (device) {
-    sensor = std::make_unique<KinectV1>(s.kinect, seed);
+    sensor = MakeSensor(s.sensor, seed);
     detector = MakeTrialDetector(s);
     encoder = std::make_unique<Encoder>(*s.encoding);
     PerceptionOptions po = s.perception;
@@ -163,7 +166,7 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
         Detections d = detector->Detect(f.observed);
         out.detection.push_back(Evaluate(d, f.truth, *s.scene, f.observed.intrinsics));
         if (int(rec.snapshots.size()) < s.snapshots && !(d.warning == last_snapshot_warning)) {
-          rec.snapshots.push_back({t, DetectionOverlay(f.observed, d, s.kinect.min_range, s.kinect.max_range), d.warning});
+          rec.snapshots.push_back({t, DetectionOverlay(f.observed, d, MinRange(s.sensor), MaxRange(s.sensor)), d.warning});
           last_snapshot_warning = d.warning;
         }
         const double latency = s.measured_compute_time ? d.total_ms / 1000 : s.compute_time;

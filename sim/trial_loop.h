@@ -18,7 +18,7 @@
 #include "scenes/scenario.h"
 #include "scenes/scene.h"
 #include "sensors/body_mount.h"
-#include "sensors/kinect_options.h"
+#include "sensors/sensor_registry.h"
 #include "sensors/ray_caster.h"
 #include "trials/encoding.h"
 #include "trials/perception.h"
@@ -33,7 +33,7 @@ struct TrialSetup {
   std::shared_ptr<const SceneGeometry> geometry;
   WalkerProfile profile;
   bool device = true;              ///< wear the device (false: the profile's own senses only)
-  KinectOptions kinect;            ///< the sensor as the trial runs it (QVGA by default)
+  SensorOptions sensor;            ///< the sensor as the trial runs it (QVGA Kinect by default)
   BodyMountOptions mount;
   double rate = 10;                ///< Hz the sensor streams at
   /** s from a frame's capture to its warning: the detector's compute time on the device
@@ -75,6 +75,8 @@ WalkerSeeds SeedsOf(uint64_t seed, const std::string& scenario_sha, const std::s
 TrialOutcome RunTrial(const TrialSetup& setup, int index, const WalkerSeeds& seeds);
 
 /// The setup's detector with its options (InputError on bad names or options).
+/// What the detector may know of the trial's device (mount height, sensor channels).
+DeviceMounting MountingOf(const TrialSetup& setup);
 std::unique_ptr<Detector> MakeTrialDetector(const TrialSetup& setup);
 
 }  // namespace etasim

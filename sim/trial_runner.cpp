@@ -26,9 +26,7 @@ TrialPlan MakeTrialPlan(Scenario s, const TrialOverrides& ov) {
   const DeviceRig rig = MakeDeviceRig(s);
   t.mount = rig.mount;
   t.rate = rig.rate;
-  t.kinect = ov.full_resolution ? rig.kinect : rig.kinect.Qvga();
-  t.kinect.render_rgb = false;  // the detectors of the trial read depth, accelerometer and player mask
-  t.kinect.render_ir = false;
+  t.sensor = rig.sensor;  // until the detector is known: ForTrial below
   if (ov.compute_time) t.compute_time = *ov.compute_time;
   t.measured_compute_time = ov.measured_compute_time;
   t.detector = ov.detector.value_or(s.device.detector);
@@ -41,8 +39,12 @@ TrialPlan MakeTrialPlan(Scenario s, const TrialOverrides& ov) {
     // Build the detector once to validate its name and options.
     std::optional<YamlMap> opts;
     if (t.detector_options) opts.emplace(t.detector_options, s.file, "device.detector_options");
-    (void)MakeDetector(t.detector, opts ? &*opts : nullptr, {t.mount.height}, ov.detector ? "--detector" : s.file,
+    (void)MakeDetector(t.detector, opts ? &*opts : nullptr, MountingOf(t), ov.detector ? "--detector" : s.file,
                        ov.detector ? 0 : s.device.detector_line);
+    // Render only what the detector reads (a trial's frames are never written out).
+    t.sensor = ForTrial(rig.sensor, ov.full_resolution, FindDetector(t.detector)->reads);
+  } else {
+    t.sensor = ForTrial(rig.sensor, ov.full_resolution, {});
   }
   auto scene = std::make_shared<Scene>(BuildScene(s));
   t.scene = scene;
@@ -72,7 +74,7 @@ TrialPlan MakeTrialPlan(Scenario s, const TrialOverrides& ov) {
       ThrowInputError(s.file, 0, "walker.start", value);
     }
   }
-  plan.device_name = t.device ? "kinect_v1+" + t.detector + "+" + t.encoding->name() : "none";
+  plan.device_name = t.device ? std::string(ModelName(t.sensor)) + "+" + t.detector + "+" + t.encoding->name() : "none";
   plan.scenario = std::move(s);
   t.scenario = &plan.scenario;
   return plan;
@@ -118,8 +120,8 @@ nlohmann::json ResultsJson(const TrialPlan& plan, const std::vector<TrialOutcome
                       {"walkers", plan.walkers},
                       {"profile", plan.setup.profile.name}};
   if (plan.setup.device)
-    j["device"] = {{"sensor", "kinect_v1"},
-                   {"resolution", {plan.setup.kinect.intrinsics.width, plan.setup.kinect.intrinsics.height}},
+    j["device"] = {{"sensor", ModelName(plan.setup.sensor)},
+                   {"resolution", {IntrinsicsOf(plan.setup.sensor).width, IntrinsicsOf(plan.setup.sensor).height}},
                    {"mount", s.device.sensor.mount},
                    {"detector", plan.setup.detector},
                    {"encoding", plan.setup.encoding->name()},

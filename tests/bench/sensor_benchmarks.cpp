@@ -16,7 +16,7 @@ struct Fixture {
   std::shared_ptr<Scene> scene = std::make_shared<Scene>(BuildScene(s));
   DeviceRig rig = MakeDeviceRig(s);
   RayCaster caster{std::make_shared<SceneGeometry>(scene, 1)};
-  KinectV1 sensor{rig.kinect, s.seed};
+  KinectV1 sensor{std::get<KinectOptions>(rig.sensor), s.seed};
   Eigen::Isometry3d X_WC;
   GeometryBuffer g;
   Fixture() {
@@ -50,7 +50,7 @@ void BM_DepthModel(benchmark::State& state) {
   auto& f = Fixture::Get();
   const CounterRng rng = f.sensor.StreamFor(0, "kinect_v1/depth");
   cv::Mat depth;
-  for (auto _ : state) ApplyKinectDepthModel(f.g, f.scene->materials, f.rig.kinect, rng, depth);
+  for (auto _ : state) ApplyKinectDepthModel(f.g, f.scene->materials, std::get<KinectOptions>(f.rig.sensor), rng, depth);
 }
 BENCHMARK(BM_DepthModel)->Unit(benchmark::kMillisecond);
 

@@ -356,7 +356,7 @@ class FastPlaneOnRenderedFrames : public ::testing::Test {
     uint64_t index = 0;
     for (double t : kTimes) {
       caster.SetTime(t);
-      const Frame f = KinectV1(rig.kinect, 7).Capture(caster, body.Camera(rig.mount, t), body.X_WB(t), t, index++);
+      const Frame f = KinectV1(std::get<KinectOptions>(rig.sensor), 7).Capture(caster, body.Camera(rig.mount, t), body.X_WB(t), t, index++);
       cv::Mat depth = DownsampleDepth(f.observed.depth, 2);
       FillIsolatedHoles(depth);
       clouds_.push_back(ToOrganizedCloud(depth, f.observed.intrinsics.Downsampled(2)));

@@ -1,11 +1,14 @@
 // The detectors on rendered scenarios with known answers, on Kinect frames and on clean ones.
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "detectors/evaluation.h"
 #include "scenes/input_error.h"
 #include "scenes/scenario_loader.h"
 #include "scenes/yaml_reader.h"
 #include "sim/frame_source.h"
+#include "detectors/plane_segmentation.h"
 #include "test_support.h"
 
 namespace etasim {
@@ -138,6 +141,29 @@ TEST(DetectorFactory, BadNamesAndOptionsListWhatIsAllowed) {
   YamlMap range = YamlMap::LoadString("ground_height_min: 1.5\nground_height_max: 1.0\n", "o.yaml");
   EXPECT_TRUE(Contains(InputErrorOf([&] { MakeDetector("plane_segmentation", &range, {}); }),
                        "ground_height_max = 1"));
+}
+
+TEST(DetectorFactory, ReadingAndValidationShareOneRange) {
+  // ground_angle_deg was capped at 60 when read and at 90 when validated; now one declaration.
+  YamlMap steep = YamlMap::LoadString("ground_angle_deg: 70\n", "o.yaml");
+  EXPECT_TRUE(Contains(InputErrorOf([&] { MakeDetector("plane_segmentation", &steep, {}); }),
+                       "o.yaml:1: ground_angle_deg: '70' is out of range (allowed > 0 and <= 60)"));
+  PlaneSegmentationOptions o;
+  o.ground_angle = 70 * std::numbers::pi / 180;
+  EXPECT_THROW(o.Validate(), std::invalid_argument);
+  o.ground_angle = 59 * std::numbers::pi / 180;
+  EXPECT_NO_THROW(o.Validate());
+  // Written back as the user writes it: degrees under the _deg key.
+  EXPECT_NEAR(PlaneSegmentationOptions::Table().Write(o)["ground_angle_deg"].get<double>(), 59.0, 1e-9);
+  EXPECT_TRUE(Contains(PlaneSegmentationOptions::Table().Markdown(), "| `ground_angle_deg` | 9.99811 | deg | allowed > 0 and <= 60 |"));
+}
+
+TEST(DetectorFactory, ADetectorIsRefusedOnASensorWithoutItsChannels) {
+  DeviceMounting stereo_only{1.0, SensorChannels{.stereo = true}, "stereo_camera"};
+  EXPECT_TRUE(Contains(InputErrorOf([&] { MakeDetector("plane_segmentation", nullptr, stereo_only, "s.yaml", 7); }),
+                       "s.yaml:7: detector: 'plane_segmentation' needs depth but the sensor 'stereo_camera' delivers "
+                       "stereo pair"));
+  for (const auto& e : DetectorRegistry()) EXPECT_NE(MakeDetector(e.name, nullptr, {}), nullptr) << e.name;
 }
 
 }  // namespace

@@ -160,13 +160,6 @@ TEST(ScenarioLoader, UnknownKeyInObstacleListsSizeAndBottom) {
   EXPECT_TRUE(Contains(msg, "bottom"));
 }
 
-TEST(ScenarioLoader, UnknownKeyInSensorListsHeightAndPitch) {
-  const std::string msg = ParseError("device:\n  sensor: {mount: belt, hieght: 1.2}\n");
-  EXPECT_TRUE(Contains(msg, "s.yaml:2: device.sensor.hieght: unknown key (allowed: "));
-  EXPECT_TRUE(Contains(msg, "height"));
-  EXPECT_TRUE(Contains(msg, "pitch_deg"));
-}
-
 TEST(ScenarioLoader, WrongType) {
   EXPECT_EQ(ParseError("world:\n  corridor: {length: long}\n"),
             "s.yaml:2: world.corridor.length: 'long' is not a number (allowed 2..500)");

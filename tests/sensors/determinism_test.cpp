@@ -29,7 +29,7 @@ struct DefaultRig {
       const double t = 3.0 + frame * 0.1;
       caster.SetTime(t);
       const StraightWalk body(s, *scene, 0.8, true);
-      f = KinectV1(rig.kinect, seed).Capture(caster, body.Camera(rig.mount, t), body.X_WB(t), t, frame);
+      f = KinectV1(std::get<KinectOptions>(rig.sensor), seed).Capture(caster, body.Camera(rig.mount, t), body.X_WB(t), t, frame);
     });
     return f;
   }

@@ -60,7 +60,7 @@ std::vector<Frame> RenderDefault() {
   tbb::task_arena arena(1);
   arena.execute([&] {
     RayCaster caster(std::make_shared<SceneGeometry>(d.scene, 1));
-    const KinectV1 kinect(d.rig.kinect, d.scenario.seed);
+    const KinectV1 kinect(std::get<KinectOptions>(d.rig.sensor), d.scenario.seed);
     for (int k = 1; k <= 3; ++k) {
       const double t = 3.0 * k;
       caster.SetTime(t);
@@ -167,7 +167,7 @@ TEST(IsaPaths, SplittingPacketsIntoEightsChangesNothing) {
   RayCaster caster(std::make_shared<SceneGeometry>(d.scene, 1));
   caster.SetTime(9.0);
   const MountedCamera cam = d.body.Camera(d.rig.mount, 9.0);
-  const KinectV1 kinect(d.rig.kinect, 1);
+  const KinectV1 kinect(std::get<KinectOptions>(d.rig.sensor), 1);
   test::BufferPair pair;
   caster.set_split_into_8(false);
   RunGeometryPass(caster, kinect.rays(), cam.X_WC, kinect.geometry_options(), pair.reference);

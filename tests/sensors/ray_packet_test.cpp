@@ -59,7 +59,7 @@ TEST_F(PacketChecks, EveryFillSiteWritesEveryLane) {
   const StraightWalk& body = d.body;
   RayCaster caster(std::make_shared<SceneGeometry>(d.scene, 1));
   for (const bool odd_size : {false, true}) {
-    KinectOptions o = rig.kinect;
+    KinectOptions o = std::get<KinectOptions>(rig.sensor);
     if (odd_size)
       o.intrinsics.width = 322, o.intrinsics.height = 242, o.intrinsics.cx = 161,
       o.intrinsics.cy = 121;

@@ -1,0 +1,58 @@
+// The registry of detectors: one line per detector. Adding one: its files (a class with a
+// static Make and an options struct with its Table), and its line here.
+#include <stdexcept>
+
+#include "detectors/detector.h"
+#include "detectors/plane_segmentation.h"
+#include "detectors/ransac_vlaminck.h"
+#include "scenes/input_error.h"
+#include "scenes/yaml_reader.h"
+
+namespace etasim {
+
+const std::vector<DetectorEntry>& DetectorRegistry() {
+  static const std::vector<DetectorEntry> entries = {
+      {"plane_segmentation", {.depth = true}, {.depth = true, .player = true}, &PlaneSegmentation::Make,
+       "seed 000/001: multi-plane segmentation of the depth cloud, ground, walls, stairs, drops, people"},
+      {"ransac_vlaminck", {.depth = true}, {.depth = true}, &RansacVlaminck::Make,
+       "seed 000's baseline (Vlaminck et al.): voxel grid, RANSAC ground and walls, clustering"},
+  };
+  return entries;
+}
+
+const std::vector<std::string>& DetectorNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& e : DetectorRegistry()) n.push_back(e.name);
+    return n;
+  }();
+  return names;
+}
+
+const DetectorEntry* FindDetector(const std::string& name) {
+  for (const auto& e : DetectorRegistry())
+    if (name == e.name) return &e;
+  return nullptr;
+}
+
+std::unique_ptr<Detector> MakeDetector(const std::string& name, YamlMap* options, const DeviceMounting& mounting,
+                                       const std::string& file, int line) {
+  const DetectorEntry* entry = FindDetector(name);
+  if (!entry) {
+    std::string allowed;
+    for (const auto& n : DetectorNames()) allowed += (allowed.empty() ? "" : ", ") + n;
+    ThrowInputError(file, line, "detector", "'" + name + "' is not a detector (allowed: " + allowed + ")");
+  }
+  if (mounting.channels && !mounting.channels->Covers(entry->needs))
+    ThrowInputError(file, line, "detector",
+                    "'" + name + "' needs " + entry->needs.Describe() + " but the sensor '" + mounting.sensor_model +
+                        "' delivers " + mounting.channels->Describe() + " (allowed: a detector for that sensor)");
+  try {
+    return entry->make(options, mounting);
+  } catch (const std::invalid_argument& e) {
+    ThrowInputError(options ? options->file() : file, options ? options->line() : line,
+                    options ? options->path() : "detector", e.what());
+  }
+}
+
+}  // namespace etasim
