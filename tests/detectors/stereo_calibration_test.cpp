@@ -55,6 +55,22 @@ const Calibrated& CalibratedRig(bool misaligned) {
   return *cache[misaligned];
 }
 
+/// The calibration an ideal rig has, without rendering or calibrating: for the tests of files and
+/// of refused input, which need a valid calibration but not a measured one.
+StereoCalibration IdealCalibration(const SyntheticStereoRig& rig) {
+  StereoCalibration c;
+  c.image_size = cv::Size(rig.width, rig.height);
+  c.K1 = (cv::Mat_<double>(3, 3) << rig.fx, 0, rig.cx, 0, rig.fy, rig.cy, 0, 0, 1);
+  c.K2 = c.K1.clone();
+  c.D1 = cv::Mat::zeros(1, 5, CV_64F);
+  c.D2 = c.D1.clone();
+  c.R = cv::Mat(rig.R());
+  c.T = cv::Mat(rig.T());
+  cv::stereoRectify(c.K1, c.D1, c.K2, c.D2, c.image_size, c.R, c.T, c.R1, c.R2, c.P1, c.P2, c.Q,
+                    cv::CALIB_ZERO_DISPARITY, 0.0);
+  return c;
+}
+
 double RelativeError(double value, double truth) {
   return std::abs(value - truth) / truth;
 }
@@ -151,9 +167,9 @@ TEST(StereoCalibration, RectifiedRowsAlign) {
 }
 
 TEST(StereoCalibration, RectifyRefusesOtherImageSizes) {
-  const Calibrated& c = CalibratedRig(false);
+  const StereoCalibration calib = IdealCalibration(SeedRig());
   cv::Mat small(240, 320, CV_8UC1, cv::Scalar(0)), ok(480, 640, CV_8UC1, cv::Scalar(0)), l, r;
-  const std::string msg = InputErrorOf([&] { RectifyStereoPair(c.calib, ok, small, &l, &r); });
+  const std::string msg = InputErrorOf([&] { RectifyStereoPair(calib, ok, small, &l, &r); });
   EXPECT_TRUE(Contains(msg, "right image is 320x240"));
   EXPECT_TRUE(Contains(msg, "640x480"));
 }
@@ -269,6 +285,9 @@ TEST(StereoCalibration, SaveLoadRoundTrip) {
     ASSERT_EQ(a->size(), b->size());
     EXPECT_LE(cv::norm(*a, *b, cv::NORM_INF), 1e-12 * std::max(1.0, cv::norm(*b, cv::NORM_INF)));
   }
+  // A folder that does not exist: an error, and nothing written.
+  EXPECT_THROW(SaveStereoCalibration(s, dir + "/missing/stereo.yml"), std::runtime_error);
+  EXPECT_EQ(test::List(dir), std::vector<std::string>{"stereo.yml"});
   // Overwriting an existing calibration works the same way.
   SaveStereoCalibration(l, path);
   EXPECT_EQ(LoadStereoCalibration(path).Baseline(), l.Baseline());
@@ -279,7 +298,7 @@ std::string EditedCalibration(const std::string& name, const std::string& from,
                               const std::string& to) {
   const std::string dir = test::TempDir("stereo_calibration_bad_" + name);
   const std::string path = dir + "/calib.yml";
-  SaveStereoCalibration(CalibratedRig(false).calib, path);
+  SaveStereoCalibration(IdealCalibration(MisalignedRig()), path);
   std::string text = test::ReadFile(path);
   const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
@@ -310,7 +329,19 @@ TEST(StereoCalibration, BadFilesAreRefusedInOneLine) {
                                           "   data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]\n";
     EXPECT_TRUE(Contains(LoadError(path), path + ": Q: is 3x3 (expected a 4x4 matrix)"));
   }
-  {  // non-finite
+  {  // a non-finite element
+    const std::string path = EditedCalibration("nan_element", "\nT: ", "\nT_old: ");
+    std::ofstream(path, std::ios::app) << "T: !!opencv-matrix\n   rows: 3\n   cols: 1\n   dt: d\n"
+                                          "   data: [ -0.063, .nan, 0. ]\n";
+    EXPECT_TRUE(Contains(LoadError(path), path + ": T: element (1, 0) is not finite"));
+  }
+  {  // not a rotation
+    const std::string path = EditedCalibration("rotation", "\nR: ", "\nR_old: ");
+    std::ofstream(path, std::ios::app) << "R: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+                                          "   data: [ 1., 0., 0., 0., 1., 0., 0., 0., 2. ]\n";
+    EXPECT_TRUE(Contains(LoadError(path), path + ": R: not a rotation"));
+  }
+  {  // a non-finite number
     const std::string path = EditedCalibration("nan", "rms: ", "rms: .nan #");
     EXPECT_TRUE(Contains(LoadError(path), path + ": rms: is not finite"));
   }
