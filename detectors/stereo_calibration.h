@@ -23,7 +23,9 @@ struct ChessboardSpec {
 /// distortion coefficients (1xN, N in 4, 5, 8, 12, 14), x_right = R x_left + T (T in the unit of
 /// ChessboardSpec::square, metres by default), and cv::stereoRectify's rectification (R1, R2
 /// rotate each camera into the common rectified frame, P1, P2 its 3x4 projections, Q the 4x4
-/// disparity-to-depth matrix).
+/// disparity-to-depth matrix). The rectification has CALIB_ZERO_DISPARITY (one principal point,
+/// as OpenCV's stereo_calib sample) and alpha 0: the rectified images are cropped to (nearly) only
+/// valid pixels.
 struct StereoCalibration {
   cv::Size image_size;
   cv::Mat K1, D1, K2, D2;
@@ -36,6 +38,11 @@ struct StereoCalibration {
   double Baseline() const;        ///< |T|
   double RectifiedFocal() const;  ///< P1(0,0), px
 };
+
+/// The board's inner corners in one image (grey or BGR), row by row, sub-pixel; false when the
+/// whole board is not found. What CalibrateStereo uses on every image.
+bool FindChessboard(const cv::Mat& image, const ChessboardSpec& spec,
+                    std::vector<cv::Point2f>* corners);
 
 /// What CalibrateStereo did with its input.
 struct CalibrationReport {

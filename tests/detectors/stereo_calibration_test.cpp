@@ -10,6 +10,7 @@
 #include <fstream>
 #include <numbers>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "detectors/checkerboard_views.h"
@@ -119,15 +120,10 @@ TEST(StereoCalibration, RightCameraRotationRecovered) {
   EXPECT_LT(RelativeError(c.calib.Baseline(), c.rig.baseline), 0.01);
 }
 
-/// The inner corners of the 9x6 board in one image (sub-pixel), or a failed expectation.
+/// The inner corners of the 9x6 board in one image, or a failed expectation.
 std::vector<cv::Point2f> Corners(const cv::Mat& image) {
   std::vector<cv::Point2f> corners;
-  const bool found =
-      cv::findChessboardCorners(image, cv::Size(9, 6), corners, cv::CALIB_CB_ADAPTIVE_THRESH);
-  EXPECT_TRUE(found);
-  if (found)
-    cv::cornerSubPix(image, corners, cv::Size(4, 4), cv::Size(-1, -1),
-                     cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 30, 0.01));
+  EXPECT_TRUE(FindChessboard(image, ChessboardSpec{}, &corners));
   return corners;
 }
 
@@ -220,9 +216,10 @@ TEST(StereoCalibration, RealOpenCvChessboards) {
   const StereoCalibration s = CalibrateStereoFiles(left, right, spec, &report);
   std::printf(
       "opencv-doc pairs: %d of %d used, rms %.4f px (left %.4f, right %.4f), baseline "
-      "%.4f squares, T = (%.4f, %.4f, %.4f), rectified focal %.2f px\n",
+      "%.4f squares, T = (%.4f, %.4f, %.4f), fx %.2f px, rectified focal %.2f px\n",
       report.pairs_used, report.pairs_given, s.rms, report.rms_left, report.rms_right, s.Baseline(),
-      s.T.at<double>(0), s.T.at<double>(1), s.T.at<double>(2), s.RectifiedFocal());
+      s.T.at<double>(0), s.T.at<double>(1), s.T.at<double>(2), s.K1.at<double>(0, 0),
+      s.RectifiedFocal());
   EXPECT_EQ(s.image_size, cv::Size(640, 480));
   EXPECT_GE(report.pairs_used, 10);
   EXPECT_LT(s.rms, 1.0);
@@ -230,6 +227,16 @@ TEST(StereoCalibration, RealOpenCvChessboards) {
   EXPECT_LT(s.T.at<double>(0), 0.0);
   EXPECT_LT(std::abs(s.T.at<double>(1)), 0.1 * s.Baseline());
   EXPECT_LT(std::abs(s.T.at<double>(2)), 0.1 * s.Baseline());
+  // And the rectification lines the real rows up.
+  for (size_t k = 0; k < left.size(); ++k) {
+    cv::Mat l, r;
+    RectifyStereoPair(s, cv::imread(left[k], cv::IMREAD_GRAYSCALE),
+                      cv::imread(right[k], cv::IMREAD_GRAYSCALE), &l, &r);
+    const double rows = MaxRowDifference(l, r);
+    std::printf("  %s: rectified corner rows differ by up to %.3f px\n",
+                fs::path(left[k]).filename().c_str(), rows);
+    EXPECT_LT(rows, 1.0);
+  }
 }
 
 TEST(StereoCalibration, TooFewPairsNamesTheFolderAndFiles) {
