@@ -114,8 +114,8 @@ StereoCalibration Calibrate(const std::vector<cv::Mat>& left, const std::vector<
   // guess, cv::stereoCalibrate refines them jointly with R and T, as OpenCV's stereo_calib sample
   // does (CALIB_USE_INTRINSIC_GUESS). Distortion k1, k2 only: like the sample, tangential terms
   // are held at zero and k3 is fixed, since with a dozen views they trade against the focal
-  // length. Fixing the intrinsics instead (CALIB_FIX_INTRINSIC) tripled the rotation error on
-  // the synthetic rig and moved its rectified focal length by 5 %.
+  // length. Fixing the intrinsics instead (CALIB_FIX_INTRINSIC) raised the rotation error on
+  // the synthetic rig from 0.6 to 2.9 mrad and moved its rectified focal length by 5.6 %.
   const int intrinsic_flags = cv::CALIB_ZERO_TANGENT_DIST | cv::CALIB_FIX_K3;
   std::vector<cv::Mat> rvecs, tvecs;
   rep.rms_left =
