@@ -58,15 +58,14 @@ double MetricOf(const TrialRecord& r, const std::string& key) {
   return m.time;
 }
 
-// Paired mean difference b - a over the same walkers, with a t interval (not clipped at 0:
-// a difference may be negative).
+// Paired mean difference b - a over the same walkers, with its t interval (not clipped at 0:
+// a difference may be negative) and the paired t test.
 nlohmann::json PairedDifference(const std::vector<TrialRecord>& a,
                                 const std::vector<TrialRecord>& b, const std::string& key) {
-  std::vector<double> d;
+  std::vector<double> va, vb;
   for (size_t i = 0; i < std::min(a.size(), b.size()); ++i)
-    d.push_back(MetricOf(b[i], key) - MetricOf(a[i], key));
-  const MeanCi m = Summarise(d, /*non_negative=*/false);
-  return {{"mean", Round(m.mean, 1e4)}, {"ci95", {Round(m.lo, 1e4), Round(m.hi, 1e4)}}};
+    va.push_back(MetricOf(a[i], key)), vb.push_back(MetricOf(b[i], key));
+  return ToJson(PairedT(va, vb));
 }
 
 }  // namespace
@@ -173,6 +172,10 @@ nlohmann::json CompareEncodings(const Scenario& scenario, const EncodingComparis
     for (const auto& oc : outcomes) records.back().push_back(oc.record);
   }
   j["encodings"] = predictions;
+  ArmSummaries arms;
+  for (const auto& e : predictions)
+    if (e.contains("trial")) arms.emplace_back(e["name"].get<std::string>(), e["trial"]["summary"]);
+  j["completion_warning"] = CompletionWarning(arms);
   nlohmann::json paired = nlohmann::json::array();
   for (size_t k = 1; k < records.size(); ++k) {
     nlohmann::json p = {{"a", o.encodings[0]}, {"b", o.encodings[k]}};
@@ -239,6 +242,14 @@ std::string RenderComparisonHtml(const nlohmann::json& j) {
            Fmt(d["max"].get<double>(), 2);
   });
   if (!encs.empty() && encs[0].contains("trial")) {
+    // Completion first: the other rows compare walks only as far as the arms completed alike.
+    for (const auto& [key, label] : CompletionRows())
+      row(
+          std::string(label) + " (% of walkers, Wilson 95%)",
+          [&](const nlohmann::json& e) {
+            return Esc(ProportionText(e["trial"]["summary"]["completion"], key));
+          },
+          true);
     for (const auto& m : kMetrics)
       row(
           std::string(m.label) + " (" + m.unit + ")",
@@ -248,29 +259,32 @@ std::string RenderComparisonHtml(const nlohmann::json& j) {
                    ", " + Fmt(s["ci95"][1].get<double>(), 2) + "]";
           },
           true);
-    row(
-        "reached goal",
-        [](const nlohmann::json& e) {
-          return Fmt(100 * e["trial"]["summary"]["reached_goal"].get<double>(), 0) + "%";
-        },
-        true);
   }
   h += "</table>";
+  if (j.contains("completion_warning") && !j["completion_warning"].get<std::string>().empty())
+    h += "<p style=\"color:#b00\"><b>" + Esc(j["completion_warning"].get<std::string>()) +
+         "</b></p>";
+  for (const auto& e : encs)
+    if (e.contains("trial") && !TurnBackReasonsText(e["trial"]["summary"]).empty())
+      h += "<p>" + Esc(e["name"].get<std::string>()) + ": " +
+           Esc(TurnBackReasonsText(e["trial"]["summary"])) + "</p>";
   if (j.contains("profile"))
     h += "<p>Closed loop: scenario " + Esc(j["scenario"].get<std::string>()) + ", " +
          std::to_string(j["walkers"].get<int>()) + " walkers (" +
          Esc(j["profile"].get<std::string>()) +
          ") per encoding, the same people with each (95% intervals).</p>";
   if (j.contains("paired") && !j["paired"].empty()) {
-    h += "<h2>Paired differences (same walkers, b - a, 95% interval)</h2><table><tr><th class=l>a</th><th class=l>b</th>";
+    h += "<h2>Paired differences (same walkers, b - a, 95% interval, paired t test "
+         "p)</h2><table><tr><th class=l>a</th><th class=l>b</th>";
     for (const auto& m : kMetrics) h += "<th>" + Esc(m.label) + "</th>";
     h += "</tr>";
     for (const auto& p : j["paired"]) {
       h += "<tr><td class=l>" + Esc(p["a"].get<std::string>()) + "</td><td class=l>" + Esc(p["b"].get<std::string>()) + "</td>";
       for (const auto& m : kMetrics) {
         const auto& d = p[m.key];
-        h += "<td>" + Fmt(d["mean"].get<double>(), 2) + " [" + Fmt(d["ci95"][0].get<double>(), 2) + ", " +
-             Fmt(d["ci95"][1].get<double>(), 2) + "]</td>";
+        h += "<td>" + Fmt(d["mean"].get<double>(), 2) + " [" + Fmt(d["ci95"][0].get<double>(), 2) +
+             ", " + Fmt(d["ci95"][1].get<double>(), 2) + "]" +
+             (d["p"].is_number() ? ", " + PValueText(d["p"]) : std::string()) + "</td>";
       }
       h += "</tr>";
     }

@@ -32,7 +32,8 @@ struct EncodingComparisonOptions {
 nlohmann::json PredictEncoding(const std::string& name_or_path);
 
 /// The whole comparison: {"scenario", "profile", "seed", "walkers", "encodings": [prediction
-/// + "trial": results summary], "paired": [{"a", "b", metric: {mean, ci95}} of b - a]}.
+/// + "trial": results summary], "paired": [{"a", "b", metric: {mean, ci95, t, p, dof, n}} of
+/// b - a, paired t test], "completion_warning": CompletionWarning of the arms or ""}.
 /// Every encoding is loaded and validated before any trial runs.
 nlohmann::json CompareEncodings(const Scenario& scenario, const EncodingComparisonOptions& options,
                                 Progress* progress);

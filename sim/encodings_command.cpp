@@ -10,6 +10,7 @@
 #include "sim/output_dir.h"
 #include "sim/progress.h"
 #include "trials/encoding.h"
+#include "trials/trial_summary.h"
 
 namespace etasim {
 namespace {
@@ -99,6 +100,13 @@ void PrintComparison(const nlohmann::json& j) {
     std::snprintf(title, sizeof title, "closed loop: %s, %d walkers",
                   j["scenario"].get<std::string>().c_str(), j["walkers"].get<int>());
     header(title);
+    // Completion first: the other rows compare walks only as far as the arms completed alike.
+    for (const auto& [key, label] : CompletionRows()) {
+      std::printf("%-30s", label);
+      for (const auto& e : encs)
+        std::printf(" %22s", ProportionText(e["trial"]["summary"]["completion"], key).c_str());
+      std::printf("\n");
+    }
     const std::pair<const char*, const char*> metrics[] = {{"collisions", "collisions /walker"},
                                                            {"head_collisions", "  of them head"},
                                                            {"falls", "falls /walker"},
@@ -117,14 +125,23 @@ void PrintComparison(const nlohmann::json& j) {
       }
       std::printf("\n");
     }
+    for (const auto& e : encs) {
+      const std::string why = TurnBackReasonsText(e["trial"]["summary"]);
+      if (!why.empty()) std::printf("%s: %s\n", e["name"].get<std::string>().c_str(), why.c_str());
+    }
     for (const auto& p : j["paired"]) {
       const auto& c = p["collisions"];
+      const auto& v = p["walking_speed"];
       std::printf(
-          "paired, same walkers: %s - %s collisions %+.2f [%+.2f, %+.2f], speed %+.3f m/s\n",
+          "paired, same walkers: %s - %s collisions %+.2f [%+.2f, %+.2f] %s, speed %+.3f m/s "
+          "[%+.3f, %+.3f] %s\n",
           p["b"].get<std::string>().c_str(), p["a"].get<std::string>().c_str(),
           c["mean"].get<double>(), c["ci95"][0].get<double>(), c["ci95"][1].get<double>(),
-          p["walking_speed"]["mean"].get<double>());
+          PValueText(c["p"]).c_str(), v["mean"].get<double>(), v["ci95"][0].get<double>(),
+          v["ci95"][1].get<double>(), PValueText(v["p"]).c_str());
     }
+    if (j.contains("completion_warning") && !j["completion_warning"].get<std::string>().empty())
+      std::printf("%s\n", j["completion_warning"].get<std::string>().c_str());
   }
 }
 

@@ -77,6 +77,32 @@ std::string MeanCiText(const nlohmann::json& m, int decimals) {
          ", " + Fmt(m["ci95"][1].get<double>(), decimals) + "]";
 }
 
+// "100% / 0%": reached goal / turned back of an arm, the columns every table here shows.
+std::string CompletionCells(const Arm& a) {
+  const auto& c = a.summary["completion"];
+  return Printf("%.0f%% / %.0f%%", 100 * c["reached_goal"]["fraction"].get<double>(),
+                100 * c["turned_back"]["fraction"].get<double>());
+}
+
+// The warning and the turn-back reasons under a comparison of `arms`, as printed lines.
+std::string CompletionNotes(const std::vector<const Arm*>& arms) {
+  ArmSummaries s;
+  for (const Arm* a : arms) s.emplace_back(a->c.label, a->summary);
+  std::string out;
+  const std::string warning = CompletionWarning(s);
+  if (!warning.empty()) out += "  " + warning + "\n";
+  for (const Arm* a : arms)
+    if (const std::string why = TurnBackReasonsText(a->summary); !why.empty())
+      out += "  " + a->c.label + ": " + why + "\n";
+  return out;
+}
+
+std::vector<double> MetricValues(const Arm& a, double TrialMetrics::*metric) {
+  std::vector<double> v;
+  for (const auto& r : a.records) v.push_back(r.metrics.*metric);
+  return v;
+}
+
 std::string MinSec(double s) {
   const int t = int(std::lround(s));
   return Printf("%d:%02d", t / 60, t % 60);
@@ -90,19 +116,20 @@ nlohmann::json Seed003(int walkers, Progress* p, std::string& out) {
        "avoidance than the white cane (so the cane: ~0.37 m/s, ~55%)"}};
   out += "\nSeed 003 section V (replicated): 30 m path, " + std::to_string(walkers) +
          " walkers per cell\n";
-  out += Printf("%-10s %-30s %-22s %-12s %s\n", "obstacles", "aid", "speed m/s [95% CI]", "avoided",
-                "collisions/walker");
+  out += Printf("%-10s %-30s %-22s %-12s %-22s %s\n", "obstacles", "aid", "speed m/s [95% CI]",
+                "avoided", "collisions/walker", "reached goal / turned back");
   for (int n : {0, 2, 5}) {
     const std::string file = "scenarios/seed003_path/obstacles_" + std::to_string(n) + ".yaml";
+    std::vector<Arm> arms;
     for (const auto& c :
          {Condition{"white cane (vi_cane_only)", file, "vi_cane_only", false},
           Condition{"belt + cane (trained_vi_user)", file, "trained_vi_user", true}}) {
-      const Arm a = Run(c, walkers, p);
+      const Arm& a = arms.emplace_back(Run(c, walkers, p));
       const double av = AvoidanceRate(a);
-      out += Printf("%-10d %-30s %-22s %-12s %s\n", n, c.label.c_str(),
+      out += Printf("%-10d %-30s %-22s %-12s %-22s %s\n", n, c.label.c_str(),
                     MeanCiText(a.summary["walking_speed"], 2).c_str(),
                     std::isfinite(av) ? Printf("%.0f%%", 100 * av).c_str() : "-",
-                    MeanCiText(a.summary["collisions"], 2).c_str());
+                    MeanCiText(a.summary["collisions"], 2).c_str(), CompletionCells(a).c_str());
       j["cells"].push_back(
           {{"obstacles", n},
            {"aid", c.label},
@@ -112,8 +139,18 @@ nlohmann::json Seed003(int walkers, Progress* p, std::string& out) {
            {"collisions", a.summary["collisions"]},
            {"avoidance",
             std::isfinite(av) ? nlohmann::json(std::round(av * 1e4) / 1e4) : nlohmann::json()},
-           {"reached_goal", a.summary["reached_goal"]}});
+           {"reached_goal", a.summary["reached_goal"]},
+           {"completion", a.summary["completion"]}});
     }
+    // Cane and belt users are different profiles (different people): Welch's test, not paired.
+    const DifferenceTest speed = WelchT(MetricValues(arms[0], &TrialMetrics::walking_speed),
+                                        MetricValues(arms[1], &TrialMetrics::walking_speed));
+    out += Printf("  belt - cane speed %+.2f m/s [%+.2f, %+.2f], Welch %s\n", speed.mean, speed.lo,
+                  speed.hi, PValueText(ToJson(speed)["p"]).c_str());
+    out += CompletionNotes({&arms[0], &arms[1]});
+    j["welch_speed_belt_minus_cane"].push_back({{"obstacles", n}, {"difference", ToJson(speed)}});
+    j["completion_warnings"].push_back(CompletionWarning(
+        {{arms[0].c.label, arms[0].summary}, {arms[1].c.label, arms[1].summary}}));
   }
   out +=
       "Seed 003: belt 0.6 m/s, ~95% avoided; cane ~0.37 m/s and ~55% (derived from its +63% / "
@@ -130,32 +167,41 @@ nlohmann::json Seed004(int walkers, Progress* p, std::string& out) {
                         {"walker_cane_obstacles", "1:53, 0 hits"}}}};
   out += "\nSeed 004 Table II (replicated): blindfolded sighted walkers, 30 m hallway, " +
          std::to_string(walkers) + " per cell\n";
-  out += Printf("%-34s %-20s %-10s %-22s %-10s %s\n", "aid", "environment", "avg time",
-                "time s [95% CI]", "avg hits", "seed 004");
+  out += Printf("%-34s %-20s %-10s %-22s %-10s %-14s %s\n", "aid", "environment", "avg time",
+                "time s [95% CI]", "avg hits", "seed 004", "reached goal / turned back");
   const std::pair<const char*, const char*> envs[] = {{"empty", "Empty Hallway"},
                                                       {"obstacles", "Hallway w/ Obstacles"}};
   const std::map<std::string, std::string> seed = {{"1empty", "2:47, 5"},
                                                    {"1obstacles", "3:37, 2"},
                                                    {"0empty", "3:02, 3"},
                                                    {"0obstacles", "1:53, 0"}};
+  std::vector<Arm> arms;  // device and environment in the printed order
   for (bool device : {true, false})
     for (const auto& [env, label] : envs) {
       const std::string file = std::string("scenarios/seed004_table2/hallway_") + env + ".yaml";
       const Condition c{device ? "Smart Walker (walker_handles)" : "Walker/Cane", file,
                         "blindfolded_sighted", device};
-      const Arm a = Run(c, walkers, p);
+      const Arm& a = arms.emplace_back(Run(c, walkers, p));
       const double t = a.summary["time"]["mean"].get<double>();
-      out += Printf("%-34s %-20s %-10s %-22s %-10s %s\n", c.label.c_str(), label, MinSec(t).c_str(),
-                    MeanCiText(a.summary["time"], 0).c_str(),
+      out += Printf("%-34s %-20s %-10s %-22s %-10s %-14s %s\n", c.label.c_str(), label,
+                    MinSec(t).c_str(), MeanCiText(a.summary["time"], 0).c_str(),
                     Fmt(a.summary["collisions"]["mean"].get<double>(), 1).c_str(),
-                    seed.at(std::to_string(device) + env).c_str());
+                    seed.at(std::to_string(device) + env).c_str(), CompletionCells(a).c_str());
       j["cells"].push_back({{"aid", c.label},
                             {"environment", label},
                             {"device", device},
                             {"time", a.summary["time"]},
                             {"hits", a.summary["collisions"]},
-                            {"reached_goal", a.summary["reached_goal"]}});
+                            {"reached_goal", a.summary["reached_goal"]},
+                            {"completion", a.summary["completion"]}});
     }
+  // The seed compares the aids within each environment: smart walker (arms 0, 1) vs walker and
+  // cane (arms 2, 3).
+  for (size_t e = 0; e < 2; ++e) {
+    out += CompletionNotes({&arms[e], &arms[e + 2]});
+    j["completion_warnings"].push_back(CompletionWarning(
+        {{arms[e].c.label, arms[e].summary}, {arms[e + 2].c.label, arms[e + 2].summary}}));
+  }
   return j;
 }
 
@@ -163,10 +209,9 @@ nlohmann::json Seed002(int walkers, Progress* p, std::string& out) {
   const std::string file = "scenarios/seed002_path/stairs_and_obstacles.yaml";
   const Arm cane = Run({"cane", file, "blindfolded_sighted", false}, walkers, p);
   const Arm both = Run({"cane + system (voice)", file, "blindfolded_sighted", true}, walkers, p);
-  std::vector<double> d;
-  for (size_t i = 0; i < std::min(cane.records.size(), both.records.size()); ++i)
-    d.push_back(both.records[i].metrics.time - cane.records[i].metrics.time);
-  const MeanCi diff = Summarise(d, /*non_negative=*/false);
+  // The same walkers with both aids: the paired t test the seed used.
+  const DifferenceTest diff =
+      PairedT(MetricValues(cane, &TrialMetrics::time), MetricValues(both, &TrialMetrics::time));
   nlohmann::json j = {
       {"title",
        "seed 002 section 3.9: cane vs cane + system, stairs up and down, static and moving "
@@ -176,27 +221,30 @@ nlohmann::json Seed002(int walkers, Progress* p, std::string& out) {
       {"cane",
        {{"time", cane.summary["time"]},
         {"collisions", cane.summary["collisions"]},
-        {"falls", cane.summary["falls"]}}},
+        {"falls", cane.summary["falls"]},
+        {"completion", cane.summary["completion"]}}},
       {"cane_and_system",
        {{"time", both.summary["time"]},
         {"collisions", both.summary["collisions"]},
-        {"falls", both.summary["falls"]}}},
-      {"paired_time_difference_s",
-       {{"mean", std::round(diff.mean * 100) / 100},
-        {"ci95", {std::round(diff.lo * 100) / 100, std::round(diff.hi * 100) / 100}}}}};
+        {"falls", both.summary["falls"]},
+        {"completion", both.summary["completion"]}}},
+      {"paired_time_difference_s", ToJson(diff)},
+      {"completion_warning",
+       CompletionWarning({{cane.c.label, cane.summary}, {both.c.label, both.summary}})}};
   out +=
       "\nSeed 002 section 3.9 (replicated): blindfolded walkers, stairs up and down, obstacles, a "
       "person; " +
       std::to_string(walkers) + " walkers\n";
-  out += Printf("%-24s %-24s %-22s %s\n", "aid", "time s [95% CI]", "collisions/walker",
-                "falls/walker");
+  out += Printf("%-24s %-24s %-22s %-22s %s\n", "aid", "time s [95% CI]", "collisions/walker",
+                "falls/walker", "reached goal / turned back");
   for (const Arm* a : {&cane, &both})
-    out += Printf("%-24s %-24s %-22s %s\n", a->c.label.c_str(),
+    out += Printf("%-24s %-24s %-22s %-22s %s\n", a->c.label.c_str(),
                   MeanCiText(a->summary["time"], 1).c_str(),
                   MeanCiText(a->summary["collisions"], 2).c_str(),
-                  MeanCiText(a->summary["falls"], 2).c_str());
-  out += Printf("paired (same walkers): system - cane time %+.1f s [%+.1f, %+.1f]\n", diff.mean,
-                diff.lo, diff.hi);
+                  MeanCiText(a->summary["falls"], 2).c_str(), CompletionCells(*a).c_str());
+  out += Printf("paired (same walkers): system - cane time %+.1f s [%+.1f, %+.1f], paired t %s\n",
+                diff.mean, diff.lo, diff.hi, PValueText(ToJson(diff)["p"]).c_str());
+  out += CompletionNotes({&cane, &both});
   out += "Seed 002: 176.5 s vs 164.4 s (-12.1 s, -7%), paired t-test p = 0.0015.\n";
   return j;
 }

@@ -12,6 +12,7 @@
 #include "scenes/semantic_class.h"
 #include "sim/html_text.h"
 #include "sim/output_dir.h"
+#include "trials/trial_summary.h"
 
 namespace etasim {
 namespace {
@@ -198,8 +199,32 @@ void RenderSummary(const nlohmann::json& results, std::string& out) {
       known.push_back(m.key);
       if (summary->contains(m.key)) row(m.key, m.label, m.unit, m.decimals, 1.0);
     }
-    known.push_back("reached_goal");
-    if (summary->contains("reached_goal")) {
+    known.insert(known.end(), {"reached_goal", "turned_back", "completion"});
+    const nlohmann::json* completion =
+        summary->contains("completion") && (*summary)["completion"].is_object()
+            ? &(*summary)["completion"]
+            : nullptr;
+    if (completion) {
+      // Every outcome with its Wilson interval (trials/trial_summary.h CompletionJson).
+      for (const auto& [key, label] : CompletionRows())
+        if (completion->contains(key) && (*completion)[key].is_object()) {
+          const auto& c = (*completion)[key];
+          std::string ci = "\u2013";
+          if (c.contains("ci95") && c["ci95"].is_array() && c["ci95"].size() == 2 &&
+              c["ci95"][0].is_number() && c["ci95"][1].is_number())
+            ci = Fmt(100 * c["ci95"][0].get<double>(), 0) + " \u2013 " +
+                 Fmt(100 * c["ci95"][1].get<double>(), 0);
+          const std::string value = c.contains("fraction") && c["fraction"].is_number()
+                                        ? Fmt(100 * c["fraction"].get<double>(), 0)
+                                        : std::string("\u2013");
+          const std::string count =
+              c.contains("count") && c.contains("n")
+                  ? " (" + JsonScalar(c["count"]) + " of " + JsonScalar(c["n"]) + ")"
+                  : "";
+          out += "<tr><td class=\"l\">" + Esc(label) + "</td><td>" + value + "</td><td>" + ci +
+                 "</td><td class=\"l\">% of walkers" + count + ", Wilson</td></tr>\n";
+        }
+    } else if (summary->contains("reached_goal")) {
       const auto& g = (*summary)["reached_goal"];
       const bool fraction = g.is_number() || (g.is_object() && g.contains("mean"));
       row("reached_goal", "reached the goal", fraction ? "% of walkers" : "", 0,
@@ -208,6 +233,16 @@ void RenderSummary(const nlohmann::json& results, std::string& out) {
     for (const auto& [key, value] : summary->items())
       if (std::find(known.begin(), known.end(), key) == known.end()) row(key, key, "", 3, 1.0);
     out += "</table>\n";
+    // Why walkers turned back, in the walkers' own words (trials/walker_agent.h).
+    if (completion && completion->contains("turn_back_reasons") &&
+        (*completion)["turn_back_reasons"].is_array() &&
+        !(*completion)["turn_back_reasons"].empty()) {
+      out += "<p>Turned back:</p><ul>\n";
+      for (const auto& r : (*completion)["turn_back_reasons"])
+        out += "<li>" + JsonScalar(r.value("walkers", nlohmann::json())) +
+               " walker(s): " + JsonScalar(r.value("reason", nlohmann::json())) + "</li>\n";
+      out += "</ul>\n";
+    }
   }
 
   // Everything else in results.json, flattened to dotted keys.
@@ -849,7 +884,7 @@ void RenderWalkerTable(const ReportInput& in, std::string& out) {
   out +=
       "<table class=\"walkers\"><tr><th>walker</th><th>seed</th><th class=\"l\">profile</th>"
       "<th>preferred m/s</th><th>time s</th><th>speed m/s</th><th>PPWS %</th>"
-      "<th>collisions (head)</th><th>falls</th><th>near misses</th><th>reached goal</th>"
+      "<th>collisions (head)</th><th>falls</th><th>near misses</th><th class=\"l\">outcome</th>"
       "</tr>\n";
   for (size_t w = 0; w < in.trials.size(); ++w) {
     const auto& r = in.trials[w];
@@ -863,8 +898,12 @@ void RenderWalkerTable(const ReportInput& in, std::string& out) {
     out += "<td class=\"l\">" + Esc(r.profile) + "</td>";
     out += "<td>" + Fmt(r.preferred_speed, 2) + "</td><td>" + Fmt(m.time, 1) + "</td><td>" +
            Fmt(m.walking_speed, 2) + "</td><td>" + Fmt(m.ppws, 0) + "</td>";
-    out += Printf("<td>%d (%d)</td><td>%d</td><td>%d</td><td>%s</td></tr>\n", m.collisions,
-                  m.head_collisions, m.falls, m.near_misses, m.reached_goal ? "yes" : "no");
+    std::string why;  // the turn-back reason, as a tooltip
+    for (const auto& e : r.events)
+      if (e.type == Type::kTurnedBack && !e.what.empty()) why = " title=\"" + Esc(e.what) + "\"";
+    out += Printf("<td>%d (%d)</td><td>%d</td><td>%d</td><td class=\"l\"%s>%s</td></tr>\n",
+                  m.collisions, m.head_collisions, m.falls, m.near_misses, why.c_str(),
+                  CompletionRows()[size_t(OutcomeOf(r))].second);
   }
   out += "</table>\n";
 }

@@ -4,4 +4,4 @@ add_library(etasim_trials STATIC ${ETASIM_TRIAL_SOURCES})
 add_library(etasim::trials ALIAS etasim_trials)
 target_link_libraries(etasim_trials
   PUBLIC etasim::detectors etasim::sensors etasim::scenes
-  PRIVATE etasim::warnings TBB::tbb)
+  PRIVATE etasim::warnings TBB::tbb Boost::headers)

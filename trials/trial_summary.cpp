@@ -2,44 +2,135 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
 
 namespace etasim {
 namespace {
-
-// Two-sided 95 % Student t quantiles for 1..30 degrees of freedom; 1.96 beyond.
-double T95(int dof) {
-  static const double t[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                             2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
-                             2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
-  return dof >= 1 && dof <= 30 ? t[dof - 1] : 1.96;
-}
 
 double R(double v, double step = 1e-4) {
   const double inv = std::round(1.0 / step);
   return std::round(v * inv) / inv;
 }
 
+// A rounded number, or null where it is undefined (NaN) or infinite: JSON has neither.
+nlohmann::json RoundedOrNull(double v, double step = 1e-4) {
+  return std::isfinite(v) ? nlohmann::json(R(v, step)) : nlohmann::json();
+}
+
 }  // namespace
 
-MeanCi Summarise(const std::vector<double>& v, bool non_negative) {
-  MeanCi m;
-  m.n = int(v.size());
-  if (v.empty()) return m;
-  for (double x : v) m.mean += x;
-  m.mean /= m.n;
-  if (m.n > 1) {
-    double ss = 0;
-    for (double x : v) ss += (x - m.mean) * (x - m.mean);
-    m.sd = std::sqrt(ss / (m.n - 1));
-  }
-  const double half = m.n > 1 ? T95(m.n - 1) * m.sd / std::sqrt(double(m.n)) : 0.0;
+MeanInterval Summarise(const std::vector<double>& v, bool non_negative) {
+  MeanInterval m = StudentT95(v);
   // Every trial metric is non-negative: the interval is clipped there (counts of a few rare
   // events would otherwise show impossible negative bounds).
-  m.lo = non_negative ? std::max(0.0, m.mean - half) : m.mean - half, m.hi = m.mean + half;
+  if (non_negative) m.lo = std::max(0.0, m.lo);
   return m;
 }
 
-nlohmann::json ToJson(const MeanCi& m) { return {{"mean", R(m.mean)}, {"ci95", {R(m.lo), R(m.hi)}}, {"sd", R(m.sd)}, {"n", m.n}}; }
+nlohmann::json ToJson(const MeanInterval& m) {
+  return {{"mean", R(m.mean)}, {"ci95", {R(m.lo), R(m.hi)}}, {"sd", R(m.sd)}, {"n", m.n}};
+}
+
+nlohmann::json ToJson(const ProportionInterval& p) {
+  return {{"fraction", R(p.p)}, {"ci95", {R(p.lo), R(p.hi)}}, {"count", p.successes}, {"n", p.n}};
+}
+
+nlohmann::json ToJson(const DifferenceTest& d) {
+  return {{"mean", R(d.mean)},       {"ci95", {R(d.lo), R(d.hi)}},
+          {"t", RoundedOrNull(d.t)}, {"p", RoundedOrNull(d.p, 1e-6)},
+          {"dof", R(d.dof, 1e-3)},   {"n", d.n}};
+}
+
+TrialOutcomeKind OutcomeOf(const TrialRecord& r) {
+  if (r.metrics.reached_goal) return TrialOutcomeKind::kReachedGoal;
+  if (r.metrics.turned_back) return TrialOutcomeKind::kTurnedBack;
+  if (r.metrics.falls > 0) return TrialOutcomeKind::kFell;  // a fall ends the trial
+  return TrialOutcomeKind::kTimedOut;  // none of the others: the time limit (a kTimeout event)
+}
+
+const std::vector<std::pair<const char*, const char*>>& CompletionRows() {
+  static const std::vector<std::pair<const char*, const char*>> rows = {
+      {"reached_goal", "reached goal"},
+      {"turned_back", "turned back"},
+      {"fell", "fell"},
+      {"timed_out", "timed out"}};
+  return rows;
+}
+
+nlohmann::json CompletionJson(const std::vector<TrialRecord>& records) {
+  int count[4] = {0, 0, 0, 0};
+  std::map<std::string, int> reasons;
+  for (const auto& r : records) {
+    const TrialOutcomeKind k = OutcomeOf(r);
+    ++count[int(k)];
+    if (k != TrialOutcomeKind::kTurnedBack) continue;
+    std::string why = "no reason recorded";
+    for (const auto& e : r.events)
+      if (e.type == TrialEvent::Type::kTurnedBack && !e.what.empty()) why = e.what;
+    ++reasons[why];
+  }
+  const int n = int(records.size());
+  nlohmann::json j;
+  for (size_t k = 0; k < CompletionRows().size(); ++k)
+    j[CompletionRows()[k].first] = ToJson(Wilson95(count[k], n));
+  std::vector<std::pair<std::string, int>> sorted(reasons.begin(), reasons.end());
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  j["turn_back_reasons"] = nlohmann::json::array();
+  for (const auto& [why, walkers] : sorted)
+    j["turn_back_reasons"].push_back({{"reason", why}, {"walkers", walkers}});
+  return j;
+}
+
+std::string ProportionText(const nlohmann::json& completion, const char* key) {
+  if (!completion.is_object() || !completion.contains(key)) return "-";
+  const auto& p = completion[key];
+  char b[64];
+  std::snprintf(b, sizeof b, "%.0f%% [%.0f, %.0f]", 100 * p["fraction"].get<double>(),
+                100 * p["ci95"][0].get<double>(), 100 * p["ci95"][1].get<double>());
+  return b;
+}
+
+std::string PValueText(const nlohmann::json& p) {
+  if (!p.is_number()) return "";
+  const double v = p.get<double>();
+  if (v < 0.001) return "p < 0.001";
+  char b[32];
+  std::snprintf(b, sizeof b, "p = %.3f", v);
+  return b;
+}
+
+std::string CompletionWarning(const ArmSummaries& arms) {
+  if (arms.size() < 2) return "";
+  std::string differs;
+  for (const auto& [key, label] : CompletionRows()) {
+    double lo = 1, hi = 0;
+    for (const auto& [name, s] : arms) {
+      if (!s.contains("completion")) return "";  // an old results.json: nothing to compare
+      const double f = s["completion"][key]["fraction"].get<double>();
+      lo = std::min(lo, f), hi = std::max(hi, f);
+    }
+    if (hi - lo <= kCompletionTolerance + 1e-9) continue;
+    differs += differs.empty() ? "" : "; ";
+    differs += std::string(label) + ":";
+    for (const auto& [name, s] : arms)
+      differs += " " + name + " " + ProportionText(s["completion"], key);
+  }
+  if (differs.empty()) return "";
+  return "warning: the arms differ in completion by more than " +
+         std::to_string(int(100 * kCompletionTolerance)) + " points (" + differs +
+         "); their other rows compare different walks";
+}
+
+std::string TurnBackReasonsText(const nlohmann::json& summary) {
+  if (!summary.contains("completion")) return "";
+  std::string out;
+  for (const auto& r : summary["completion"]["turn_back_reasons"])
+    out += (out.empty() ? "" : "; ") + std::to_string(r["walkers"].get<int>()) +
+           " turned back: " + r["reason"].get<std::string>();
+  return out;
+}
 
 nlohmann::json SummaryJson(const std::vector<TrialRecord>& records) {
   nlohmann::json j;
@@ -60,12 +151,11 @@ nlohmann::json SummaryJson(const std::vector<TrialRecord>& records) {
   add("ppws", [](const TrialMetrics& m) { return m.ppws; });
   add("time", [](const TrialMetrics& m) { return m.time; });
   add("path_efficiency", [](const TrialMetrics& m) { return m.path_efficiency; });
-  int reached = 0;
-  for (const auto& r : records) reached += r.metrics.reached_goal;
-  j["reached_goal"] = records.empty() ? 0.0 : R(double(reached) / double(records.size()));
-  int turned = 0;
-  for (const auto& r : records) turned += r.metrics.turned_back;
-  j["turned_back"] = records.empty() ? 0.0 : R(double(turned) / double(records.size()));
+  // The plain fractions stay (results.json contract, docs/ARCHITECTURE.md §7); "completion"
+  // has them with their intervals, the other outcomes and why walkers turned back.
+  j["completion"] = CompletionJson(records);
+  j["reached_goal"] = j["completion"]["reached_goal"]["fraction"];
+  j["turned_back"] = j["completion"]["turned_back"]["fraction"];
   return j;
 }
 
@@ -76,6 +166,7 @@ nlohmann::json TrialJson(const TrialRecord& r) {
                       {"device_seed", r.device_seed},
                       {"profile", r.profile},
                       {"preferred_speed", R(r.preferred_speed)},
+                      {"outcome", CompletionRows()[size_t(OutcomeOf(r))].first},
                       {"metrics",
                        {{"collisions", m.collisions},
                         {"head_collisions", m.head_collisions},
@@ -94,8 +185,12 @@ nlohmann::json TrialJson(const TrialRecord& r) {
                         {"turned_back", m.turned_back}}}};
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : r.events)
-    ev.push_back({{"t", R(e.t, 1e-3)}, {"type", ToString(e.type)}, {"x", R(e.x, 1e-3)}, {"y", R(e.y, 1e-3)},
-                  {"instance", e.instance}, {"what", e.what}});
+    ev.push_back({{"t", R(e.t, 1e-3)},
+                  {"type", ToString(e.type)},
+                  {"x", R(e.x, 1e-3)},
+                  {"y", R(e.y, 1e-3)},
+                  {"instance", e.instance},
+                  {"what", e.what}});
   j["events"] = ev;
   nlohmann::json path = nlohmann::json::array();
   double next = 0;

@@ -1,28 +1,68 @@
 #pragma once
-// Statistics over walkers: means with 95 % confidence intervals (Student t), the form the
-// results.json contract reports every metric in (docs/ARCHITECTURE.md §7).
+// Statistics over walkers: means with 95 % confidence intervals (Student t), completion
+// proportions with Wilson intervals (trials/statistics.h), the form the results.json contract
+// reports every metric in (docs/ARCHITECTURE.md §7), and the completion rows and warnings every
+// comparison table shows.
 
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "trials/statistics.h"
 #include "trials/trial_record.h"
 
 namespace etasim {
 
-struct MeanCi {
-  int n = 0;
-  double mean = 0, sd = 0, lo = 0, hi = 0;  ///< 95 % CI of the mean; lo = hi = mean for n < 2
-};
-
 /// Mean, sd and Student-t 95 % interval, clipped at 0 when `non_negative` (trial metrics are;
 /// differences between two devices are not).
-MeanCi Summarise(const std::vector<double>& values, bool non_negative = true);
-nlohmann::json ToJson(const MeanCi& m);
+MeanInterval Summarise(const std::vector<double>& values, bool non_negative = true);
+nlohmann::json ToJson(const MeanInterval& m);  ///< {mean, ci95: [lo, hi], sd, n}
+/// {fraction, ci95: [lo, hi] (Wilson), count, n}
+nlohmann::json ToJson(const ProportionInterval& p);
+/// {mean, ci95: [lo, hi], t, p, dof, n}; t and p are null where the test is undefined.
+nlohmann::json ToJson(const DifferenceTest& d);
+
+/// How a trial ended: exactly one of these is true for every trial.
+enum class TrialOutcomeKind { kReachedGoal, kTurnedBack, kFell, kTimedOut };
+TrialOutcomeKind OutcomeOf(const TrialRecord& r);
 
 /// {"collisions", "head_collisions", "falls", "near_misses", "stops", "warnings_sent",
 ///  "warnings_perceived", "warnings_misread", "walking_speed", "ppws", "time",
-///  "path_efficiency": {mean, ci95: [lo, hi]}, "reached_goal": fraction}
+///  "path_efficiency": {mean, ci95: [lo, hi], sd, n}, "reached_goal": fraction,
+///  "turned_back": fraction, "completion": CompletionJson}
 nlohmann::json SummaryJson(const std::vector<TrialRecord>& records);
+
+/// {"reached_goal", "turned_back", "fell", "timed_out": {fraction, ci95, count, n},
+///  "turn_back_reasons": [{"reason", "walkers"}] (most walkers first; the walker's own words,
+///  trials/walker_agent.h turn_back_reason())}
+nlohmann::json CompletionJson(const std::vector<TrialRecord>& records);
+
+/// The completion outcomes in the order the tables show them: {key, label}.
+const std::vector<std::pair<const char*, const char*>>& CompletionRows();
+
+/// "40% [17, 69]": a completion proportion of a summary with its Wilson interval, in percent.
+/// `completion` is a summary's "completion" object, `key` one of CompletionRows().
+std::string ProportionText(const nlohmann::json& completion, const char* key);
+
+/// "p = 0.012", "p < 0.001", or "" when `p` (a DifferenceTest's JSON p) is null.
+std::string PValueText(const nlohmann::json& p);
+
+/// Arms of a comparison: a label and its summary (SummaryJson).
+using ArmSummaries = std::vector<std::pair<std::string, nlohmann::json>>;
+
+/// The warning a comparison table prints when its arms did not complete alike, or "" when
+/// they did. Criterion: any completion outcome (reached goal, turned back, fell, timed out)
+/// differs by more than kCompletionTolerance between two arms. Chosen over "Wilson intervals
+/// do not overlap" because the warning is about comparability, not significance: with 10
+/// walkers per arm the intervals are ~60 points wide, so arms of 100 % and 60 % reached goal
+/// overlap, yet their collision and speed rows then describe different walks.
+std::string CompletionWarning(const ArmSummaries& arms);
+constexpr double kCompletionTolerance = 0.10;
+
+/// "9 turned back: 8 blind side-steps without getting forward, last on ... (at stairs down);
+/// 1 turned back: ..." for one arm, or "" when nobody turned back.
+std::string TurnBackReasonsText(const nlohmann::json& summary);
 
 /// One walker's line of trials.jsonl: walker, seed, profile, preferred speed, metrics, events
 /// and the path (one sample per 0.5 s), numbers rounded so that the file is byte-stable.

@@ -94,11 +94,44 @@ void WalkerAgent::Avoid(int side, double obstacle_y, How how, double max_height,
   }
   avoid_until_y_ = std::max(avoid_until_y_, obstacle_y + 0.8);
   sidestep_ = sidestep_ || (sidestep_now && std::abs(lateral_target_ - p_.x()) > 0.05);
-  if (futile_scans_ >= kGiveUpScans || blind_stops_ >= kGiveUpBlindStops) turned_back_ = true;
+  if (!turned_back_ && (futile_scans_ >= kGiveUpScans || blind_stops_ >= kGiveUpBlindStops)) {
+    turned_back_ = true;
+    turn_back_reason_ = TurnBackReason();
+  }
+}
+
+std::string WalkerAgent::TurnBackReason() const {
+  const Percept& pc = last_percept_;
+  const char* source = pc.source == Percept::Source::kDevice  ? "device"
+                       : pc.source == Percept::Source::kCane  ? "cane"
+                       : pc.source == Percept::Source::kTouch ? "touch"
+                                                              : "sight";
+  // Categorical (no positions or distances) so that the reports can count walkers per reason.
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
+  std::string r = std::to_string(futile_scans_ >= kGiveUpScans ? futile_scans_ : blind_stops_);
+  r += futile_scans_ >= kGiveUpScans ? " scans found no way round"
+                                     : " blind side-steps without getting forward";
+  r += ", last on ";
+  r += source;
+  const std::string_view parts[] = {
+      ToString(pc.meaning.cls), pc.knows_direction ? ToString(pc.meaning.direction) : "",
+      ToString(pc.meaning.level), pc.meaning.head_height ? "head-height" : ""};
+  for (std::string_view part : parts)
+    if (!part.empty()) r += ' ', r += part;
+  // What the floor does within 2 m ahead: the stairs the walker stood at, if any.
+  for (double ahead = 0.1; ahead <= 2.0; ahead += 0.1) {
+    const double dz = scene_.floor.HeightAt(p_.y() + ahead) - floor_z_;
+    if (std::abs(dz) > 0.05) {
+      r += dz < 0 ? " (at stairs down)" : " (at stairs up)";
+      break;
+    }
+  }
+  return r;
 }
 
 void WalkerAgent::Perceive(const Percept& pc) {
   if (done()) return;
+  last_percept_ = pc;
   const Warning& m = pc.meaning;
   const double t = pc.t;
   const double d = DistanceOf(pc);
@@ -194,7 +227,7 @@ void WalkerAgent::Step(double t, double dt, std::vector<TrialEvent>& events) {
   ++steps_;
   if (turned_back_) {
     mode_ = Mode::kDone;
-    events.push_back({t, TrialEvent::Type::kTurnedBack, p_.x(), p_.y(), 0, ""});
+    events.push_back({t, TrialEvent::Type::kTurnedBack, p_.x(), p_.y(), 0, turn_back_reason_});
     return;
   }
   if (t > factor_until_) speed_factor_ = 1.0;

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "scenes/scene.h"
@@ -41,6 +42,10 @@ class WalkerAgent {
   bool fallen() const { return fallen_; }
   bool reached_goal() const { return reached_; }
   bool turned_back() const { return turned_back_; }
+  /// Why the walker turned back (empty while they have not): how many stops or scans got
+  /// them nowhere, what the last percept was, and what the floor does ahead ("at stairs down").
+  /// Recorded only: the reason is the kTurnedBack event's `what`, shown by the reports.
+  const std::string& turn_back_reason() const { return turn_back_reason_; }
   const Eigen::Vector2d& position() const { return p_; }
   double heading() const { return heading_; }
   double speed() const { return v_; }
@@ -70,6 +75,8 @@ class WalkerAgent {
   /// Side to step to when the percept says "in front": away from the nearer wall, else a coin.
   int FreeSide();
   double HalfWidth() const;
+  /// The turn_back_reason() text for the current give-up.
+  std::string TurnBackReason() const;
 
   WalkerProfile w_;
   const Scene& scene_;
@@ -78,6 +85,8 @@ class WalkerAgent {
   double heading_ = 0, v_ = 0, phase_ = 0, walked_ = 0, floor_z_ = 0;
   Mode mode_ = Mode::kWalking;
   bool fallen_ = false, reached_ = false, turned_back_ = false;
+  std::string turn_back_reason_;
+  Percept last_percept_;  ///< the percept being acted on (for turn_back_reason_ only)
   // Response state.
   double stop_until_ = -1, speed_factor_ = 1, factor_until_ = -1;
   double lateral_target_ = 0;

@@ -1,0 +1,93 @@
+// The completion rows every comparison table shows (issue 13): how trials ended, with Wilson
+// intervals, why walkers turned back, and the warning when arms did not complete alike.
+
+#include "trials/trial_summary.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace etasim {
+namespace {
+
+TrialRecord Ended(TrialOutcomeKind k, const std::string& why = "") {
+  TrialRecord r;
+  switch (k) {
+    case TrialOutcomeKind::kReachedGoal:
+      r.metrics.reached_goal = true;
+      break;
+    case TrialOutcomeKind::kTurnedBack:
+      r.metrics.turned_back = true;
+      r.events.push_back({10.0, TrialEvent::Type::kTurnedBack, 0, 24.1, 0, why});
+      break;
+    case TrialOutcomeKind::kFell:
+      r.metrics.falls = 1;
+      break;
+    case TrialOutcomeKind::kTimedOut:
+      r.events.push_back({120.0, TrialEvent::Type::kTimeout, 0, 20, 0, ""});
+      break;
+  }
+  return r;
+}
+
+// `reached` of 10 walkers reached the goal, the others turned back at the stairs.
+nlohmann::json Arm(int reached) {
+  std::vector<TrialRecord> v;
+  for (int i = 0; i < 10; ++i)
+    v.push_back(i < reached ? Ended(TrialOutcomeKind::kReachedGoal)
+                            : Ended(TrialOutcomeKind::kTurnedBack, "stairs"));
+  return SummaryJson(v);
+}
+
+TEST(TrialSummaryTest, CompletionCountsEveryOutcomeWithItsWilsonInterval) {
+  std::vector<TrialRecord> v;
+  for (int i = 0; i < 5; ++i) v.push_back(Ended(TrialOutcomeKind::kReachedGoal));
+  for (int i = 0; i < 3; ++i)
+    v.push_back(Ended(TrialOutcomeKind::kTurnedBack, "8 blind side-steps (at stairs down)"));
+  v.push_back(Ended(TrialOutcomeKind::kTurnedBack, "3 scans found no way round"));
+  v.push_back(Ended(TrialOutcomeKind::kFell));
+  v.push_back(Ended(TrialOutcomeKind::kTimedOut));
+  v.push_back(Ended(TrialOutcomeKind::kTurnedBack));  // an old record: no reason in its event
+  const nlohmann::json s = SummaryJson(v);
+  const nlohmann::json& c = s["completion"];
+  EXPECT_EQ(c["reached_goal"]["count"], 5);
+  EXPECT_EQ(c["reached_goal"]["n"], 12);
+  EXPECT_EQ(c["turned_back"]["count"], 5);
+  EXPECT_EQ(c["fell"]["count"], 1);
+  EXPECT_EQ(c["timed_out"]["count"], 1);
+  // 5 of 12: Wilson [0.1933, 0.6805] (centre 0.4456, half 0.2436).
+  EXPECT_NEAR(c["reached_goal"]["fraction"].get<double>(), 0.4167, 1e-4);
+  EXPECT_NEAR(c["reached_goal"]["ci95"][0].get<double>(), 0.1933, 2e-4);
+  EXPECT_NEAR(c["reached_goal"]["ci95"][1].get<double>(), 0.6805, 2e-4);
+  // The plain fractions of the results.json contract stay.
+  EXPECT_DOUBLE_EQ(s["reached_goal"].get<double>(), c["reached_goal"]["fraction"].get<double>());
+  EXPECT_DOUBLE_EQ(s["turned_back"].get<double>(), c["turned_back"]["fraction"].get<double>());
+  // Reasons, most walkers first.
+  ASSERT_EQ(c["turn_back_reasons"].size(), 3u);
+  EXPECT_EQ(c["turn_back_reasons"][0]["reason"], "8 blind side-steps (at stairs down)");
+  EXPECT_EQ(c["turn_back_reasons"][0]["walkers"], 3);
+  EXPECT_EQ(TurnBackReasonsText(s).find("3 turned back: 8 blind side-steps (at stairs down)"), 0u);
+  EXPECT_NE(TurnBackReasonsText(s).find("1 turned back: no reason recorded"), std::string::npos);
+  EXPECT_EQ(ProportionText(c, "reached_goal"), "42% [19, 68]");
+  EXPECT_EQ(TrialJson(v[9])["outcome"], "fell");
+  EXPECT_EQ(TrialJson(v[10])["outcome"], "timed_out");
+}
+
+TEST(TrialSummaryTest, WarnsWhenArmsDifferInCompletionByMoreThanTenPoints) {
+  // 10 of 10 vs 9 of 10: 10 points, within the tolerance; vs 8 of 10: a warning naming both.
+  EXPECT_EQ(CompletionWarning({{"tongue", Arm(10)}, {"belt", Arm(9)}}), "");
+  const std::string w = CompletionWarning({{"tongue", Arm(10)}, {"belt", Arm(8)}});
+  EXPECT_NE(w.find("warning:"), std::string::npos) << w;
+  EXPECT_NE(w.find("reached goal: tongue 100% [72, 100] belt 80% [49, 94]"), std::string::npos)
+      << w;
+  EXPECT_NE(w.find("turned back: tongue 0% [0, 28] belt 20% [6, 51]"), std::string::npos) << w;
+  // The default scenario's case of issue 13: every belt walker turned back.
+  EXPECT_NE(CompletionWarning({{"tongue", Arm(10)}, {"belt", Arm(0)}, {"none", Arm(10)}})
+                .find("belt 0% [0, 28]"),
+            std::string::npos);
+  EXPECT_EQ(CompletionWarning({{"only", Arm(0)}}), "");  // nothing to compare with
+}
+
+}  // namespace
+}  // namespace etasim
