@@ -100,7 +100,15 @@ TEST(EncodingsCli, CompareClosedLoopBeltCutsHeadHeightCollisionsOfTheSameWalkers
               none["collisions"]["mean"].get<double>() - belt["collisions"]["mean"].get<double>(),
               1e-6);
   EXPECT_NE(out.find("paired, same walkers"), std::string::npos) << out;
+  EXPECT_TRUE(paired["collisions"].contains("p")) << "the paired t test";
   EXPECT_NE(Slurp(dir + "/compare.html").find("Paired differences"), std::string::npos);
+  // Completion rows for every arm, in the text, the JSON and the page.
+  for (const char* row : {"reached goal", "turned back", "fell", "timed out"}) {
+    EXPECT_NE(out.find(row), std::string::npos) << row << "\n" << out;
+    EXPECT_NE(Slurp(dir + "/compare.html").find(row), std::string::npos) << row;
+  }
+  EXPECT_EQ(belt["completion"]["reached_goal"]["n"], 2);
+  EXPECT_TRUE(j.contains("completion_warning"));
 }
 
 TEST(EncodingsCli, BadEncodingsExitTwoWithOneLineAndNoOutput) {
@@ -140,6 +148,9 @@ TEST(ReproduceTrials, Seed002CaneAgainstCaneAndVoiceOnTheSameWalkers) {
   EXPECT_GT(cane, 30.0);
   EXPECT_LT(cane, 150.0);
   EXPECT_NEAR(s["paired_time_difference_s"]["mean"].get<double>(), both - cane, 0.02);
+  EXPECT_EQ(s["paired_time_difference_s"]["dof"], 1) << "paired t over 2 walkers";
+  EXPECT_EQ(s["cane"]["completion"]["reached_goal"]["n"], 2);
+  EXPECT_NE(out.find("reached goal / turned back"), std::string::npos) << out;
 }
 
 }  // namespace

@@ -31,7 +31,8 @@ TEST(TrialCli, WritesResultsTrialsAndReportAndPrintsTheTable) {
   const std::string dir = test::TempDir("trial") + "/out";
   std::string out;
   ASSERT_EQ(test::RunEtasim("trial " + Data("cane_sign_box.yaml") + " --walkers 2 --out " + dir, &out), 0) << out;
-  for (const char* label : {"collisions", "of them head", "falls", "near misses", "walking speed", "PPWS", "realtime factor"})
+  for (const char* label : {"collisions", "of them head", "falls", "near misses", "walking speed",
+                            "PPWS", "reached goal", "turned back", "timed out", "realtime factor"})
     EXPECT_NE(out.find(label), std::string::npos) << label << "\n" << out;
   const auto r = nlohmann::json::parse(Slurp(dir + "/results.json"));
   for (const char* k : {"scenario", "scenario_sha256", "seed", "walkers", "profile", "device", "summary", "detection", "timing"})
@@ -41,11 +42,21 @@ TEST(TrialCli, WritesResultsTrialsAndReportAndPrintsTheTable) {
   EXPECT_TRUE(c.contains("mean") && c.contains("ci95") && c["ci95"].size() == 2);
   EXPECT_LE(c["ci95"][0].get<double>(), c["mean"].get<double>());
   EXPECT_GT(r["timing"]["realtime_factor"].get<double>(), 1.0);
+  // Completion: the outcomes of the 2 walkers add up, each with its Wilson interval.
+  int ended = 0;
+  for (const char* k : {"reached_goal", "turned_back", "fell", "timed_out"}) {
+    const auto& p = r["summary"]["completion"][k];
+    ended += p["count"].get<int>();
+    EXPECT_LE(p["ci95"][0].get<double>(), p["fraction"].get<double>()) << k;
+    EXPECT_GE(p["ci95"][1].get<double>(), p["fraction"].get<double>()) << k;
+  }
+  EXPECT_EQ(ended, 2);
   std::ifstream lines(dir + "/trials.jsonl");
   int n = 0;
   for (std::string line; std::getline(lines, line); ++n) {
     const auto j = nlohmann::json::parse(line);
-    for (const char* k : {"walker", "seed", "profile", "metrics", "events", "path"}) EXPECT_TRUE(j.contains(k)) << k;
+    for (const char* k : {"walker", "seed", "profile", "outcome", "metrics", "events", "path"})
+      EXPECT_TRUE(j.contains(k)) << k;
     EXPECT_EQ(j["walker"], n);
   }
   EXPECT_EQ(n, 2);

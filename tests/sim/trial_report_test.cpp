@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "test_support.h"
+#include "trials/trial_summary.h"
 
 namespace etasim {
 namespace {
@@ -226,9 +227,12 @@ TEST(TrialReport, ShowsMapTimelinesFramesActuatorsAndWalkers) {
   EXPECT_EQ(Count(table, "<tr"), 3u);
   EXPECT_NE(table.find("<td>1000</td>"), std::string::npos);
   EXPECT_NE(table.find("<td>1001</td>"), std::string::npos);
-  EXPECT_NE(table.find("<td>1 (1)</td><td>1</td><td>1</td><td>no</td>"), std::string::npos)
+  // How each trial ended: the first walker fell, the second reached the goal.
+  EXPECT_NE(table.find("<td>1 (1)</td><td>1</td><td>1</td><td class=\"l\">fell</td>"),
+            std::string::npos)
       << table;
-  EXPECT_NE(table.find("<td>0 (0)</td><td>0</td><td>1</td><td>yes</td>"), std::string::npos);
+  EXPECT_NE(table.find("<td>0 (0)</td><td>0</td><td>1</td><td class=\"l\">reached goal</td>"),
+            std::string::npos);
 
   EXPECT_LT(html.size(), 400u * 1024) << "modest size";
 
@@ -239,6 +243,35 @@ TEST(TrialReport, ShowsMapTimelinesFramesActuatorsAndWalkers) {
   std::stringstream ss;
   ss << f.rdbuf();
   EXPECT_EQ(ss.str(), html);
+}
+
+TEST(TrialReport, SummaryShowsCompletionWithIntervalsAndWhyWalkersTurnedBack) {
+  ReportInput in = Example();
+  TrialRecord back = in.trials[1];
+  back.metrics.reached_goal = false;
+  back.metrics.turned_back = true;
+  back.events.push_back({40.0, Type::kTurnedBack, 0, 24.1, 0,
+                         "8 blind side-steps without getting forward (at stairs down)"});
+  in.trials.push_back(back);
+  in.results["summary"] = SummaryJson(in.trials);  // 1 fell, 1 reached the goal, 1 turned back
+  const std::string html = RenderTrialReport(in);
+  const std::string summary = Between(html, "<table class=\"summary\"", "</table>");
+  // 1 of 3: 33 %, Wilson [6, 79].
+  for (const char* row :
+       {"reached goal</td><td>33</td><td>6 \u2013 79</td>", "turned back</td><td>33</td>",
+        "fell</td><td>33</td>", "timed out</td><td>0</td><td>0 \u2013 56</td>"})
+    EXPECT_NE(summary.find(row), std::string::npos) << row << "\n" << summary;
+  EXPECT_NE(summary.find("% of walkers (1 of 3), Wilson"), std::string::npos) << summary;
+  EXPECT_NE(
+      html.find(
+          "<li>1 walker(s): 8 blind side-steps without getting forward (at stairs down)</li>"),
+      std::string::npos);
+  const std::string table = Between(html, "<table class=\"walkers\"", "</table>");
+  EXPECT_NE(
+      table.find(
+          "title=\"8 blind side-steps without getting forward (at stairs down)\">turned back</td>"),
+      std::string::npos)
+      << table;
 }
 
 TEST(TrialReport, EmptyInputStillRenders) {
