@@ -264,10 +264,11 @@ std::string RenderComparisonHtml(const nlohmann::json& j) {
   if (j.contains("completion_warning") && !j["completion_warning"].get<std::string>().empty())
     h += "<p style=\"color:#b00\"><b>" + Esc(j["completion_warning"].get<std::string>()) +
          "</b></p>";
+  // Why walkers did not reach the goal, per encoding.
   for (const auto& e : encs)
-    if (e.contains("trial") && !TurnBackReasonsText(e["trial"]["summary"]).empty())
-      h += "<p>" + Esc(e["name"].get<std::string>()) + ": " +
-           Esc(TurnBackReasonsText(e["trial"]["summary"])) + "</p>";
+    if (e.contains("trial"))
+      for (const auto& why : NotReachedLines(e["trial"]["summary"]))
+        h += "<p>" + Esc(e["name"].get<std::string>()) + ": " + Esc(why) + "</p>";
   if (j.contains("profile"))
     h += "<p>Closed loop: scenario " + Esc(j["scenario"].get<std::string>()) + ", " +
          std::to_string(j["walkers"].get<int>()) + " walkers (" +

@@ -126,8 +126,8 @@ void PrintComparison(const nlohmann::json& j) {
       std::printf("\n");
     }
     for (const auto& e : encs) {
-      const std::string why = TurnBackReasonsText(e["trial"]["summary"]);
-      if (!why.empty()) std::printf("%s: %s\n", e["name"].get<std::string>().c_str(), why.c_str());
+      for (const auto& why : NotReachedLines(e["trial"]["summary"]))
+        std::printf("%s: %s\n", e["name"].get<std::string>().c_str(), why.c_str());
     }
     for (const auto& p : j["paired"]) {
       const auto& c = p["collisions"];

@@ -50,16 +50,14 @@ void PrintTable(const nlohmann::json& r) {
   row("walking speed", "walking_speed", "m/s");
   row("PPWS", "ppws", "% of preferred");
   row("time", "time", "s");
-  // Completion: % of walkers with its Wilson interval, and why the ones who turned back did.
+  // Completion: % of walkers with its Wilson interval, and why the others did not reach the goal.
   for (const auto& [key, label] : CompletionRows()) {
     const auto& p = s["completion"][key];
     std::printf("  %-20s %7.0f%%   [%5.0f%%, %5.0f%%] of walkers\n", label,
                 100 * p["fraction"].get<double>(), 100 * p["ci95"][0].get<double>(),
                 100 * p["ci95"][1].get<double>());
   }
-  for (const auto& r : s["completion"]["turn_back_reasons"])
-    std::printf("    %d turned back: %s\n", r["walkers"].get<int>(),
-                r["reason"].get<std::string>().c_str());
+  for (const auto& why : NotReachedLines(s)) std::printf("    %s\n", why.c_str());
   std::printf("  realtime factor %.1f x per walker (one core), wall %.1f s\n", r["timing"]["realtime_factor"].get<double>(),
               r["timing"]["wall_s"].get<double>());
 }

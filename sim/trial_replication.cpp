@@ -92,7 +92,7 @@ std::string CompletionNotes(const std::vector<const Arm*>& arms) {
   const std::string warning = CompletionWarning(s);
   if (!warning.empty()) out += "  " + warning + "\n";
   for (const Arm* a : arms)
-    if (const std::string why = TurnBackReasonsText(a->summary); !why.empty())
+    for (const auto& why : NotReachedLines(a->summary))
       out += "  " + a->c.label + ": " + why + "\n";
   return out;
 }

@@ -233,14 +233,19 @@ void RenderSummary(const nlohmann::json& results, std::string& out) {
     for (const auto& [key, value] : summary->items())
       if (std::find(known.begin(), known.end(), key) == known.end()) row(key, key, "", 3, 1.0);
     out += "</table>\n";
-    // Why walkers turned back, in the walkers' own words (trials/walker_agent.h).
-    if (completion && completion->contains("turn_back_reasons") &&
-        (*completion)["turn_back_reasons"].is_array() &&
-        !(*completion)["turn_back_reasons"].empty()) {
-      out += "<p>Turned back:</p><ul>\n";
-      for (const auto& r : (*completion)["turn_back_reasons"])
-        out += "<li>" + JsonScalar(r.value("walkers", nlohmann::json())) +
-               " walker(s): " + JsonScalar(r.value("reason", nlohmann::json())) + "</li>\n";
+    // Why walkers did not reach the goal (trials/trial_summary.h CompletionJson).
+    if (completion && completion->contains("not_reached") &&
+        (*completion)["not_reached"].is_array() && !(*completion)["not_reached"].empty()) {
+      out += "<p>Did not reach the goal:</p><ul>\n";
+      for (const auto& r : (*completion)["not_reached"]) {
+        std::string outcome = r.is_object() ? JsonScalar(r.value("outcome", nlohmann::json())) : "";
+        for (const auto& [key, label] : CompletionRows())
+          if (outcome == key) outcome = label;
+        out += "<li>" + (r.is_object() ? JsonScalar(r.value("walkers", nlohmann::json())) : "") +
+               " " + outcome + ": " +
+               (r.is_object() ? JsonScalar(r.value("reason", nlohmann::json())) : JsonScalar(r)) +
+               "</li>\n";
+      }
       out += "</ul>\n";
     }
   }

@@ -58,28 +58,68 @@ const std::vector<std::pair<const char*, const char*>>& CompletionRows() {
   return rows;
 }
 
+namespace {
+
+// Why a trial that did not reach the goal ended, in words that group walkers: positions to the
+// metre, no times.
+std::string WhyNotReached(const TrialRecord& r, TrialOutcomeKind k) {
+  using Type = TrialEvent::Type;
+  char b[160];
+  switch (k) {
+    case TrialOutcomeKind::kReachedGoal:
+      return "";
+    case TrialOutcomeKind::kTurnedBack:
+      // The walker's own reason (trials/walker_agent.h turn_back_reason()).
+      for (const auto& e : r.events)
+        if (e.type == Type::kTurnedBack && !e.what.empty()) return e.what;
+      return "no reason recorded";
+    case TrialOutcomeKind::kFell:
+      for (const auto& e : r.events)
+        if (e.type == Type::kFall) {
+          std::snprintf(b, sizeof b, "stepped into an unwarned %s at y %.0f m", e.what.c_str(),
+                        e.y);
+          return b;
+        }
+      return "no fall event recorded";
+    case TrialOutcomeKind::kTimedOut: {
+      // Where the time limit found them, whether they were still walking, and the last code
+      // they understood (the time limit rarely falls on a walker still making progress).
+      std::string code;
+      for (const auto& e : r.events)
+        if (e.type == Type::kWarningPerceived) code = e.what;
+      const bool standing = r.path.empty() || r.path.back().speed < 0.05;
+      std::snprintf(
+          b, sizeof b, "%s at y %.0f m at the time limit, %s", standing ? "standing" : "walking",
+          r.path.empty() ? 0.0 : r.path.back().y,
+          code.empty() ? "no code perceived" : ("last code perceived '" + code + "'").c_str());
+      return b;
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
 nlohmann::json CompletionJson(const std::vector<TrialRecord>& records) {
   int count[4] = {0, 0, 0, 0};
-  std::map<std::string, int> reasons;
+  std::map<std::pair<int, std::string>, int> reasons;  // (outcome, reason) -> walkers
   for (const auto& r : records) {
     const TrialOutcomeKind k = OutcomeOf(r);
     ++count[int(k)];
-    if (k != TrialOutcomeKind::kTurnedBack) continue;
-    std::string why = "no reason recorded";
-    for (const auto& e : r.events)
-      if (e.type == TrialEvent::Type::kTurnedBack && !e.what.empty()) why = e.what;
-    ++reasons[why];
+    if (k != TrialOutcomeKind::kReachedGoal) ++reasons[{int(k), WhyNotReached(r, k)}];
   }
   const int n = int(records.size());
   nlohmann::json j;
   for (size_t k = 0; k < CompletionRows().size(); ++k)
     j[CompletionRows()[k].first] = ToJson(Wilson95(count[k], n));
-  std::vector<std::pair<std::string, int>> sorted(reasons.begin(), reasons.end());
+  std::vector<std::pair<std::pair<int, std::string>, int>> sorted(reasons.begin(), reasons.end());
   std::stable_sort(sorted.begin(), sorted.end(),
                    [](const auto& a, const auto& b) { return a.second > b.second; });
-  j["turn_back_reasons"] = nlohmann::json::array();
+  j["not_reached"] = nlohmann::json::array();
   for (const auto& [why, walkers] : sorted)
-    j["turn_back_reasons"].push_back({{"reason", why}, {"walkers", walkers}});
+    j["not_reached"].push_back({{"outcome", CompletionRows()[why.first].first},
+                                {"reason", why.second},
+                                {"walkers", walkers}});
   return j;
 }
 
@@ -123,12 +163,16 @@ std::string CompletionWarning(const ArmSummaries& arms) {
          "); their other rows compare different walks";
 }
 
-std::string TurnBackReasonsText(const nlohmann::json& summary) {
-  if (!summary.contains("completion")) return "";
-  std::string out;
-  for (const auto& r : summary["completion"]["turn_back_reasons"])
-    out += (out.empty() ? "" : "; ") + std::to_string(r["walkers"].get<int>()) +
-           " turned back: " + r["reason"].get<std::string>();
+std::vector<std::string> NotReachedLines(const nlohmann::json& summary) {
+  std::vector<std::string> out;
+  if (!summary.contains("completion") || !summary["completion"].contains("not_reached")) return out;
+  for (const auto& r : summary["completion"]["not_reached"]) {
+    std::string label = r["outcome"].get<std::string>();
+    for (const auto& [key, text] : CompletionRows())
+      if (label == key) label = text;
+    out.push_back(std::to_string(r["walkers"].get<int>()) + " " + label + ": " +
+                  r["reason"].get<std::string>());
+  }
   return out;
 }
 

@@ -34,8 +34,9 @@ TrialOutcomeKind OutcomeOf(const TrialRecord& r);
 nlohmann::json SummaryJson(const std::vector<TrialRecord>& records);
 
 /// {"reached_goal", "turned_back", "fell", "timed_out": {fraction, ci95, count, n},
-///  "turn_back_reasons": [{"reason", "walkers"}] (most walkers first; the walker's own words,
-///  trials/walker_agent.h turn_back_reason())}
+///  "not_reached": [{"outcome", "reason", "walkers"}] (most walkers first): why the others
+///  did not reach the goal; for turning back the walker's own words (trials/walker_agent.h
+///  turn_back_reason()), for falls and time-outs where and what they last perceived}
 nlohmann::json CompletionJson(const std::vector<TrialRecord>& records);
 
 /// The completion outcomes in the order the tables show them: {key, label}.
@@ -60,9 +61,9 @@ using ArmSummaries = std::vector<std::pair<std::string, nlohmann::json>>;
 std::string CompletionWarning(const ArmSummaries& arms);
 constexpr double kCompletionTolerance = 0.10;
 
-/// "9 turned back: 8 blind side-steps without getting forward, last on ... (at stairs down);
-/// 1 turned back: ..." for one arm, or "" when nobody turned back.
-std::string TurnBackReasonsText(const nlohmann::json& summary);
+/// "9 turned back: 8 blind side-steps without getting forward, last on ... (at stairs down)",
+/// one line per "not_reached" entry of a summary; none when every walker reached the goal.
+std::vector<std::string> NotReachedLines(const nlohmann::json& summary);
 
 /// One walker's line of trials.jsonl: walker, seed, profile, preferred speed, metrics, events
 /// and the path (one sample per 0.5 s), numbers rounded so that the file is byte-stable.

@@ -264,8 +264,11 @@ TEST(TrialReport, SummaryShowsCompletionWithIntervalsAndWhyWalkersTurnedBack) {
   EXPECT_NE(summary.find("% of walkers (1 of 3), Wilson"), std::string::npos) << summary;
   EXPECT_NE(
       html.find(
-          "<li>1 walker(s): 8 blind side-steps without getting forward (at stairs down)</li>"),
-      std::string::npos);
+          "<li>1 turned back: 8 blind side-steps without getting forward (at stairs down)</li>"),
+      std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<li>1 fell: stepped into an unwarned stairs at y 24 m</li>"),
+            std::string::npos);
   const std::string table = Between(html, "<table class=\"walkers\"", "</table>");
   EXPECT_NE(
       table.find(

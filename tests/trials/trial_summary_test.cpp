@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -23,9 +24,12 @@ TrialRecord Ended(TrialOutcomeKind k, const std::string& why = "") {
       break;
     case TrialOutcomeKind::kFell:
       r.metrics.falls = 1;
+      r.events.push_back({30.0, TrialEvent::Type::kFall, 0, 24.2, 0, "drop"});
       break;
     case TrialOutcomeKind::kTimedOut:
-      r.events.push_back({120.0, TrialEvent::Type::kTimeout, 0, 20, 0, ""});
+      r.events.push_back({100.0, TrialEvent::Type::kWarningPerceived, 0, 20, 0, "head"});
+      r.path.push_back({119.5, 0.1, 20.2, 0, 0});
+      r.events.push_back({120.0, TrialEvent::Type::kTimeout, 0, 20.2, 0, ""});
       break;
   }
   return r;
@@ -63,12 +67,21 @@ TEST(TrialSummaryTest, CompletionCountsEveryOutcomeWithItsWilsonInterval) {
   // The plain fractions of the results.json contract stay.
   EXPECT_DOUBLE_EQ(s["reached_goal"].get<double>(), c["reached_goal"]["fraction"].get<double>());
   EXPECT_DOUBLE_EQ(s["turned_back"].get<double>(), c["turned_back"]["fraction"].get<double>());
-  // Reasons, most walkers first.
-  ASSERT_EQ(c["turn_back_reasons"].size(), 3u);
-  EXPECT_EQ(c["turn_back_reasons"][0]["reason"], "8 blind side-steps (at stairs down)");
-  EXPECT_EQ(c["turn_back_reasons"][0]["walkers"], 3);
-  EXPECT_EQ(TurnBackReasonsText(s).find("3 turned back: 8 blind side-steps (at stairs down)"), 0u);
-  EXPECT_NE(TurnBackReasonsText(s).find("1 turned back: no reason recorded"), std::string::npos);
+  // Why the others did not reach the goal, most walkers first.
+  ASSERT_EQ(c["not_reached"].size(), 5u);
+  EXPECT_EQ(c["not_reached"][0]["outcome"], "turned_back");
+  EXPECT_EQ(c["not_reached"][0]["reason"], "8 blind side-steps (at stairs down)");
+  EXPECT_EQ(c["not_reached"][0]["walkers"], 3);
+  const std::vector<std::string> lines = NotReachedLines(s);
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[0], "3 turned back: 8 blind side-steps (at stairs down)");
+  auto has = [&](const std::string& line) {
+    return std::find(lines.begin(), lines.end(), line) != lines.end();
+  };
+  EXPECT_TRUE(has("1 turned back: 3 scans found no way round"));
+  EXPECT_TRUE(has("1 turned back: no reason recorded"));
+  EXPECT_TRUE(has("1 fell: stepped into an unwarned drop at y 24 m"));
+  EXPECT_TRUE(has("1 timed out: standing at y 20 m at the time limit, last code perceived 'head'"));
   EXPECT_EQ(ProportionText(c, "reached_goal"), "42% [19, 68]");
   EXPECT_EQ(TrialJson(v[9])["outcome"], "fell");
   EXPECT_EQ(TrialJson(v[10])["outcome"], "timed_out");

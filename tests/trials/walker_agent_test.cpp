@@ -142,6 +142,41 @@ world:
   }
 }
 
+TEST(WalkerAgent, TurningBackRecordsWhyAndWhere) {
+  // The default scenario's belt walkers (issue 13): a head-height code at the top of the
+  // stairs, again whenever they walk on, and nothing the cane could confirm.
+  const char* stairs = R"(
+name: stairs
+world:
+  corridor: {length: 20, width: 2.2}
+  stairs: [{at: 5.0, direction: down, steps: 6, rise: 0.16, run: 0.30}]
+)";
+  World w(stairs);
+  const WalkerProfile p = Steady("trained_vi_user");
+  WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 15}, 1);
+  Percept head;
+  head.meaning.cls = Warning::Class::kStationary;
+  head.meaning.level = Warning::Level::kFar;
+  head.meaning.head_height = true;
+  std::vector<TrialEvent> ev;
+  double t = 0;
+  for (int k = 0; t < 120 && !a.done(); t = ++k * 0.05) {
+    if (a.position().y() > 3.5 && a.mode() == WalkerAgent::Mode::kWalking) {
+      head.t = t;
+      a.Perceive(head);
+    }
+    a.Step(t, 0.05, ev);
+  }
+  ASSERT_TRUE(a.turned_back());
+  EXPECT_FALSE(a.fallen());
+  EXPECT_EQ(
+      a.turn_back_reason(),
+      "8 blind side-steps without getting forward, last on device stationary front far head-height "
+      "(at stairs down)");
+  ASSERT_EQ(ev.back().type, TrialEvent::Type::kTurnedBack);
+  EXPECT_EQ(ev.back().what, a.turn_back_reason()) << "the reason is the event's";
+}
+
 const char* kBoxAndSign = R"(
 name: box-and-sign
 world:
