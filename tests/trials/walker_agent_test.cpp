@@ -101,14 +101,16 @@ TEST(WalkerAgent, VeeringWalkersDriftOffTheLineAndACaneAtTheWallResetsIt) {
   EXPECT_TRUE(reset) << "some walker drifts near enough to a wall for the cane to find it";
 }
 
-TEST(WalkerAgent, UnwarnedStepDownIsAFallAndAWarnedOneIsWalkedSlowly) {
-  const char* stairs = R"(
+// A flight of stairs down whose first nosing is at y = 5 m.
+const char* kStairsDownAt5 = R"(
 name: stairs
 world:
   corridor: {length: 20, width: 2.2}
   stairs: [{at: 5.0, direction: down, steps: 6, rise: 0.16, run: 0.30}]
 )";
-  World w(stairs);
+
+TEST(WalkerAgent, UnwarnedStepDownIsAFallAndAWarnedOneIsWalkedSlowly) {
+  World w(kStairsDownAt5);
   const WalkerProfile p = Steady("vi_cane_only");
   {
     WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 15}, 1);
@@ -145,13 +147,7 @@ world:
 TEST(WalkerAgent, TurningBackRecordsWhyAndWhere) {
   // The default scenario's belt walkers (issue 13): a head-height code at the top of the
   // stairs, again whenever they walk on, and nothing the cane could confirm.
-  const char* stairs = R"(
-name: stairs
-world:
-  corridor: {length: 20, width: 2.2}
-  stairs: [{at: 5.0, direction: down, steps: 6, rise: 0.16, run: 0.30}]
-)";
-  World w(stairs);
+  World w(kStairsDownAt5);
   const WalkerProfile p = Steady("trained_vi_user");
   WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 15}, 1);
   Percept head;
