@@ -101,14 +101,16 @@ TEST(WalkerAgent, VeeringWalkersDriftOffTheLineAndACaneAtTheWallResetsIt) {
   EXPECT_TRUE(reset) << "some walker drifts near enough to a wall for the cane to find it";
 }
 
-TEST(WalkerAgent, UnwarnedStepDownIsAFallAndAWarnedOneIsWalkedSlowly) {
-  const char* stairs = R"(
+// A flight of stairs down whose first nosing is at y = 5 m.
+const char* kStairsDownAt5 = R"(
 name: stairs
 world:
   corridor: {length: 20, width: 2.2}
   stairs: [{at: 5.0, direction: down, steps: 6, rise: 0.16, run: 0.30}]
 )";
-  World w(stairs);
+
+TEST(WalkerAgent, UnwarnedStepDownIsAFallAndAWarnedOneIsWalkedSlowly) {
+  World w(kStairsDownAt5);
   const WalkerProfile p = Steady("vi_cane_only");
   {
     WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 15}, 1);
@@ -140,6 +142,35 @@ world:
     EXPECT_FALSE(a.fallen());
     EXPECT_TRUE(a.reached_goal());
   }
+}
+
+TEST(WalkerAgent, TurningBackRecordsWhyAndWhere) {
+  // The default scenario's belt walkers (issue 13): a head-height code at the top of the
+  // stairs, again whenever they walk on, and nothing the cane could confirm.
+  World w(kStairsDownAt5);
+  const WalkerProfile p = Steady("trained_vi_user");
+  WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 15}, 1);
+  Percept head;
+  head.meaning.cls = Warning::Class::kStationary;
+  head.meaning.level = Warning::Level::kFar;
+  head.meaning.head_height = true;
+  std::vector<TrialEvent> ev;
+  double t = 0;
+  for (int k = 0; t < 120 && !a.done(); t = ++k * 0.05) {
+    if (a.position().y() > 3.5 && a.mode() == WalkerAgent::Mode::kWalking) {
+      head.t = t;
+      a.Perceive(head);
+    }
+    a.Step(t, 0.05, ev);
+  }
+  ASSERT_TRUE(a.turned_back());
+  EXPECT_FALSE(a.fallen());
+  EXPECT_EQ(
+      a.turn_back_reason(),
+      "8 blind side-steps without getting forward, last on device stationary front far head-height "
+      "(at stairs down)");
+  ASSERT_EQ(ev.back().type, TrialEvent::Type::kTurnedBack);
+  EXPECT_EQ(ev.back().what, a.turn_back_reason()) << "the reason is the event's";
 }
 
 const char* kBoxAndSign = R"(
