@@ -39,9 +39,7 @@ std::unique_ptr<Detector> MakeDetector(const std::string& name, YamlMap* options
                                        const std::string& file, int line) {
   const DetectorEntry* entry = FindDetector(name);
   if (!entry) {
-    std::string allowed;
-    for (const auto& n : DetectorNames()) allowed += (allowed.empty() ? "" : ", ") + n;
-    ThrowInputError(file, line, "detector", "'" + name + "' is not a detector (allowed: " + allowed + ")");
+    ThrowInputError(file, line, "detector", "'" + name + "' is not a detector (allowed: " + JoinNames(DetectorNames()) + ")");
   }
   if (mounting.channels && !mounting.channels->Covers(entry->needs))
     ThrowInputError(file, line, "detector",

@@ -30,6 +30,12 @@ std::string FormatValue(double v) {
   return buf;
 }
 
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
 void ThrowInputError(std::string_view file, int line, std::string_view key,
                      std::string_view message) {
   throw InputError(FormatInputError(file, line, key, message));

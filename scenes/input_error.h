@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace etasim {
 
@@ -20,6 +21,9 @@ std::string FormatInputError(std::string_view file, int line, std::string_view k
 
 /// A number as people write it in messages: "7.5", "0.3", "1e-05".
 std::string FormatValue(double v);
+
+/// "a, b, c": the allowed names of a message.
+std::string JoinNames(const std::vector<std::string>& names);
 
 [[noreturn]] void ThrowInputError(std::string_view file, int line, std::string_view key,
                                   std::string_view message);

@@ -103,6 +103,7 @@ struct SensorSpec {
 const std::vector<std::string>& SharedSensorKeys();
 
 struct DeviceSpec {
+  std::string file;  ///< the file it was read from (a scenario or a device preset), for messages
   SensorSpec sensor;
   std::string detector = "plane_segmentation";
   int detector_line = 0;

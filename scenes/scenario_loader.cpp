@@ -153,6 +153,7 @@ namespace {
 
 DeviceSpec ReadDevice(YamlMap m) {
   DeviceSpec d;
+  d.file = m.file();
   YamlMap s = m.Map("sensor");
   d.sensor.model = s.String("model", d.sensor.model);  // checked by the sensor registry
   d.sensor.mount = s.Choice("mount", "belt", {"belt", "chest", "head", "walker"});
@@ -193,6 +194,8 @@ WalkerSpec ReadWalker(YamlMap m, const Scenario& s) {
 }
 
 }  // namespace
+
+DeviceSpec ReadDeviceSpec(YamlMap m) { return ReadDevice(std::move(m)); }
 
 Scenario ParseScenario(const std::string& text, const std::string& name) {
   YamlMap root = YamlMap::LoadString(text, name);

@@ -16,5 +16,8 @@ Scenario ParseScenario(const std::string& text, const std::string& name);
 Scenario DefaultScenario();
 /// Its YAML text.
 const std::string& DefaultScenarioText();
+/// Reads a `device:` mapping (of a scenario or a device preset, scenes/device_preset.h).
+class YamlMap;
+DeviceSpec ReadDeviceSpec(YamlMap m);
 
 }  // namespace etasim

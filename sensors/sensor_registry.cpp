@@ -37,11 +37,7 @@ std::optional<SensorOptions> DefaultOf(std::string_view model) {
   }
 }
 
-std::string AllowedModels() {
-  std::string allowed;
-  for (const auto& n : SensorModelNames()) allowed += (allowed.empty() ? "" : ", ") + n;
-  return allowed;
-}
+std::string AllowedModels() { return JoinNames(SensorModelNames()); }
 
 }  // namespace
 

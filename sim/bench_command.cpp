@@ -87,7 +87,7 @@ void BenchRender(const BenchArgs& a) {
   // The stages measured here are the Kinect model's (geometry pass, depth model, IR, RGB).
   const auto* kinect_in = std::get_if<KinectOptions>(&rig.sensor);
   if (!kinect_in)
-    ThrowInputError(s.file, s.device.sensor.line, "device.sensor.model",
+    ThrowInputError(s.device.file, s.device.sensor.line, "device.sensor.model",
                     "'" + s.device.sensor.model + "': bench render measures the kinect_v1 model's stages (allowed: kinect_v1)");
   const KinectOptions kinect = a.qvga ? kinect_in->Qvga() : *kinect_in;  // QVGA: the mode trials run in
   auto scene = std::make_shared<Scene>(BuildScene(s));

@@ -50,10 +50,10 @@ std::unique_ptr<Detector> BuildDetector(const DetectArgs& a, const FrameSource& 
     return MakeDetector(name, &m, src.mounting(), a.options_file, 0);
   }
   if (s && s->device.detector_options && name == s->device.detector) {
-    YamlMap m(s->device.detector_options, s->file, "device.detector_options");
-    return MakeDetector(name, &m, src.mounting(), s->file, s->device.detector_line);
+    YamlMap m(s->device.detector_options, s->device.file, "device.detector_options");
+    return MakeDetector(name, &m, src.mounting(), s->device.file, s->device.detector_line);
   }
-  return MakeDetector(name, nullptr, src.mounting(), a.detector.empty() && s ? s->file : "--detector",
+  return MakeDetector(name, nullptr, src.mounting(), a.detector.empty() && s ? s->device.file : "--detector",
                       a.detector.empty() && s ? s->device.detector_line : 0);
 }
 

@@ -17,13 +17,13 @@ DeviceRig MakeDeviceRig(const Scenario& s) {
   if (spec.height) rig.mount.height = *spec.height;
   if (spec.pitch) rig.mount.pitch = *spec.pitch;
   rig.rate = spec.rate;
-  YamlMap keys(spec.node, s.file, "device.sensor");
+  YamlMap keys(spec.node, s.device.file, "device.sensor");
   for (const auto& k : SharedSensorKeys()) keys.Ignore(k);
   rig.sensor = ReadSensorOptions(spec.model, keys);
   try {
     rig.mount.Validate();
   } catch (const std::invalid_argument& e) {
-    ThrowInputError(s.file, 0, "device.sensor", e.what());
+    ThrowInputError(s.device.file, spec.line, "device.sensor", e.what());
   }
   return rig;
 }

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "scenes/device_preset.h"
 #include "scenes/input_error.h"
 #include "scenes/scenario_loader.h"
 #include "sim/cli_checks.h"
@@ -19,6 +20,7 @@ namespace {
 
 struct TrialArgs {
   std::string scenario;
+  std::string device;
   int walkers = 0;
   std::string profile, encoding, detector;
   int64_t seed = -1;
@@ -64,6 +66,7 @@ void PrintTable(const nlohmann::json& r) {
 
 void Trial(const TrialArgs& a) {
   TrialOverrides ov;
+  if (!a.device.empty()) ov.device = a.device;
   if (!a.profile.empty()) ov.profile = a.profile;
   if (!a.encoding.empty()) ov.encoding = a.encoding;
   if (!a.detector.empty()) ov.detector = a.detector;
@@ -112,6 +115,9 @@ void AddTrialCommand(CLI::App& app) {
   cmd->add_option("--profile", args->profile, "Walker profile (assets/walkers): sighted, vi_cane_only, trained_vi_user, novice_vi_user");
   cmd->add_flag("--no-device", args->no_device, "Walk without the device (the profile's own senses only)");
   cmd->add_flag("--no-cane", args->no_cane, "The walker carries no white cane, whatever the profile says");
+  cmd->add_option("--device", args->device,
+                  "Device preset (assets/devices: " + JoinNames(DevicePresetNames()) + ") or its YAML file: sensor, "
+                  "mount, detector and encoding of a seed's system, replacing the scenario's device");
   cmd->add_option("--encoding", args->encoding, "Encoding: a built-in name (assets/encodings) or a YAML file");
   cmd->add_option("--detector", args->detector, "Detector name");
   cmd->add_option("--seed", args->seed, "Seed of the trial")

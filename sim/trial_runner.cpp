@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "scenes/device_preset.h"
 #include "scenes/input_error.h"
 #include "scenes/yaml_reader.h"
 #include "sim/device_rig.h"
@@ -17,6 +18,11 @@ namespace etasim {
 
 TrialPlan MakeTrialPlan(Scenario s, const TrialOverrides& ov) {
   TrialPlan plan;
+  if (ov.device) {
+    const DevicePreset preset = LoadDevicePreset(*ov.device);
+    ApplyDevicePreset(s, preset);
+    plan.device_preset = preset.name;
+  }
   if (ov.seed) s.seed = *ov.seed;
   plan.seed = s.seed;
   plan.walkers = ov.walkers.value_or(s.walker.count);
@@ -31,15 +37,15 @@ TrialPlan MakeTrialPlan(Scenario s, const TrialOverrides& ov) {
   t.measured_compute_time = ov.measured_compute_time;
   t.detector = ov.detector.value_or(s.device.detector);
   if (!ov.detector || *ov.detector == s.device.detector) t.detector_options = s.device.detector_options;
-  t.detector_file = s.file;
+  t.detector_file = s.device.file;
   const std::string encoding = ov.encoding.value_or(s.device.encoding);
   t.device = !ov.no_device && encoding != "none";
   if (t.device) {
     t.encoding = std::make_shared<Encoding>(Encoding::LoadByName(encoding, ov.encoding ? "--encoding" : s.file));
     // Build the detector once to validate its name and options.
     std::optional<YamlMap> opts;
-    if (t.detector_options) opts.emplace(t.detector_options, s.file, "device.detector_options");
-    (void)MakeDetector(t.detector, opts ? &*opts : nullptr, MountingOf(t), ov.detector ? "--detector" : s.file,
+    if (t.detector_options) opts.emplace(t.detector_options, s.device.file, "device.detector_options");
+    (void)MakeDetector(t.detector, opts ? &*opts : nullptr, MountingOf(t), ov.detector ? "--detector" : s.device.file,
                        ov.detector ? 0 : s.device.detector_line);
     // Render only what the detector reads (a trial's frames are never written out).
     t.sensor = ForTrial(rig.sensor, ov.full_resolution, FindDetector(t.detector)->reads);
@@ -120,7 +126,8 @@ nlohmann::json ResultsJson(const TrialPlan& plan, const std::vector<TrialOutcome
                       {"walkers", plan.walkers},
                       {"profile", plan.setup.profile.name}};
   if (plan.setup.device)
-    j["device"] = {{"sensor", ModelName(plan.setup.sensor)},
+    j["device"] = {{"preset", plan.device_preset.empty() ? nlohmann::json() : nlohmann::json(plan.device_preset)},
+                   {"sensor", ModelName(plan.setup.sensor)},
                    {"resolution", {IntrinsicsOf(plan.setup.sensor).width, IntrinsicsOf(plan.setup.sensor).height}},
                    {"mount", s.device.sensor.mount},
                    {"detector", plan.setup.detector},

@@ -13,6 +13,9 @@
 namespace etasim {
 
 struct TrialOverrides {
+  /// A device preset (scenes/device_preset.h) replacing the scenario's device; --encoding and
+  /// --detector then override parts of it.
+  std::optional<std::string> device;
   std::optional<std::string> profile, encoding, detector;
   std::optional<int> walkers;
   std::optional<uint64_t> seed;
@@ -29,6 +32,7 @@ struct TrialPlan {
   int walkers = 20;
   uint64_t seed = 1;
   std::string device_name;  ///< "kinect_v1+plane_segmentation+tongue_matrix" or "none"
+  std::string device_preset;  ///< its preset's name, when --device chose it
 };
 
 /// Validates everything (InputError on bad names, files, options, an impossible goal) before
