@@ -18,10 +18,34 @@ constexpr float kNone = std::numeric_limits<float>::quiet_NaN();
 // columns x - D .. x of the right image (padded by D columns on the left): one vector load per
 // 16 candidates. count is a multiple of 16 (OpenCvDisparityCount).
 //
-// The SAD of a window is the sum of its columns' vertical SADs. A row's edge pixels share most
-// columns, so each needed column's vertical SAD over the window's rows is computed once per row
-// (column_cost) and each edge pixel adds its block_size columns: block_size + block_size
-// column vectors per edge pixel instead of block_size^2, and never more than one dense pass.
+// The SAD of a window is the sum of its columns' vertical SADs (over the window's rows), and
+// neighbouring edge pixels share them: a column's vertical SADs are computed once per row, and
+// updated from an earlier row by adding the rows that enter and removing those that leave when
+// that is cheaper; an edge pixel's window sum is likewise updated from the previous edge pixel's
+// of the row when it is near. The sums are exact integers, so every path gives the same SADs.
+// OpenCV's 16-bit + and - saturate; neither does here: a column's SAD is at most 15 * 255 and a
+// window's 15 * 15 * 255 < 65536, updates remove what leaves (part of the sum) before they add
+// what enters.
+
+// out[t] += (or -=) |left(y, x) - right(y, x + t - D)| for t = 0..count-1.
+template <bool kAdd>
+void AddRow(const uint8_t* left_row, const uint8_t* padded_right_row, int x, int count,
+            uint16_t* out) {
+  const cv::v_uint8x16 l = cv::v_setall_u8(left_row[x]);
+  for (int t = 0; t < count; t += 16) {
+    cv::v_uint16x8 a, b;
+    cv::v_expand(cv::v_absdiff(l, cv::v_load(padded_right_row + x + t)), a, b);
+    if constexpr (kAdd) {
+      cv::v_store(out + t, cv::v_load(out + t) + a);
+      cv::v_store(out + t + 8, cv::v_load(out + t + 8) + b);
+    } else {
+      cv::v_store(out + t, cv::v_load(out + t) - a);
+      cv::v_store(out + t + 8, cv::v_load(out + t + 8) - b);
+    }
+  }
+}
+
+// The vertical SADs of column x over rows y - half .. y + half.
 void ColumnCost(const cv::Mat& left, const cv::Mat& padded_right, int y, int half, int x, int count,
                 uint16_t* out) {
   for (int t = 0; t < count; t += 16) {
@@ -36,6 +60,22 @@ void ColumnCost(const cv::Mat& left, const cv::Mat& padded_right, int y, int hal
     }
     cv::v_store(out + t, lo);
     cv::v_store(out + t + 8, hi);
+  }
+}
+
+// sum[t] += (or -=) column[c][t] for c in [c0, c1).
+template <bool kAdd>
+void AddColumns(const uint16_t* columns, int c0, int c1, int count, uint16_t* sum) {
+  for (int t = 0; t < count; t += 8) {
+    cv::v_uint16x8 s = cv::v_load(sum + t);
+    for (int c = c0; c < c1; ++c) {
+      const cv::v_uint16x8 v = cv::v_load(columns + size_t(c) * count + t);
+      if constexpr (kAdd)
+        s += v;
+      else
+        s -= v;
+    }
+    cv::v_store(sum + t, s);
   }
 }
 
@@ -73,7 +113,7 @@ cv::Mat Seed003Matcher::MatchEdges(const cv::Mat& left, const cv::Mat& right) {
   cv::copyMakeBorder(right_f_, padded_, 0, 0, D, 0, cv::BORDER_REPLICATE);
   cv::Mat out(H, W, CV_32F, cv::Scalar(kNone));
   std::vector<uint16_t> column_cost(size_t(W) * count), sum(count);
-  std::vector<int> stamp(W, -1), xs;
+  std::vector<int> column_row(W, -1 - H), xs;  // the row each column's costs are for
   xs.reserve(W);
   for (int y = half; y < H - half; ++y) {
     const uint8_t* e = edges_.ptr<uint8_t>(y);
@@ -82,18 +122,33 @@ cv::Mat Seed003Matcher::MatchEdges(const cv::Mat& left, const cv::Mat& right) {
       if (e[x]) xs.push_back(x);
     if (xs.empty()) continue;
     float* row = out.ptr<float>(y);
+    int prev = -W;
     for (const int x : xs) {
-      for (int c = x - half; c <= x + half; ++c)
-        if (stamp[c] != y) {
-          stamp[c] = y;
-          ColumnCost(left_f_, padded_, y, half, c, count, &column_cost[size_t(c) * count]);
+      for (int c = x - half; c <= x + half; ++c) {
+        const int k = y - column_row[c];  // rows since this column's costs were computed
+        uint16_t* col = &column_cost[size_t(c) * count];
+        if (k == 0) continue;
+        if (k <= half) {  // 2k row updates instead of 2 half + 1 rows
+          for (int r = column_row[c] + 1; r <= y; ++r) {
+            AddRow<false>(left_f_.ptr<uint8_t>(r - half - 1), padded_.ptr<uint8_t>(r - half - 1), c,
+                          count, col);
+            AddRow<true>(left_f_.ptr<uint8_t>(r + half), padded_.ptr<uint8_t>(r + half), c, count,
+                         col);
+          }
+        } else {
+          ColumnCost(left_f_, padded_, y, half, c, count, col);
         }
-      for (int t = 0; t < count; t += 8) {
-        cv::v_uint16x8 s = cv::v_setzero_u16();
-        for (int c = x - half; c <= x + half; ++c)
-          s += cv::v_load(&column_cost[size_t(c) * count + t]);
-        cv::v_store(&sum[t], s);
+        column_row[c] = y;
       }
+      const int step = x - prev;
+      if (step <= half) {  // slide the previous window: 2 step columns instead of 2 half + 1
+        AddColumns<false>(column_cost.data(), prev - half, x - half, count, sum.data());
+        AddColumns<true>(column_cost.data(), prev + half + 1, x + half + 1, count, sum.data());
+      } else {
+        std::fill(sum.begin(), sum.end(), uint16_t(0));
+        AddColumns<true>(column_cost.data(), x - half, x + half + 1, count, sum.data());
+      }
+      prev = x;
       // Winner takes all over the candidates whose window lies inside the right image; the
       // first (smallest) d wins a tie.
       const int d_max = std::min(o_.max_disparity, x - half);

@@ -9,10 +9,15 @@
 #include <stdexcept>
 #include <string>
 #include <nlohmann/json.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "scenes/scenario_loader.h"
 #include "detectors/fast_plane_extractor.h"
+#include "detectors/seed003_matcher.h"
+#include "detectors/stereo_matcher.h"
 #include "detectors/organized_cloud.h"
 #include "detectors/plane_segmentation.h"
 #include "detectors/ransac_vlaminck.h"
@@ -336,6 +341,76 @@ void BenchDetect(const BenchArgs& a) {
   for (const auto& [k, v] : out["pipeline_stages_ms"].items()) std::printf("  stage %-28s %8.3f\n", k.c_str(), v.get<double>());
 }
 
+// The stereo matchers on one 640x480 pair (seed 003's resolution) and the seed's d = 0..110:
+// the Middlebury Aloe pair opencv-doc ships, at half size and cropped to 640x480 (its
+// disparities then fit the range), else a smoothed random texture shifted by 40 px.
+void BenchDisparity(const BenchArgs& a) {
+  const std::string dir = "/usr/share/doc/opencv-doc/examples/data/";
+  cv::Mat l = cv::imread(dir + "aloeL.jpg", cv::IMREAD_GRAYSCALE),
+          r = cv::imread(dir + "aloeR.jpg", cv::IMREAD_GRAYSCALE);
+  std::string pair = "aloe (Middlebury 2006, half size, cropped)";
+  if (l.empty() || r.empty() || l.size() != r.size()) {
+    cv::Mat tex(480, 680, CV_32F);
+    cv::RNG(1).fill(tex, cv::RNG::UNIFORM, 0.0, 255.0);
+    cv::GaussianBlur(tex, tex, cv::Size(0, 0), 1.5);
+    cv::normalize(tex, tex, 0, 255, cv::NORM_MINMAX);
+    tex.convertTo(tex, CV_8U);
+    r = tex(cv::Rect(40, 0, 640, 480)).clone(), l = tex(cv::Rect(0, 0, 640, 480)).clone();
+    pair = "random texture, 40 px shift (opencv-doc's aloe pair is not installed)";
+  } else {
+    cv::resize(l, l, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+    cv::resize(r, r, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+    const cv::Rect crop(0, (l.rows - 480) / 2, 640, 480);
+    l = l(crop).clone(), r = r(crop).clone();
+  }
+  const StereoMatcherOptions opt;  // d = 0..110, 9x9: seed 003 §IV
+  const int threads = cv::getNumThreads();
+  cv::setNumThreads(1);  // one core, as the target is stated
+  nlohmann::json out;
+  tbb::task_arena arena(1);
+  arena.execute([&] {
+    Interleaved t;
+    std::vector<std::unique_ptr<StereoMatcher>> matchers;
+    for (const auto& n : StereoMatcherNames()) {
+      matchers.push_back(MakeStereoMatcher(n, opt));
+      StereoMatcher* m = matchers.back().get();
+      t.Add(n + "_ms", [m, &l, &r] { (void)m->Match(l, r); });
+    }
+    Seed003Matcher edges_only(opt);
+    t.Add("seed003_edges_only_ms", [&] { (void)edges_only.MatchEdges(l, r); });
+    t.Run(a.reps);
+    out = {{"pair", pair},
+           {"etasim_version", kEtasimVersion},
+           {"threads", 1},
+           {"reps", a.reps},
+           {"resolution", {l.cols, l.rows}},
+           {"max_disparity_px", opt.max_disparity},
+           {"block_size_px", opt.block_size},
+           {"edge_fraction", double(cv::countNonZero(edges_only.edges())) / double(l.total())},
+           {"ratio", t.Median("seed003_ms") / t.Median("sgbm_ms")},
+           {"fastest",
+            {{"seed003_ms", t.Min("seed003_ms")},
+             {"sgbm_ms", t.Min("sgbm_ms")},
+             {"ratio", t.Min("seed003_ms") / t.Min("sgbm_ms")}}},
+           {"target", {{"ratio_max", 0.5}}}};
+    for (const auto& n : StereoMatcherNames()) out[n + "_ms"] = t.Median(n + "_ms");
+    out["seed003_edges_only_ms"] = t.Median("seed003_edges_only_ms");
+  });
+  cv::setNumThreads(threads);
+  ReportIsa(out, a.json);
+  if (a.json) {
+    std::printf("%s\n", out.dump(2).c_str());
+    return;
+  }
+  std::printf("etasim bench disparity  (%s, 640x480, d 0..%d, 1 thread, median of %d)\n",
+              pair.c_str(), opt.max_disparity, a.reps);
+  for (const char* k :
+       {"seed003_ms", "sgbm_ms", "bm_ms", "seed003_edges_only_ms", "ratio", "edge_fraction"})
+    std::printf("  %-34s %8.3f\n", k, out[k].get<double>());
+  for (const auto& [k, v] : out["fastest"].items())
+    std::printf("  fastest %-26s %8.3f\n", k.c_str(), v.get<double>());
+}
+
 }  // namespace
 
 void AddBenchCommand(CLI::App& app) {
@@ -367,6 +442,13 @@ void AddBenchCommand(CLI::App& app) {
       ->check(FiniteRange(1, 10000));
   trial->add_flag("--json", args->json, "Print JSON");
   trial->callback([args] { BenchTrial(*args); });
+  CLI::App* disparity = bench->add_subcommand(
+      "disparity",
+      "Stereo matchers on a 640x480 pair, d 0..110: seed 003's vs OpenCV's SGBM and BM");
+  disparity->add_option("--reps", args->reps, "Timed repetitions (median reported)")
+      ->check(FiniteRange(1, 10000));
+  disparity->add_flag("--json", args->json, "Print JSON");
+  disparity->callback([args] { BenchDisparity(*args); });
 }
 
 }  // namespace etasim

@@ -196,6 +196,51 @@ TEST(Seed003Matcher, EstimatesOnlyOnEdgesBeforeTheFill) {
       }
 }
 
+// The matcher's incremental SADs (columns reused across rows, windows slid along a row) against
+// the SAD of eq. 1 written out, window by window, at every edge pixel: the same winner, for the
+// seed's 9x9 and the largest window (15x15, where 16-bit sums come closest to overflowing).
+TEST(Seed003Matcher, IncrementalSadsEqualTheDirectSum) {
+  const cv::Mat tex = RandomTexture(200 + kPad, 120, 6);
+  cv::Mat left, right = tex(cv::Rect(kPad, 0, 200, 120)).clone();
+  cv::Mat map_x(120, 200, CV_32F), map_y(120, 200, CV_32F);
+  for (int y = 0; y < 120; ++y)
+    for (int x = 0; x < 200; ++x)
+      map_x.at<float>(y, x) = float(kPad + x - 12 - 10.0 * std::sin(x / 20.0) - y / 10.0),
+                         map_y.at<float>(y, x) = float(y);
+  cv::remap(tex, left, map_x, map_y, cv::INTER_LINEAR);
+  for (const int block : {9, 15}) {
+    StereoMatcherOptions o;
+    o.block_size = block;
+    o.max_disparity = 40;
+    Seed003Matcher m(o);
+    const cv::Mat sparse = m.MatchEdges(left, right);
+    cv::Mat lf, rf;
+    cv::bilateralFilter(left, lf, o.bilateral_diameter, o.bilateral_sigma_color,
+                        o.bilateral_sigma_space);
+    cv::bilateralFilter(right, rf, o.bilateral_diameter, o.bilateral_sigma_color,
+                        o.bilateral_sigma_space);
+    const int h = block / 2;
+    int checked = 0;
+    for (int y = h; y < 120 - h; ++y)
+      for (int x = h; x < 200 - h; ++x) {
+        if (!m.edges().at<uint8_t>(y, x)) continue;
+        int best = INT32_MAX, best_d = -1;
+        for (int d = 0; d <= std::min(o.max_disparity, x - h); ++d) {
+          int sad = 0;
+          for (int dy = -h; dy <= h; ++dy)
+            for (int dx = -h; dx <= h; ++dx)
+              sad += std::abs(int(lf.at<uint8_t>(y + dy, x + dx)) -
+                              int(rf.at<uint8_t>(y + dy, x + dx - d)));
+          if (sad < best) best = sad, best_d = d;
+        }
+        ASSERT_EQ(sparse.at<float>(y, x), float(best_d))
+            << "block " << block << " at " << x << "," << y;
+        ++checked;
+      }
+    EXPECT_GT(checked, 1000) << block;
+  }
+}
+
 // The bicubic fill of a sparse planar field: cell medians, ring filling and INTER_CUBIC recover
 // a plane between sparse samples, and an all-empty input stays empty.
 TEST(Seed003Matcher, FillInterpolatesAPlaneFromSparseSamples) {
