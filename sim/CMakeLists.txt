@@ -5,6 +5,7 @@ add_library(etasim_sim STATIC
   bench_command.cpp
   detect_command.cpp
   detection_overlay.cpp
+  disparity_command.cpp
   encoding_comparison.cpp
   encodings_command.cpp
   device_rig.cpp

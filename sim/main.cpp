@@ -12,6 +12,7 @@
 #include "scenes/input_error.h"
 #include "sim/bench_command.h"
 #include "sim/detect_command.h"
+#include "sim/disparity_command.h"
 #include "sim/encodings_command.h"
 #include "sim/render_command.h"
 #include "sim/reproduce_command.h"
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   etasim::AddRenderCommand(app);
   etasim::AddDetectCommand(app);
+  etasim::AddDisparityCommand(app);
   etasim::AddSceneCommand(app);
   etasim::AddReproduceCommand(app);
   etasim::AddTrialCommand(app);

@@ -1,0 +1,133 @@
+// `etasim disparity` as a user runs it: on PNG pairs written here, with and without truth, and
+// every bad input refused with one line and no output folder.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "test_support.h"
+
+namespace etasim {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kShift = 30;
+
+// A 320x240 textured pair with a constant disparity of kShift px, and its truth as a KITTI PNG
+// (disparity * 256) with the left kShift columns (no match in the right view) left at 0.
+std::string WritePair(const std::string& dir) {
+  cv::Mat n(240, 320 + kShift, CV_32F), tex;
+  cv::RNG(7).fill(n, cv::RNG::UNIFORM, 0.0, 1.0);
+  cv::GaussianBlur(n, n, cv::Size(0, 0), 1.5);
+  cv::normalize(n, n, 0, 255, cv::NORM_MINMAX);
+  n.convertTo(tex, CV_8U);
+  cv::Mat left_grey = tex(cv::Rect(0, 0, 320, 240)), right = tex(cv::Rect(kShift, 0, 320, 240));
+  cv::Mat left;  // colour: the command converts to grey
+  cv::cvtColor(left_grey, left, cv::COLOR_GRAY2BGR);
+  cv::Mat truth(240, 320, CV_16U, cv::Scalar(kShift * 256));
+  truth.colRange(0, kShift).setTo(0);
+  EXPECT_TRUE(cv::imwrite(dir + "/left.png", left));
+  EXPECT_TRUE(cv::imwrite(dir + "/right.png", right));
+  EXPECT_TRUE(cv::imwrite(dir + "/truth.png", truth));
+  return dir;
+}
+
+TEST(DisparityCli, WritesTheDisparityPngsAndMetrics) {
+  const std::string dir = WritePair(test::TempDir("disparity_cli"));
+  for (const char* m : {"seed003", "sgbm", "bm"}) {
+    const std::string out = dir + "/out_" + m;
+    std::string text;
+    ASSERT_EQ(test::RunEtasim(std::string("disparity ") + dir + "/left.png " + dir +
+                                  "/right.png --matcher " + m + " --max-disparity 63 --truth " +
+                                  dir + "/truth.png --truth-scale 256 --out " + out,
+                              &text),
+              0)
+        << text;
+    EXPECT_TRUE(Contains(text, std::string(m) + ": coverage ")) << "the one-line summary";
+    const cv::Mat d = cv::imread(out + "/disparity.png", cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(d.type(), CV_16UC1);
+    ASSERT_EQ(d.size(), cv::Size(320, 240));
+    EXPECT_NEAR(d.at<uint16_t>(120, 200) / 256.0, kShift, 0.25) << m;  // sgbm's is sub-pixel
+    const cv::Mat s = cv::imread(out + "/disparity_255.png", cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(s.type(), CV_8UC1);
+    EXPECT_NEAR(s.at<uint8_t>(120, 200), 121, 1) << "30 px * 255 / 63 = 121.4";
+    EXPECT_EQ(cv::imread(out + "/disparity_preview.png", cv::IMREAD_UNCHANGED).type(), CV_8UC3);
+    const auto j = nlohmann::json::parse(test::ReadFile(out + "/metrics.json"));
+    EXPECT_EQ(j["matcher"], m);
+    EXPECT_EQ(j["truth_pixels"], (320 - kShift) * 240);
+    EXPECT_LT(j["bad1"].get<double>(), 0.1) << m;
+    EXPECT_LT(j["mean_abs_error_px"].get<double>(), 0.5) << m;
+    EXPECT_GT(j["coverage"].get<double>(), 0.6) << m;
+  }
+  // Without truth: the disparity images, no metrics.
+  std::string text;
+  ASSERT_EQ(
+      test::RunEtasim(
+          "disparity " + dir + "/left.png " + dir + "/right.png -q --out " + dir + "/plain", &text),
+      0)
+      << text;
+  EXPECT_EQ(text, "");
+  EXPECT_TRUE(fs::exists(dir + "/plain/disparity.png"));
+  EXPECT_FALSE(fs::exists(dir + "/plain/metrics.json"));
+}
+
+TEST(DisparityCli, BadInputsExitTwoWithOneLine) {
+  const std::string dir = WritePair(test::TempDir("disparity_cli_bad"));
+  cv::imwrite(dir + "/small.png", cv::Mat(100, 100, CV_8U, cv::Scalar(9)));
+  cv::imwrite(dir + "/deep.png", cv::Mat(240, 320, CV_16U, cv::Scalar(9)));
+  cv::imwrite(dir + "/colour_truth.png", cv::Mat(240, 320, CV_8UC3, cv::Scalar(9, 9, 9)));
+  test::RunShell("echo 'not a png' > " + dir + "/garbage.png", nullptr);
+  const std::string pair = dir + "/left.png " + dir + "/right.png ";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {dir + "/none.png " + dir + "/right.png", dir + "/none.png: no such file (the LEFT image)"},
+      {dir + "/left.png " + dir + "/garbage.png",
+       dir + "/garbage.png: not a readable image (the RIGHT image)"},
+      {dir + "/left.png " + dir + "/small.png",
+       dir + "/small.png: 100x100 pixels (allowed: 320x240"},
+      {dir + "/deep.png " + dir + "/right.png",
+       dir + "/deep.png: 16-bit 1-channel image (allowed: 8-bit grey"},
+      {pair + "--matcher census",
+       "--matcher: 'census' is not a stereo matcher (allowed: seed003, sgbm, bm)"},
+      {pair + "--max-disparity 0", "--max-disparity: '0' is out of range"},
+      {pair + "--truth " + dir + "/truth.png --truth-scale 0",
+       "--truth-scale: '0' is out of range"},
+      {pair + "--truth " + dir + "/truth.png --truth-scale nan",
+       "--truth-scale: 'nan' is not a finite number"},
+      {pair + "--truth-scale 256", "--truth-scale requires --truth"},
+      {pair + "--truth " + dir + "/small.png",
+       dir + "/small.png: 100x100 pixels (allowed: 320x240"},
+      {pair + "--truth " + dir + "/colour_truth.png",
+       dir + "/colour_truth.png: 8-bit 3-channel image"},
+  };
+  for (const auto& [args, message] : cases) {
+    std::string text;
+    EXPECT_EQ(test::RunEtasim("disparity " + args + " --out " + dir + "/out", &text), 2)
+        << args << ": " << text;
+    EXPECT_TRUE(test::IsOneLine(text)) << text;
+    EXPECT_TRUE(Contains(text, message)) << args;
+    EXPECT_FALSE(fs::exists(dir + "/out")) << args;
+  }
+}
+
+// The Middlebury Aloe pair opencv-doc ships, full size, with its truth (PNG value = px).
+TEST(DisparityCli, RunsOnTheRealAloePair) {
+  const std::string data = "/usr/share/doc/opencv-doc/examples/data/";
+  if (!fs::exists(data + "aloeL.jpg")) GTEST_SKIP() << "opencv-doc is not installed";
+  const std::string out = test::TempDir("disparity_cli_aloe") + "/out";
+  std::string text;
+  ASSERT_EQ(test::RunEtasim("disparity " + data + "aloeL.jpg " + data +
+                                "aloeR.jpg --matcher bm --max-disparity 255 --truth " + data +
+                                "aloeGT.png --truth-scale 1 --out " + out,
+                            &text),
+            0)
+      << text;
+  const auto j = nlohmann::json::parse(test::ReadFile(out + "/metrics.json"));
+  EXPECT_GT(j["coverage"].get<double>(), 0.5) << j.dump();
+  EXPECT_LT(j["bad2"].get<double>(), 0.1) << j.dump();
+}
+
+}  // namespace
+}  // namespace etasim
