@@ -129,5 +129,20 @@ TEST(DisparityCli, RunsOnTheRealAloePair) {
   EXPECT_LT(j["bad2"].get<double>(), 0.1) << j.dump();
 }
 
+// `bench disparity`: the three matchers timed on the same pair and range; seed 003's, matching
+// edge pixels only, is faster than SGBM (README: 0.31 of its time). Stages run interleaved, so
+// a busy machine slows all alike.
+TEST(DisparityCli, BenchTimesTheThreeMatchers) {
+  std::string out;
+  ASSERT_EQ(test::RunEtasim("bench disparity --json --reps 3 2>/dev/null", &out), 0) << out;
+  const auto j = nlohmann::json::parse(out);
+  for (const char* k : {"seed003_ms", "sgbm_ms", "bm_ms", "seed003_edges_only_ms", "ratio"})
+    EXPECT_GT(j[k].get<double>(), 0) << k;
+  EXPECT_EQ(j["threads"], 1);
+  EXPECT_EQ(j["max_disparity_px"], 110);
+  EXPECT_EQ(j["resolution"], nlohmann::json::array({640, 480}));
+  EXPECT_LT(j["fastest"]["ratio"].get<double>(), 1.0) << out;
+}
+
 }  // namespace
 }  // namespace etasim
