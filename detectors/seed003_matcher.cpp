@@ -79,6 +79,30 @@ void AddColumns(const uint16_t* columns, int c0, int c1, int count, uint16_t* su
   }
 }
 
+// The t in [t_lo, count) of the smallest sum, the largest t (smallest d = D - t) of a tie: the
+// minimum over whole vectors (lanes below t_lo masked to 0xFFFF), then the highest lane that
+// holds it, searched from the top.
+int WinnerTakesAll(const uint16_t* sum, int t_lo, int count) {
+  alignas(16) static const uint16_t kBelow[8][8] = {
+      {0, 0, 0, 0, 0, 0, 0, 0},
+      {0xFFFF, 0, 0, 0, 0, 0, 0, 0},
+      {0xFFFF, 0xFFFF, 0, 0, 0, 0, 0, 0},
+      {0xFFFF, 0xFFFF, 0xFFFF, 0, 0, 0, 0, 0},
+      {0xFFFF, 0xFFFF, 0xFFFF, 0xFFFF, 0, 0, 0, 0},
+      {0xFFFF, 0xFFFF, 0xFFFF, 0xFFFF, 0xFFFF, 0, 0, 0},
+      {0xFFFF, 0xFFFF, 0xFFFF, 0xFFFF, 0xFFFF, 0xFFFF, 0, 0},
+      {0xFFFF, 0xFFFF, 0xFFFF, 0xFFFF, 0xFFFF, 0xFFFF, 0xFFFF, 0}};
+  const int first = t_lo & ~7;
+  cv::v_uint16x8 m = cv::v_load(sum + first) | cv::v_load(kBelow[t_lo - first]);
+  for (int t = first + 8; t < count; t += 8) m = cv::v_min(m, cv::v_load(sum + t));
+  const cv::v_uint16x8 best = cv::v_setall_u16(cv::v_reduce_min(m));
+  for (int t = count - 8;; t -= 8) {
+    int lanes = cv::v_signmask(cv::v_load(sum + t) == best);
+    if (t < t_lo) lanes &= ~((1 << (t_lo - t)) - 1);
+    if (lanes) return t + 31 - __builtin_clz(unsigned(lanes));
+  }
+}
+
 // Stages 2 and 3 (seed 003 §IV c-d).
 void Filter(const cv::Mat& grey, const StereoMatcherOptions& o, cv::Mat& filtered) {
   cv::bilateralFilter(grey, filtered, o.bilateral_diameter, o.bilateral_sigma_color,
@@ -151,12 +175,8 @@ cv::Mat Seed003Matcher::MatchEdges(const cv::Mat& left, const cv::Mat& right) {
       prev = x;
       // Winner takes all over the candidates whose window lies inside the right image; the
       // first (smallest) d wins a tie.
-      const int d_max = std::min(o_.max_disparity, x - half);
-      int best_d = 0;
-      uint16_t best = sum[D];
-      for (int d = 1; d <= d_max; ++d)
-        if (sum[D - d] < best) best = sum[D - d], best_d = d;
-      row[x] = float(best_d);
+      row[x] =
+          float(D - WinnerTakesAll(sum.data(), D - std::min(o_.max_disparity, x - half), count));
     }
   }
   return out;
