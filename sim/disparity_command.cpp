@@ -13,6 +13,7 @@
 
 #include "detectors/disparity_metrics.h"
 #include "detectors/seed003_matcher.h"
+#include "detectors/stereo_calibration.h"
 #include "detectors/stereo_matcher.h"
 #include "scenes/input_error.h"
 #include "sim/cli_checks.h"
@@ -66,8 +67,8 @@ cv::Mat ReadGrey(const std::string& path, const char* what) {
   return grey;
 }
 
-std::string SizeText(const cv::Mat& m) {
-  return std::to_string(m.cols) + "x" + std::to_string(m.rows);
+std::string SizeText(const cv::Size& s) {
+  return std::to_string(s.width) + "x" + std::to_string(s.height);
 }
 
 // Truth PNG value / scale = disparity in px; 0 = no truth (NaN).
@@ -80,8 +81,8 @@ cv::Mat ReadTruth(const std::string& path, double scale, const cv::Size& size) {
             "-channel image (allowed: an 8- or 16-bit 1-channel disparity PNG, --truth)");
   if (img.size() != size)
     ThrowInputError(path, 0, "",
-                    SizeText(img) + " pixels (allowed: " + std::to_string(size.width) + "x" +
-                        std::to_string(size.height) + ", the left image's size, --truth)");
+                    SizeText(img.size()) + " pixels (allowed: " + SizeText(size) +
+                        ", the left image's size, --truth)");
   cv::Mat v, truth;
   img.convertTo(v, CV_32F);
   truth = v / scale;
@@ -106,15 +107,25 @@ void RunDisparity(const DisparityArgs& a) {
   StereoMatcherOptions opt;
   opt.max_disparity = a.max_disparity;
   auto matcher = MakeStereoMatcher(a.matcher, opt);  // a bad name is refused before any reading
-  const cv::Mat left = ReadGrey(a.left, "LEFT image");
-  const cv::Mat right = ReadGrey(a.right, "RIGHT image");
+  cv::Mat left = ReadGrey(a.left, "LEFT image");
+  cv::Mat right = ReadGrey(a.right, "RIGHT image");
   if (right.size() != left.size())
-    ThrowInputError(
-        a.right, 0, "",
-        SizeText(right) + " pixels (allowed: " + SizeText(left) + ", the LEFT image's size)");
+    ThrowInputError(a.right, 0, "",
+                    SizeText(right.size()) + " pixels (allowed: " + SizeText(left.size()) +
+                        ", the LEFT image's size)");
+  if (!a.calib.empty()) {  // rectified as seed 003 §IV does before matching
+    const StereoCalibration calib = LoadStereoCalibration(a.calib);
+    if (left.size() != calib.image_size)
+      ThrowInputError(a.left, 0, "",
+                      SizeText(left.size()) + " pixels (allowed: " + SizeText(calib.image_size) +
+                          ", the image size of --calib " + a.calib + ")");
+    cv::Mat l, r;
+    RectifyStereoPair(calib, left, right, &l, &r);
+    left = l, right = r;
+  }
   if (left.cols <= opt.block_size || left.rows <= opt.block_size)
     ThrowInputError(a.left, 0, "",
-                    SizeText(left) + " pixels (allowed: larger than the " +
+                    SizeText(left.size()) + " pixels (allowed: larger than the " +
                         std::to_string(opt.block_size) + " px matching window)");
   cv::Mat truth;
   if (!a.truth.empty()) truth = ReadTruth(a.truth, a.truth_scale, left.size());
@@ -133,6 +144,7 @@ void RunDisparity(const DisparityArgs& a) {
     j["matcher"] = a.matcher;
     j["left"] = a.left;
     j["right"] = a.right;
+    j["calib"] = a.calib;
     j["truth"] = a.truth;
     j["truth_scale"] = a.truth_scale;
     j["max_disparity_px"] = opt.max_disparity;
@@ -150,19 +162,20 @@ void RunDisparity(const DisparityArgs& a) {
   out.Commit();
   if (!a.quiet)
     std::fprintf(stderr, "disparity: %s, %s, %.0f ms -> %s\n", a.matcher.c_str(),
-                 SizeText(left).c_str(), ms, out.final_path().c_str());
+                 SizeText(left.size()).c_str(), ms, out.final_path().c_str());
 }
 
 }  // namespace
 
 void AddDisparityCommand(CLI::App& app) {
   auto args = std::make_shared<DisparityArgs>();
-  CLI::App* cmd = app.add_subcommand("disparity",
-                                     "Run a stereo matcher on a rectified image pair: "
-                                     "disparity.png (16-bit, disparity * 256, 0 = none, as KITTI), "
-                                     "disparity_255.png (seed 003's 0..255 map: max disparity = "
-                                     "255), disparity_preview.png, and metrics.json "
-                                     "with --truth");
+  CLI::App* cmd = app.add_subcommand(
+      "disparity",
+      "Run a stereo matcher on a rectified image pair (or one --calib rectifies): "
+      "disparity.png (16-bit, disparity * 256, 0 = none, as KITTI), "
+      "disparity_255.png (seed 003's 0..255 map: max disparity = "
+      "255), disparity_preview.png, and metrics.json "
+      "with --truth");
   cmd->add_option("left", args->left, "Left image (grey or colour; converted to grey)")->required();
   cmd->add_option("right", args->right, "Right image, the same size")->required();
   std::string names;
@@ -172,8 +185,12 @@ void AddDisparityCommand(CLI::App& app) {
   cmd->add_option("--max-disparity", args->max_disparity,
                   "Largest disparity searched, px (default 110, seed 003 §IV)")
       ->check(FiniteRange(1, 255));
-  auto* truth = cmd->add_option("--truth", args->truth,
-                                "Ground-truth disparity PNG of the left image (0 = no truth)");
+  cmd->add_option(
+      "--calib", args->calib,
+      "Stereo calibration YAML (detectors/stereo_calibration.h's): rectify the pair first");
+  auto* truth =
+      cmd->add_option("--truth", args->truth,
+                      "Ground-truth disparity PNG of the (rectified) left image (0 = no truth)");
   cmd->add_option(
          "--truth-scale", args->truth_scale,
          "Truth PNG value per px of disparity (default 256, KITTI's; Middlebury full size: 1)")

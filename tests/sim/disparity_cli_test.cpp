@@ -4,9 +4,11 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "detectors/stereo_calibration.h"
 #include "test_support.h"
 
 namespace etasim {
@@ -109,6 +111,68 @@ TEST(DisparityCli, BadInputsExitTwoWithOneLine) {
     EXPECT_TRUE(test::IsOneLine(text)) << text;
     EXPECT_TRUE(Contains(text, message)) << args;
     EXPECT_FALSE(fs::exists(dir + "/out")) << args;
+  }
+}
+
+// A rig whose right camera has its principal point 4 px lower (cy 123.5 against 119.5): the rows
+// of the raw pair do not correspond, and only the rectification of --calib (cv::stereoRectify of
+// that calibration, detectors/stereo_calibration.h) lets the matcher find the shift.
+TEST(DisparityCli, CalibRectifiesThePairBeforeMatching) {
+  const std::string dir = test::TempDir("disparity_cli_calib");
+  cv::Mat n(248, 320 + kShift, CV_32F), tex;
+  cv::RNG(8).fill(n, cv::RNG::UNIFORM, 0.0, 1.0);
+  cv::GaussianBlur(n, n, cv::Size(0, 0), 1.5);
+  cv::normalize(n, n, 0, 255, cv::NORM_MINMAX);
+  n.convertTo(tex, CV_8U);
+  // right(u, v) = left(u + kShift, v - 4): a point on row v of the left view is on row v + 4.
+  ASSERT_TRUE(cv::imwrite(dir + "/left.png", tex(cv::Rect(0, 4, 320, 240))));
+  ASSERT_TRUE(cv::imwrite(dir + "/right.png", tex(cv::Rect(kShift, 0, 320, 240))));
+  StereoCalibration c;
+  c.image_size = cv::Size(320, 240);
+  c.K1 = (cv::Mat_<double>(3, 3) << 300, 0, 159.5, 0, 300, 119.5, 0, 0, 1);
+  c.K2 = (cv::Mat_<double>(3, 3) << 300, 0, 159.5, 0, 300, 123.5, 0, 0, 1);
+  c.D1 = cv::Mat::zeros(1, 5, CV_64F);
+  c.D2 = c.D1.clone();
+  c.R = cv::Mat::eye(3, 3, CV_64F);
+  c.T = (cv::Mat_<double>(3, 1) << -0.063, 0, 0);
+  cv::stereoRectify(c.K1, c.D1, c.K2, c.D2, c.image_size, c.R, c.T, c.R1, c.R2, c.P1, c.P2, c.Q,
+                    cv::CALIB_ZERO_DISPARITY, 0.0);
+  SaveStereoCalibration(c, dir + "/calib.yaml");
+  // The rectified views are zoomed by P1's focal length over the cameras': so is the disparity.
+  const double d = kShift * c.P1.at<double>(0, 0) / 300.0;
+  cv::Mat truth(240, 320, CV_16U, cv::Scalar(std::lround(d * 256)));
+  truth.colRange(0, kShift + 8).setTo(0);
+  ASSERT_TRUE(cv::imwrite(dir + "/truth.png", truth));
+  const std::string run = "disparity " + dir + "/left.png " + dir +
+                          "/right.png -m sgbm --max-disparity 63 --truth " + dir + "/truth.png -q ";
+  std::string text;
+  ASSERT_EQ(test::RunEtasim(run + "--out " + dir + "/raw", &text), 0) << text;
+  const auto raw = nlohmann::json::parse(test::ReadFile(dir + "/raw/metrics.json"));
+  ASSERT_EQ(test::RunEtasim(run + "--calib " + dir + "/calib.yaml --out " + dir + "/rect", &text),
+            0)
+      << text;
+  const auto rect = nlohmann::json::parse(test::ReadFile(dir + "/rect/metrics.json"));
+  const auto good = [](const nlohmann::json& j) {
+    return j["coverage"].get<double>() * (1 - j["bad1"].get<double>());
+  };
+  EXPECT_LT(good(raw), 0.5) << raw.dump();
+  EXPECT_GT(good(rect), 0.8) << rect.dump();
+  EXPECT_EQ(rect["calib"], dir + "/calib.yaml");
+  // A missing calibration, and one of another image size, are refused in one line.
+  for (const auto& [calib, message] : std::vector<std::pair<std::string, std::string>>{
+           {dir + "/none.yaml", dir + "/none.yaml"},
+           {dir + "/big.yaml",
+            dir + "/left.png: 320x240 pixels (allowed: 640x480, the image size of --calib"}}) {
+    if (calib == dir + "/big.yaml") {
+      StereoCalibration big = c;
+      big.image_size = cv::Size(640, 480);
+      SaveStereoCalibration(big, calib);
+    }
+    EXPECT_EQ(test::RunEtasim(run + "--calib " + calib + " --out " + dir + "/bad", &text), 2)
+        << text;
+    EXPECT_TRUE(test::IsOneLine(text)) << text;
+    EXPECT_TRUE(Contains(text, message));
+    EXPECT_FALSE(fs::exists(dir + "/bad"));
   }
 }
 
