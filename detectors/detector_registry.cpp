@@ -5,6 +5,8 @@
 #include "detectors/detector.h"
 #include "detectors/plane_segmentation.h"
 #include "detectors/ransac_vlaminck.h"
+#include "detectors/walker_depth_column.h"
+#include "detectors/walker_pointcloud.h"
 #include "scenes/input_error.h"
 #include "scenes/yaml_reader.h"
 
@@ -16,6 +18,10 @@ const std::vector<DetectorEntry>& DetectorRegistry() {
        "seed 000/001: multi-plane segmentation of the depth cloud, ground, walls, stairs, drops, people"},
       {"ransac_vlaminck", {.depth = true}, {.depth = true}, &RansacVlaminck::Make,
        "seed 000's baseline (Vlaminck et al.): voxel grid, RANSAC ground and walls, clustering"},
+      {"walker_depth_column", {.depth = true}, {.depth = true}, &WalkerDepthColumn::Make,
+       "seed 004 approach 1 (Algorithm 1): slopes of the averaged centre column, obstacle or drop"},
+      {"walker_pointcloud", {.depth = true}, {.depth = true}, &WalkerPointcloud::Make,
+       "seed 004 approach 2: pass-through, 1 cm voxels, RANSAC floor, nearest point above it"},
   };
   return entries;
 }
