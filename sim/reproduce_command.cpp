@@ -35,6 +35,9 @@ struct ReproduceArgs {
 };
 
 const std::vector<std::string> kDetectors = {"plane_segmentation", "ransac_vlaminck"};
+// Seed 004 Table I also runs the seed's own two approaches (detectors/walker_*.h).
+const std::vector<std::string> kTable1Detectors = {"plane_segmentation", "ransac_vlaminck", "walker_depth_column",
+                                                   "walker_pointcloud"};
 
 std::vector<std::string> ScenariosIn(const std::string& folder) {
   std::vector<std::string> files;
@@ -83,7 +86,8 @@ void Reproduce(const ReproduceArgs& a) {
   if (a.jobs > 0) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a.jobs);
   const auto set1 = ScenariosIn("scenarios/seed000_dataset1"), set2 = ScenariosIn("scenarios/seed000_dataset2");
   const auto situations = ScenariosIn("scenarios/seed004_table1");
-  const size_t total = kDetectors.size() * ((set1.size() + set2.size()) * size_t(a.frames) + situations.size() * size_t(a.situation_frames));
+  const size_t total = kDetectors.size() * (set1.size() + set2.size()) * size_t(a.frames) +
+                      kTable1Detectors.size() * situations.size() * size_t(a.situation_frames);
   Progress progress("reproduce", total, a.quiet);
   nlohmann::json j = {{"etasim_version", kEtasimVersion}, {"frames_per_scenario", a.frames}};
 
@@ -107,7 +111,7 @@ void Reproduce(const ReproduceArgs& a) {
   for (const auto& file : situations) {
     Row row;
     row.name = fs::path(file).stem().string();
-    for (const auto& det : kDetectors) {
+    for (const auto& det : kTable1Detectors) {
       std::vector<Detections> d;
       const auto evals = RunSet({file}, det, a.situation_frames, false, progress, &d);
       std::vector<double> dist;
@@ -152,15 +156,23 @@ void Reproduce(const ReproduceArgs& a) {
   std::printf("                Dataset1 Our 68.3 73.6 70.9 | 51.7 56.2 53.8; [24] 69.9 66.9 68.3 | 46.8 54.9 50.6\n");
   std::printf("                Dataset2 Our 85.6 85.9 85.8 | 75 92.5 82.8;   [24] 94.9 80.3 87 | 81.8 80.1 81\n");
   std::printf("\nSeed 004 Table I (reproduced): walker-mounted Kinect, %d frames per situation\n", a.situation_frames);
-  std::printf("%-18s %-24s %-24s %-12s %s\n", "Obstacle type", "plane_segmentation", "ransac_vlaminck", "Actual", "seed 004 (approach 1 / 2 / actual)");
+  std::printf("%-18s", "Obstacle type");
+  for (const auto& det : kTable1Detectors) std::printf(" %-20s", det.c_str());
+  std::printf(" %-8s %s\n", "Actual", "seed 004 (approach 1 / 2 / actual)");
   const std::map<std::string, std::string> seed = {{"none", "* / * / *"}, {"wall", "130 / 120 / 128 cm"},
                                                    {"drop", "+ / + / +"}, {"stairwell_bottom", "129 / 119 / 125 cm"},
                                                    {"item", "187 / 172 / 182 cm"}};
   for (const auto& r : rows) {
-    std::printf("%-18s %-24s %-24s %-12s %s\n", r.name.c_str(), r.reported.at(kDetectors[0]).c_str(), r.reported.at(kDetectors[1]).c_str(),
-                r.actual.c_str(), seed.count(r.name) ? seed.at(r.name).c_str() : "");
+    std::printf("%-18s", r.name.c_str());
+    for (const auto& det : kTable1Detectors) std::printf(" %-20s", r.reported.at(det).c_str());
+    std::printf(" %-8s %s\n", r.actual.c_str(), seed.count(r.name) ? seed.at(r.name).c_str() : "");
     j["table1"][r.name] = {{"reported", r.reported}, {"actual", r.actual}};
+    if (seed.count(r.name)) j["table1"][r.name]["seed004"] = seed.at(r.name);
   }
+  // Like for like (detectors/README.md, seed 004 walker): the seed's figures are depth values
+  // along its tilted optical axis, ours the horizontal distance from the sensor.
+  std::printf("Seed 004's errors: approach 1 (walker_depth_column) +2..+5 cm, approach 2 (walker_pointcloud) -6..-10 cm;\n"
+              "its figures are depths along the tilted optical axis, ours horizontal distances from the sensor.\n");
   if (json) json->Write(j.dump(2) + "\n");
 }
 
