@@ -3,6 +3,9 @@
 // the rollator's basket, 0.8 m up, looking 35 deg down, 0.5 m ahead of the body.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 #include "detectors/evaluation.h"
 #include "detectors/walker_depth_column.h"
 #include "detectors/walker_pointcloud.h"
@@ -132,6 +135,31 @@ TEST(WalkerOptions, ReadFromYamlWithOneLineErrors) {
   YamlMap typo = YamlMap::LoadString("voxle: 0.02\n", "o.yaml");
   EXPECT_TRUE(
       Contains(InputErrorOf([&] { MakeDetector("walker_pointcloud", &typo, {}); }), "voxle"));
+}
+
+TEST(WalkerTable1, ReproduceDetectionRunsBothWalkerAlgorithms) {
+  // `etasim reproduce detection` puts the seed's two approaches beside its Table I figures.
+  const std::string json = test::TempDir("walker_table1") + "/table.json";
+  std::string output;
+  ASSERT_EQ(test::RunEtasim(
+                "reproduce detection --frames 1 --situation-frames 1 -q -j 2 --json '" + json + "'",
+                &output),
+            0)
+      << output;
+  EXPECT_TRUE(Contains(output, "walker_depth_column")) << output;
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  const auto& item = j.at("table1").at("item");
+  EXPECT_EQ(item.at("seed004"), "187 / 172 / 182 cm");
+  for (const char* det : kBoth) {
+    const std::string cell = item.at("reported").at(det);
+    ASSERT_EQ(cell.rfind("stationary ", 0), 0u) << det << ": " << cell;
+    EXPECT_NEAR(std::stod(cell.substr(11)), 182, 10) << det << ": " << cell;
+    EXPECT_EQ(j.at("table1").at("none").at("reported").at(det), "*") << det;
+  }
+  EXPECT_EQ(std::string(j.at("table1").at("drop").at("reported").at("walker_depth_column"))
+                .rfind("drop", 0),
+            0u);
 }
 
 }  // namespace
