@@ -5,6 +5,7 @@
 #include "detectors/detector.h"
 #include "detectors/plane_segmentation.h"
 #include "detectors/ransac_vlaminck.h"
+#include "detectors/vdisparity_region_growth.h"
 #include "scenes/input_error.h"
 #include "scenes/yaml_reader.h"
 
@@ -16,6 +17,8 @@ const std::vector<DetectorEntry>& DetectorRegistry() {
        "seed 000/001: multi-plane segmentation of the depth cloud, ground, walls, stairs, drops, people"},
       {"ransac_vlaminck", {.depth = true}, {.depth = true}, &RansacVlaminck::Make,
        "seed 000's baseline (Vlaminck et al.): voxel grid, RANSAC ground and walls, clustering"},
+      {"vdisparity_region_growth", {.depth = true}, {.depth = true}, &VDisparityRegionGrowth::Make,
+       "seed 002: 8-bit depth, V-disparity ground curve, edge and ground removal, region growth, stairs"},
   };
   return entries;
 }

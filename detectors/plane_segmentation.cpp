@@ -14,31 +14,11 @@
 #include "detectors/fast_plane_extractor.h"
 #include "detectors/obstacle_fusion.h"
 #include "detectors/organized_cloud.h"
+#include "detectors/stage_timer.h"
 #include "detectors/user_frame.h"
 
 namespace etasim {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-class StageTimer {
- public:
-  explicit StageTimer(Detections& d) : d_(d), start_(Clock::now()), last_(start_) {}
-  void Lap(const char* name) {
-    const auto now = Clock::now();
-    d_.timings_ms.emplace_back(name, std::chrono::duration<double, std::milli>(now - last_).count());
-    last_ = now;
-  }
-  void Add(const std::vector<std::pair<std::string, double>>& t) {
-    for (const auto& x : t) d_.timings_ms.push_back(x);
-    last_ = Clock::now();
-  }
-  void Finish() { d_.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start_).count(); }
-
- private:
-  Detections& d_;
-  Clock::time_point start_, last_;
-};
 
 // 3 sigma of the Kinect's axial noise at depth z (Nguyen et al. 2012), m.
 inline float NoiseBand(float z) { return 3.0f * (0.0012f + 0.0019f * (z - 0.4f) * (z - 0.4f)); }

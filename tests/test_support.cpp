@@ -11,8 +11,22 @@
 #include <iterator>
 
 #include "scenes/person.h"
+#include "scenes/yaml_reader.h"
+#include "sim/frame_source.h"
 
 namespace etasim::test {
+
+ScenarioDetection DetectOnScenario(const std::string& yaml, double t, bool clean, const std::string& detector) {
+  FrameSourceOptions o;
+  o.frames = 1, o.start = t, o.clean = clean;
+  const auto src = OpenScenarioSource(ParseScenario(yaml, "test.yaml"), o);
+  const SourceFrame f = src->Get(0);
+  auto det = MakeDetector(detector, nullptr, src->mounting());
+  ScenarioDetection r;
+  r.d = det->Detect(f.observed);
+  r.e = Evaluate(r.d, *f.truth, *src->scene(), f.observed.intrinsics);
+  return r;
+}
 
 std::shared_ptr<Scene> EmptyScene() {
   auto s = std::make_shared<Scene>();

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "detectors/evaluation.h"
 #include "scenes/input_error.h"
 #include "scenes/scenario_loader.h"
 #include "scenes/scene.h"
@@ -62,6 +63,15 @@ struct DefaultCorridor {
 /// Renders one frame of `scene` at time t.
 Frame Capture(const std::shared_ptr<Scene>& scene, const Eigen::Isometry3d& X_WC, uint64_t seed = 1,
               double t = 0.0, uint64_t frame = 0, KinectOptions options = {});
+
+/// A detector's output on one rendered frame of a scenario and its evaluation.
+struct ScenarioDetection {
+  Detections d;
+  FrameEvaluation e;
+};
+/// Renders the frame at time t of scenario `yaml` (clean: the true depth instead of the
+/// sensor's) and runs detector `detector`, built with default options for its mounting, on it.
+ScenarioDetection DetectOnScenario(const std::string& yaml, double t, bool clean, const std::string& detector);
 
 /// Runs `etasim ARGS` (a shell command line), returns its exit code; stdout+stderr in *output.
 int RunEtasim(const std::string& args, std::string* output);

@@ -14,23 +14,12 @@
 namespace etasim {
 namespace {
 
-struct Outcome {
-  Detections d;
-  FrameEvaluation e;
-};
+using Outcome = test::ScenarioDetection;
 
 // Renders frame `k` of `yaml` and runs `detector` on it (clean: the true depth instead).
 Outcome DetectOn(const std::string& yaml, double t, bool clean,
                  const std::string& detector = "plane_segmentation") {
-  FrameSourceOptions o;
-  o.frames = 1, o.start = t, o.clean = clean;
-  const auto src = OpenScenarioSource(ParseScenario(yaml, "test.yaml"), o);
-  const SourceFrame f = src->Get(0);
-  auto det = MakeDetector(detector, nullptr, src->mounting());
-  Outcome r;
-  r.d = det->Detect(f.observed);
-  r.e = Evaluate(r.d, *f.truth, *src->scene(), f.observed.intrinsics);
-  return r;
+  return test::DetectOnScenario(yaml, t, clean, detector);
 }
 
 std::string Corridor(const std::string& world, const std::string& extra = "") {

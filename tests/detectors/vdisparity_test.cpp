@@ -1,0 +1,213 @@
+// Seed 002's V-disparity detector (detectors/vdisparity_region_growth.h): the ground curve of an
+// analytic floor, a box at a known distance, stairs down and up of known rise and run, options.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "detectors/evaluation.h"
+#include "detectors/v_disparity.h"
+#include "detectors/vdisparity_region_growth.h"
+#include "scenes/scenario_loader.h"
+#include "scenes/yaml_reader.h"
+#include "sim/frame_source.h"
+#include "test_support.h"
+
+namespace etasim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A level-rolled camera at height h pitched down by `pitch` (rad) over an infinite floor: the
+// depth along the optical axis of row v is z = h / (cos(pitch) (v - cy) / f + sin(pitch)).
+SensorFrame FloorFrame(double h, double pitch, double max_z = 3.9) {
+  SensorFrame f;
+  f.depth = cv::Mat(480, 640, CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
+  for (int v = 0; v < 480; ++v) {
+    const double den = std::cos(pitch) * (v - f.intrinsics.cy) / f.intrinsics.fy + std::sin(pitch);
+    const double z = den > 0 ? h / den : -1;
+    if (z > 0.5 && z < max_z) f.depth.row(v).setTo(float(z));
+  }
+  f.accel = 9.81 * Eigen::Vector3d(0, std::cos(pitch), std::sin(pitch));
+  return f;
+}
+
+using Outcome = test::ScenarioDetection;
+
+Outcome DetectOn(const std::string& yaml, bool clean) {
+  return test::DetectOnScenario(yaml, 0, clean, "vdisparity_region_growth");
+}
+
+std::string Corridor(const std::string& world, const std::string& extra = "") {
+  return "world:\n  corridor: {length: 12, width: 2.2}\n" + world + extra +
+         "walker: {start: [0, 0.5], goal: [0, 11]}\n";
+}
+
+std::string Describe(const Detections& d) {
+  std::string s = std::string(ToString(d.warning.cls)) + " " +
+                  std::string(ToString(d.warning.direction)) + " at " +
+                  std::to_string(d.warning.distance) + "; obstacles:";
+  for (const auto& o : d.obstacles)
+    s += " [" + std::to_string(o.distance) + " m, " + std::to_string(o.points) + " px, x " +
+         std::to_string(o.box_min.x()) + ".." + std::to_string(o.box_max.x()) + "]";
+  if (d.stairs)
+    s += d.stairs->up ? " stairs up at " : " stairs down at ",
+        s += std::to_string(d.stairs->distance);
+  return s;
+}
+
+TEST(VDisparity, DepthMapIsLinearInDepthWithZeroForNoReading) {
+  cv::Mat z =
+      (cv::Mat_<float>(1, 5) << std::numeric_limits<float>::quiet_NaN(), 0.0f, 1.0f, 2.0f, 9.0f);
+  const cv::Mat p = DepthTo255(z, 4.0);
+  EXPECT_EQ(p.at<uint8_t>(0), 0);
+  EXPECT_EQ(p.at<uint8_t>(1), 0);
+  EXPECT_EQ(p.at<uint8_t>(2), 64);  // 255 / 4 = 63.75
+  EXPECT_EQ(p.at<uint8_t>(3), 128);
+  EXPECT_EQ(p.at<uint8_t>(4), 255);
+  const VDisparity vd = ComputeVDisparity(p);
+  EXPECT_EQ(vd.counts.at<int>(0, 0), 2);
+  EXPECT_EQ(vd.image.at<uint8_t>(0, 0), 102) << "eq. (1): 255 * 2 / 5";
+}
+
+TEST(VDisparity, QuadraticFitRecoversItsCoefficients) {
+  std::vector<double> v, d;
+  for (int i = 200; i < 480; i += 3) v.push_back(i), d.push_back(0.004 * i * i - 3.1 * i + 700);
+  const GroundCurve g = FitQuadratic(v.data(), d.data(), int(v.size()));
+  ASSERT_TRUE(g.found);
+  EXPECT_NEAR(g.a, 0.004, 1e-9);
+  EXPECT_NEAR(g.b, -3.1, 1e-6);
+  EXPECT_NEAR(g.c, 700, 1e-3);
+}
+
+// The floor of FloorFrame in the 8-bit map is P(v) = 255 z(v) / 4, a hyperbola in v; the
+// ground curve must be its least-squares quadratic over the rows where the floor is seen.
+TEST(VDisparity, AnalyticFloorGivesTheLeastSquaresQuadraticOfItsHyperbola) {
+  for (const double pitch : {-10.0, -20.0, -30.0}) {
+    const double h = 1.0, p = -pitch * kPi / 180;
+    const SensorFrame f = FloorFrame(h, p);
+    const VDisparity vd = ComputeVDisparity(DepthTo255(f.depth, 4.0));
+    const GroundCurve g = FitGroundCurve(vd.counts, {});
+    ASSERT_TRUE(g.found) << pitch;
+    // The closed form: the exact floor values on every row the floor covers, fitted the same way.
+    std::vector<double> rows, values;
+    for (int v = 0; v < 480; ++v) {
+      const float z = f.depth.at<float>(v, 0);
+      if (std::isfinite(z)) rows.push_back(v), values.push_back(255.0 * z / 4.0);
+    }
+    const GroundCurve exact = FitQuadratic(rows.data(), values.data(), int(rows.size()));
+    EXPECT_EQ(g.row_max, 479);
+    EXPECT_NEAR(g.row_min, rows.front(), 2) << "tracked up to where the floor ends";
+    EXPECT_NEAR(g.a, exact.a, 0.02 * std::abs(exact.a)) << pitch;
+    EXPECT_NEAR(g.b, exact.b, 0.02 * std::abs(exact.b)) << pitch;
+    EXPECT_NEAR(g.c, exact.c, 0.02 * std::abs(exact.c)) << pitch;
+    for (double v : rows)
+      EXPECT_NEAR(g.At(v), exact.At(v), 1.0) << "row " << v << " pitch " << pitch;
+    EXPECT_GT(exact.a, 0) << "the hyperbola bends up: a quadratic, not a line";
+  }
+}
+
+// Belt (1.0 m, 10 deg down) and chest (1.3 m, 20 deg down) mounts. Eq. (5) needs the floor to
+// recede by 2 levels (31 mm) over 10 rows: nearer than about sqrt(0.031 f h / 10) (1.34 m at
+// 1 m high) it cannot, which these views keep out of the image.
+TEST(VDisparity, AnalyticFloorIsAllGroundAndWarnsNothing) {
+  for (const auto& [h, pitch_deg] : {std::pair{1.0, 10.0}, std::pair{1.3, 20.0}}) {
+    const SensorFrame f = FloorFrame(h, pitch_deg * kPi / 180);
+    VDisparityRegionGrowth det({}, h);
+    const Detections d = det.Detect(f);
+    EXPECT_TRUE(d.ground_found);
+    EXPECT_EQ(d.warning.cls, Warning::Class::kNone);
+    EXPECT_TRUE(d.obstacles.empty())
+        << Describe(d) << " rect " << (d.obstacles.empty() ? cv::Rect() : d.obstacles[0].rect);
+    int ground = 0, floor = 0;
+    for (int i = 0; i < 640 * 480; ++i) {
+      const float z = f.depth.ptr<float>()[i];
+      if (!std::isfinite(z) || z >= 3.0) continue;
+      ++floor;
+      ground += d.labels.ptr<uint8_t>()[i] == kLabelGround;
+    }
+    EXPECT_GT(ground, 0.9 * floor) << ground << " of " << floor;
+  }
+}
+
+TEST(VDisparity, OptionsAreReadAndCheckedFromYaml) {
+  YamlMap good = YamlMap::LoadString(
+      "ground_offset: 30\nstair_line_angle_deg: 10\nwarning: {near_max: 0.8}\n", "o.yaml");
+  const auto det = MakeDetector("vdisparity_region_growth", &good, {});
+  const auto& o = dynamic_cast<const VDisparityRegionGrowth&>(*det).options();
+  EXPECT_EQ(o.ground_offset, 30);
+  EXPECT_NEAR(o.stair_line_angle, 10 * kPi / 180, 1e-12);
+  EXPECT_EQ(o.warning.near_max, 0.8);
+  EXPECT_EQ(o.edge_threshold, 15) << "TH2 stays the seed's";
+  YamlMap range = YamlMap::LoadString("edge_threshold: 300\n", "o.yaml");
+  EXPECT_TRUE(Contains(InputErrorOf([&] { MakeDetector("vdisparity_region_growth", &range, {}); }),
+                       "o.yaml:1: edge_threshold: '300' is out of range (allowed 1..255)"));
+  YamlMap unknown = YamlMap::LoadString("th1: 35\n", "o.yaml");
+  EXPECT_TRUE(Contains(
+      InputErrorOf([&] { MakeDetector("vdisparity_region_growth", &unknown, {}); }), "th1"));
+  YamlMap rule = YamlMap::LoadString("max_depth: 2.5\n", "o.yaml");
+  EXPECT_TRUE(Contains(InputErrorOf([&] { MakeDetector("vdisparity_region_growth", &rule, {}); }),
+                       "max_range = 3 (allowed <= max_depth = 2.5)"));
+  DeviceMounting stereo_only;
+  stereo_only.channels = SensorChannels{.stereo = true};
+  stereo_only.sensor_model = "stereo_camera";
+  EXPECT_TRUE(Contains(
+      InputErrorOf([&] { MakeDetector("vdisparity_region_growth", nullptr, stereo_only); }),
+      "needs depth"));
+}
+
+class VDispDepths : public ::testing::TestWithParam<bool> {};
+
+TEST_P(VDispDepths, BoxOnTheFloorIsAnObstacleAtItsDistance) {
+  for (const double at : {1.8, 2.5, 3.0}) {
+    const Outcome r =
+        DetectOn(Corridor("  obstacles:\n    - {kind: box, size: [0.5, 0.4, 0.9], at: [0.0, " +
+                          std::to_string(at) + "]}\n"),
+                 GetParam());
+    const double face = at - 0.2 - 0.62;  // box face, the camera at y = 0.62
+    EXPECT_EQ(r.d.warning.cls, Warning::Class::kStationary) << Describe(r.d);
+    EXPECT_EQ(r.d.warning.direction, Warning::Direction::kFront);
+    EXPECT_NEAR(r.d.warning.distance, face, 0.10) << Describe(r.d);
+    ASSERT_TRUE(r.e.distance.has_value());
+    EXPECT_LT(std::abs(r.e.distance->error), 0.10);
+    EXPECT_EQ(r.e.predicted, Situation::kObstacle);
+  }
+}
+
+TEST_P(VDispDepths, EmptyCorridorIsBarrierFree) {
+  const Outcome r = DetectOn(Corridor(""), GetParam());
+  EXPECT_EQ(r.d.warning.cls, Warning::Class::kNone) << Describe(r.d);
+  EXPECT_TRUE(r.d.ground_found);
+  EXPECT_EQ(r.e.predicted, Situation::kBarrierFree);
+}
+
+TEST_P(VDispDepths, DescendingStairsFromTheDepthJump) {
+  // Rise 0.17 m, run 0.28 m; from a belt at 1 m the view past the top nosing falls to the
+  // landing far below: a jump of more than TH3.
+  const Outcome r = DetectOn(
+      Corridor("  stairs: [{at: 2.5, direction: down, steps: 8, rise: 0.17, run: 0.28}]\n"),
+      GetParam());
+  ASSERT_TRUE(r.d.stairs.has_value()) << Describe(r.d);
+  EXPECT_FALSE(r.d.stairs->up);
+  EXPECT_EQ(r.d.warning.cls, Warning::Class::kStairsDown) << Describe(r.d);
+  EXPECT_NEAR(r.d.warning.distance, 2.5 - 0.62, 0.10) << "the top nosing";
+  EXPECT_EQ(r.e.predicted, Situation::kDownstairs);
+  EXPECT_EQ(r.e.truth, Situation::kDownstairs);
+}
+
+TEST_P(VDispDepths, RisingStairsFromTheHierarchicalDepth) {
+  const Outcome r =
+      DetectOn(Corridor("  stairs: [{at: 2.0, direction: up, steps: 8, rise: 0.17, run: 0.28}]\n"),
+               GetParam());
+  ASSERT_TRUE(r.d.stairs.has_value()) << Describe(r.d);
+  EXPECT_TRUE(r.d.stairs->up);
+  EXPECT_EQ(r.d.warning.cls, Warning::Class::kStairsUp) << Describe(r.d);
+  EXPECT_NEAR(r.d.warning.distance, 2.0 - 0.62, 0.10) << "the first riser";
+  EXPECT_GE(r.d.stairs->steps, 3);
+  EXPECT_EQ(r.e.predicted, Situation::kUpstairs);
+}
+
+INSTANTIATE_TEST_SUITE_P(NoisyAndClean, VDispDepths, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "clean" : "kinect"; });
+
+}  // namespace
+}  // namespace etasim
