@@ -5,6 +5,7 @@
 #include "detectors/detector.h"
 #include "detectors/plane_segmentation.h"
 #include "detectors/ransac_vlaminck.h"
+#include "detectors/stereo_path_finder.h"
 #include "detectors/vdisparity_region_growth.h"
 #include "scenes/input_error.h"
 #include "scenes/yaml_reader.h"
@@ -19,6 +20,8 @@ const std::vector<DetectorEntry>& DetectorRegistry() {
        "seed 000's baseline (Vlaminck et al.): voxel grid, RANSAC ground and walls, clustering"},
       {"vdisparity_region_growth", {.depth = true}, {.depth = true}, &VDisparityRegionGrowth::Make,
        "seed 002: 8-bit depth, V-disparity ground curve, edge and ground removal, region growth, stairs"},
+      {"stereo_path_finder", {.stereo = true}, {.stereo = true}, &StereoPathFinder::Make,
+       "seed 003: disparity map, modes of three regions -> left / straight / right / blocked, head window"},
   };
   return entries;
 }
