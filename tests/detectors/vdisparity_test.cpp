@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <opencv2/imgproc.hpp>
 
 #include "detectors/evaluation.h"
 #include "detectors/v_disparity.h"
@@ -208,6 +210,57 @@ TEST_P(VDispDepths, RisingStairsFromTheHierarchicalDepth) {
 
 INSTANTIATE_TEST_SUITE_P(NoisyAndClean, VDispDepths, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "clean" : "kinect"; });
+
+}  // namespace
+}  // namespace etasim
+
+namespace etasim {
+namespace {
+
+// Milliseconds per frame of both detectors at their seeds' resolutions (printed; the lead's
+// `etasim bench detect` is the reference). Disabled: timings need a quiet machine.
+TEST(DetectorSpeed, DISABLED_VDisparityAndPathFinderAtVga) {
+  FrameSourceOptions o;
+  o.frames = 1;
+  const auto src = OpenScenarioSource(
+      ParseScenario("world:\n  corridor: {length: 12, width: 2.2}\n  obstacles:\n    - {kind: box, "
+                    "size: [0.5, 0.4, "
+                    "0.9], at: [0.0, 2.5]}\nwalker: {start: [0, 0.5], goal: [0, 11]}\n",
+                    "speed.yaml"),
+      o);
+  const SensorFrame f = src->Get(0).observed;
+  VDisparityRegionGrowth det({}, 1.0);
+  double best = 1e9, sum = 0;
+  const int n = 30;
+  std::map<std::string, double> stages;
+  for (int i = 0; i < n; ++i) {
+    const Detections d = det.Detect(f);
+    best = std::min(best, d.total_ms), sum += d.total_ms;
+    for (const auto& [k, v] : d.timings_ms) stages[k] += v / n;
+  }
+  std::cout << "vdisparity_region_growth 640x480: min " << best << " ms, mean " << sum / n
+            << " ms;";
+  for (const auto& [k, v] : stages) std::cout << " " << k << " " << v;
+  std::cout << "\n";
+  // Seed 003: a 640x480 pair, the decision on its map and the stand-in SGBM matcher.
+  cv::Mat left(480, 640, CV_8U), right;
+  cv::randu(left, 0, 255);
+  cv::GaussianBlur(left, left, {5, 5}, 1.0);
+  right = cv::Mat(left, cv::Rect(20, 0, 620, 480)).clone();
+  cv::copyMakeBorder(right, right, 0, 0, 0, 20, cv::BORDER_REPLICATE);
+  SensorFrame s;
+  s.left = left, s.right = right, s.stereo_baseline = 0.063, s.intrinsics.fx = 522;
+  const auto finder = MakeDetector("stereo_path_finder", nullptr, {});
+  best = 1e9;
+  double decision = 1e9;
+  for (int i = 0; i < 10; ++i) {
+    const Detections d = finder->Detect(s);
+    best = std::min(best, d.total_ms);
+    decision = std::min(decision, d.total_ms - d.timings_ms[0].second);
+  }
+  std::cout << "stereo_path_finder 640x480: min " << best << " ms (SGBM stand-in), decision "
+            << decision << " ms\n";
+}
 
 }  // namespace
 }  // namespace etasim
