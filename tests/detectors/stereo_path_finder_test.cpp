@@ -1,8 +1,9 @@
 // Seed 003's path finder (detectors/stereo_path_finder.h): Tables 2 and 3 on synthetic 0..255
 // disparity maps, every branch, the thresholds at their edges, the mapping to a Warning, options.
+#include "detectors/stereo_path_finder.h"
+
 #include <gtest/gtest.h>
 
-#include "detectors/stereo_path_finder.h"
 #include "scenes/yaml_reader.h"
 #include "test_support.h"
 
@@ -80,11 +81,14 @@ TEST(StereoPathFinder, DecisionsBecomeWarnings) {
   EXPECT_EQ(blocked.warning.cls, Warning::Class::kBlocked);
   EXPECT_EQ(blocked.warning.direction, Warning::Direction::kFront);
   ASSERT_TRUE(blocked.blocked_at.has_value());
-  EXPECT_NEAR(*blocked.blocked_at, fb / (140 * 110.0 / 255), 1e-9) << "z = f B / d of the smallest mode";
+  EXPECT_NEAR(*blocked.blocked_at, fb / (140 * 110.0 / 255), 1e-9)
+      << "z = f B / d of the smallest mode";
   const Detections left = warn(Regions(40, 120, 90));
   EXPECT_EQ(left.warning.cls, Warning::Class::kStationary);
-  EXPECT_EQ(left.warning.direction, Warning::Direction::kRight) << "turn left: the obstacle is on the right";
-  EXPECT_NEAR(left.warning.distance, fb / (120 * 110.0 / 255), 1e-9) << "the centre, nearer than the right";
+  EXPECT_EQ(left.warning.direction, Warning::Direction::kRight)
+      << "turn left: the obstacle is on the right";
+  EXPECT_NEAR(left.warning.distance, fb / (120 * 110.0 / 255), 1e-9)
+      << "the centre, nearer than the right";
   ASSERT_EQ(left.obstacles.size(), 1u);
   EXPECT_EQ(left.obstacles[0].distance, left.warning.distance);
   EXPECT_EQ(warn(Regions(90, 120, 40)).warning.direction, Warning::Direction::kLeft);
