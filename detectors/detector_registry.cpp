@@ -7,6 +7,8 @@
 #include "detectors/ransac_vlaminck.h"
 #include "detectors/walker_depth_column.h"
 #include "detectors/walker_pointcloud.h"
+#include "detectors/stereo_path_finder.h"
+#include "detectors/vdisparity_region_growth.h"
 #include "scenes/input_error.h"
 #include "scenes/yaml_reader.h"
 
@@ -22,6 +24,10 @@ const std::vector<DetectorEntry>& DetectorRegistry() {
        "seed 004 approach 1 (Algorithm 1): slopes of the averaged centre column, obstacle or drop"},
       {"walker_pointcloud", {.depth = true}, {.depth = true}, &WalkerPointcloud::Make,
        "seed 004 approach 2: pass-through, 1 cm voxels, RANSAC floor, nearest point above it"},
+      {"vdisparity_region_growth", {.depth = true}, {.depth = true}, &VDisparityRegionGrowth::Make,
+       "seed 002: 8-bit depth, V-disparity ground curve, edge and ground removal, region growth, stairs"},
+      {"stereo_path_finder", {.stereo = true}, {.stereo = true}, &StereoPathFinder::Make,
+       "seed 003: disparity map, modes of three regions -> left / straight / right / blocked, head window"},
   };
   return entries;
 }
