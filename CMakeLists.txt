@@ -26,7 +26,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d ximgproc)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io features segmentation filters sample_consensus search)
 
 # Where the shipped assets live; ETASIM_ASSETS in the environment overrides it at run time.

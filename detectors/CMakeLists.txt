@@ -6,4 +6,4 @@ add_library(etasim::detectors ALIAS etasim_detectors)
 target_include_directories(etasim_detectors SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_link_libraries(etasim_detectors
   PUBLIC etasim::sensors etasim::scenes opencv_core nlohmann_json::nlohmann_json ${PCL_LIBRARIES}
-  PRIVATE etasim::warnings opencv_imgproc opencv_calib3d opencv_imgcodecs TBB::tbb)
+  PRIVATE etasim::warnings opencv_imgproc opencv_calib3d opencv_imgcodecs opencv_ximgproc TBB::tbb)

@@ -5,6 +5,7 @@
 #include "detectors/detector.h"
 #include "detectors/plane_segmentation.h"
 #include "detectors/ransac_vlaminck.h"
+#include "detectors/stair_rgbd.h"
 #include "scenes/input_error.h"
 #include "scenes/yaml_reader.h"
 
@@ -16,6 +17,8 @@ const std::vector<DetectorEntry>& DetectorRegistry() {
        "seed 000/001: multi-plane segmentation of the depth cloud, ground, walls, stairs, drops, people"},
       {"ransac_vlaminck", {.depth = true}, {.depth = true}, &RansacVlaminck::Make,
        "seed 000's baseline (Vlaminck et al.): voxel grid, RANSAC ground and walls, clustering"},
+      {"stair_rgbd", {.depth = true, .rgb = true}, {.depth = true, .rgb = true}, &StairRgbd::Make,
+       "seed 001 section 3.7: colour stair edges (Gabor, thinning, Hough, chirp group) fused with depth step levels"},
   };
   return entries;
 }
