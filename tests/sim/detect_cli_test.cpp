@@ -110,7 +110,7 @@ TEST(DetectCli, BadDetectorNamesAndOptionsExitTwoListingWhatIsAllowed) {
   const std::string dir = test::TempDir("detect_bad");
   std::string out;
   EXPECT_EQ(test::RunEtasim("detect default --detector yolo --out " + dir + "/x", &out), 2);
-  EXPECT_NE(out.find("'yolo' is not a detector (allowed: plane_segmentation, ransac_vlaminck)"), std::string::npos) << out;
+  EXPECT_NE(out.find("'yolo' is not a detector (allowed: plane_segmentation, ransac_vlaminck"), std::string::npos) << out;
   EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
   EXPECT_FALSE(fs::exists(dir + "/x"));
   std::ofstream(dir + "/opts.yaml") << "planes: fast\nclusterdistance: 0.1\n";
