@@ -9,6 +9,7 @@
 #include "detectors/walker_pointcloud.h"
 #include "detectors/stereo_path_finder.h"
 #include "detectors/vdisparity_region_growth.h"
+#include "detectors/stair_rgbd.h"
 #include "scenes/input_error.h"
 #include "scenes/yaml_reader.h"
 
@@ -28,6 +29,8 @@ const std::vector<DetectorEntry>& DetectorRegistry() {
        "seed 002: 8-bit depth, V-disparity ground curve, edge and ground removal, region growth, stairs"},
       {"stereo_path_finder", {.stereo = true}, {.stereo = true}, &StereoPathFinder::Make,
        "seed 003: disparity map, modes of three regions -> left / straight / right / blocked, head window"},
+      {"stair_rgbd", {.depth = true, .rgb = true}, {.depth = true, .rgb = true}, &StairRgbd::Make,
+       "seed 001 section 3.7: colour stair edges (Gabor, thinning, Hough, chirp group) fused with depth step levels"},
   };
   return entries;
 }
