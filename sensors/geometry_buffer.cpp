@@ -567,4 +567,14 @@ void RunRawCast(const RayCaster& caster, const CameraRays& rays, const Eigen::Is
   });
 }
 
+void CopyTruth(const GeometryBuffer& g, GroundTruth& gt) {
+  const int w = g.width, h = g.height;
+  auto* gd = const_cast<float*>(g.gt_depth.data());  // cv::Mat wraps non-const data; cloned at once
+  gt.depth = cv::Mat(h, w, CV_32F, gd).clone();
+  gt.instance = cv::Mat(h, w, CV_16U, const_cast<InstanceId*>(g.instance.data())).clone();
+  gt.cls = cv::Mat(h, w, CV_8U, const_cast<uint8_t*>(g.cls.data())).clone();
+  static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "normal_C must be packed xyz floats");
+  gt.normal = cv::Mat(h, w, CV_32FC3, const_cast<Eigen::Vector3f*>(g.normal_C.data())).clone();
+}
+
 }  // namespace etasim

@@ -12,6 +12,7 @@
 #include "sensors/camera_rays.h"
 #include "sensors/pinhole.h"
 #include "sensors/ray_caster.h"
+#include "sensors/sensor_frame.h"
 
 namespace etasim {
 
@@ -73,6 +74,9 @@ struct GeometryBuffer {
     return first.IsGlass() ? static_cast<float>(first.transparency) : 1.0f;
   }
 };
+
+/// The first-surface images of `g` (depth, instance, class, normal) into `gt`, as copies.
+void CopyTruth(const GeometryBuffer& g, GroundTruth& gt);
 
 /// Casts the camera at X_WC (primary rays in 4x4 packets, then projector and sun rays for the
 /// hits). Rows of tiles run in parallel with TBB; the result does not depend on the threads.

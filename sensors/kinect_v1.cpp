@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "sensors/accelerometer.h"
 #include "sensors/player_mask.h"
 #include "sensors/rgb_shader.h"
 
@@ -48,20 +49,11 @@ Frame KinectV1::Capture(const RayCaster& caster, const MountedCamera& camera, co
     PlayerMaskOptions pm{options_.player_max_range, options_.player_edge_miss, options_.player_min_pixels};
     ComputePlayerMask(g, caster.scene(), obs.depth, pm, StreamFor(frame_index, "kinect_v1/player"), obs.player);
   }
-  // Accelerometer: gravity minus the camera's own acceleration, in the camera frame.
-  const Eigen::Vector3d g_W(0, 0, -9.81);
-  const Eigen::Matrix3d R_CW = camera.X_WC.linear().transpose();
-  const CounterRng acc = StreamFor(frame_index, "kinect_v1/accel");
-  obs.accel = R_CW * (g_W - camera.accel_W) +
-              options_.accel_noise * Eigen::Vector3d(acc.Gaussian(0), acc.Gaussian(1), acc.Gaussian(2));
+  obs.accel =
+      AccelerometerReading(camera, options_.accel_noise, StreamFor(frame_index, "kinect_v1/accel"));
 
   GroundTruth& gt = f.truth;
-  const int w = g.width, h = g.height;
-  gt.depth = cv::Mat(h, w, CV_32F, g.gt_depth.data()).clone();
-  gt.instance = cv::Mat(h, w, CV_16U, g.instance.data()).clone();
-  gt.cls = cv::Mat(h, w, CV_8U, g.cls.data()).clone();
-  static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "normal_C must be packed xyz floats");
-  gt.normal = cv::Mat(h, w, CV_32FC3, g.normal_C.data()).clone();
+  CopyTruth(g, gt);
   gt.X_WC = camera.X_WC;
   gt.X_WB = X_WB;
   return f;

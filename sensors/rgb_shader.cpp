@@ -48,6 +48,10 @@ inline float ToSrgb(float linear) {
 
 }  // namespace
 
+float LinearToSrgb(float linear) {
+  return ToSrgb(linear);
+}
+
 float TextureFactor(const Texture& t, const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
   if (t.pattern == Texture::Pattern::kNone || t.contrast <= 0) return 1.0f;
   // Planar projection along the dominant normal axis (no UVs needed).
@@ -77,40 +81,56 @@ float TextureFactor(const Texture& t, const Eigen::Vector3f& p, const Eigen::Vec
   }
 }
 
+RadianceModel::RadianceModel(const Scene& scene, const CameraRays& rays,
+                             const Eigen::Isometry3d& X_WC, float sun_per_irradiance)
+    : scene_(scene),
+      rays_(rays),
+      R_WC_(X_WC.linear().cast<float>()),
+      o_W_(X_WC.translation().cast<float>()),
+      indoor_(static_cast<float>(scene.indoor_light)),
+      sun_scale_(sun_per_irradiance),
+      sky_(0.6f + 0.4f * std::min(1.0f, float(scene.sun.irradiance) / 500.0f)) {}
+
+Eigen::Vector3f RadianceModel::At(const GeometryBuffer& g, int u, int v) const {
+  const size_t p = size_t(v) * g.width + u;
+  Eigen::Vector3f c(0.80f * sky_, 0.88f * sky_, 1.0f * sky_);  // daylight behind windows
+  if (g.range[p] > 0) {
+    const Material& m = scene_.materials.at(g.material[p]);
+    const Eigen::Vector3f n = g.sensed_normal_W[p];
+    const float tex =
+        m.texture.pattern == Texture::Pattern::kNone
+            ? 1.0f
+            : TextureFactor(m.texture, o_W_ + g.range[p] * (R_WC_ * rays_.Direction(u, v)), n);
+    // Overhead lights: floors get all of it, walls part, ceilings only what bounces back.
+    const float light = indoor_ * (0.55f + 0.45f * n.z()) + g.sun[p] * sun_scale_;
+    c = Eigen::Vector3f(float(m.albedo[0]), float(m.albedo[1]), float(m.albedo[2])) * (tex * light);
+  }
+  if (!std::isnan(g.gt_depth[p])) {
+    const Material& first = scene_.materials.at(g.gt_material[p]);
+    if (first.IsGlass()) {
+      const float t = static_cast<float>(first.transparency);
+      const Eigen::Vector3f tint(float(first.albedo[0]), float(first.albedo[1]),
+                                 float(first.albedo[2]));
+      c = t * c.cwiseProduct(Eigen::Vector3f::Constant(0.5f) + 0.5f * tint) +
+          (1 - t) * tint * indoor_;
+    }
+  }
+  return c;
+}
+
 void ShadeRgb(const GeometryBuffer& g, const Scene& scene, const CameraRays& rays, const Eigen::Isometry3d& X_WC,
               const CounterRng& rng, cv::Mat& bgr) {
   const int w = g.width, h = g.height;
-  const Eigen::Matrix3f R_WC = X_WC.linear().cast<float>();
-  const Eigen::Vector3f o_W = X_WC.translation().cast<float>();
   bgr.create(h, w, CV_8UC3);
-  const float indoor = static_cast<float>(scene.indoor_light);
-  const float sun_scale = 1.2f / 1000.0f;  // full sun ~1000 W/m^2 saturates a matte white
-  const float sky = 0.6f + 0.4f * std::min(1.0f, float(scene.sun.irradiance) / 500.0f);
+  // Full sun (~1000 W/m^2) saturates a matte white: a look, not photometry (the stereo camera
+  // states a physical ratio instead, sensors/stereo_options.h).
+  const RadianceModel radiance(scene, rays, X_WC, 1.2f / 1000.0f);
   tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
     for (int v = rows.begin(); v < rows.end(); ++v) {
       auto* row = bgr.ptr<cv::Vec3b>(v);
       for (int u = 0; u < w; ++u) {
         const size_t p = size_t(v) * w + u;
-        Eigen::Vector3f c(0.80f * sky, 0.88f * sky, 1.0f * sky);  // daylight behind windows
-        if (g.range[p] > 0) {
-          const Material& m = scene.materials.at(g.material[p]);
-          const Eigen::Vector3f n = g.sensed_normal_W[p];
-          const float tex =
-              m.texture.pattern == Texture::Pattern::kNone
-                  ? 1.0f
-                  : TextureFactor(m.texture, o_W + g.range[p] * (R_WC * rays.Direction(u, v)), n);
-          // Overhead lights: floors get all of it, walls part, ceilings only what bounces back.
-          const float light = indoor * (0.55f + 0.45f * n.z()) + g.sun[p] * sun_scale;
-          c = Eigen::Vector3f(float(m.albedo[0]), float(m.albedo[1]), float(m.albedo[2])) * (tex * light);
-        }
-        if (!std::isnan(g.gt_depth[p])) {
-          const Material& first = scene.materials.at(g.gt_material[p]);
-          if (first.IsGlass()) {
-            const float t = static_cast<float>(first.transparency);
-            const Eigen::Vector3f tint(float(first.albedo[0]), float(first.albedo[1]), float(first.albedo[2]));
-            c = t * c.cwiseProduct(Eigen::Vector3f::Constant(0.5f) + 0.5f * tint) + (1 - t) * tint * indoor;
-          }
-        }
+        const Eigen::Vector3f c = radiance.At(g, u, v);
         // Sensor noise: three 21-bit fields of one hash, each a uniform of unit variance
         // (sigma 2 grey levels; the shape of camera noise matters little here).
         const uint64_t bits = rng.Bits(p, kPixelNoise);

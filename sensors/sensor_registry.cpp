@@ -7,6 +7,7 @@
 #include "scenes/input_error.h"
 #include "scenes/yaml_reader.h"
 #include "sensors/kinect_v1.h"
+#include "sensors/stereo_camera.h"
 
 namespace etasim {
 namespace {
@@ -18,22 +19,31 @@ struct Overloaded : F... {
 
 /// Builds the sensor class of each options type.
 std::unique_ptr<Sensor> Construct(const SensorOptions& options, uint64_t seed) {
-  return std::visit(
-      Overloaded{
-          [&](const KinectOptions& o) -> std::unique_ptr<Sensor> { return std::make_unique<KinectV1>(o, seed); },
-      },
-      options);
+  return std::visit(Overloaded{
+                        [&](const KinectOptions& o) -> std::unique_ptr<Sensor> {
+                          return std::make_unique<KinectV1>(o, seed);
+                        },
+                        [&](const StereoOptions& o) -> std::unique_ptr<Sensor> {
+                          return std::make_unique<StereoCamera>(o, seed);
+                        },
+                    },
+                    options);
 }
 
-/// The alternative of SensorOptions named `model`, default-constructed; nullopt when none is.
+/// Sets `out` to the alternative of SensorOptions named `model`, default-constructed; false when
+/// none is. (An out-parameter, not an optional: copying an optional of the variant made GCC 12
+/// warn that the larger alternative's tail "may be used uninitialized".)
 template <size_t I = 0>
-std::optional<SensorOptions> DefaultOf(std::string_view model) {
+bool DefaultOf(std::string_view model, SensorOptions& out) {
   if constexpr (I < std::variant_size_v<SensorOptions>) {
     using O = std::variant_alternative_t<I, SensorOptions>;
-    if (model == O::kModel) return SensorOptions(std::in_place_index<I>);
-    return DefaultOf<I + 1>(model);
+    if (model == O::kModel) {
+      out.template emplace<I>();
+      return true;
+    }
+    return DefaultOf<I + 1>(model, out);
   } else {
-    return std::nullopt;
+    return false;
   }
 }
 
@@ -57,21 +67,24 @@ const std::vector<std::string>& SensorModelNames() {
 }
 
 SensorOptions DefaultSensorOptions(const std::string& model) {
-  auto o = DefaultOf(model);
-  if (!o) throw std::invalid_argument("'" + model + "' is not a sensor model (allowed: " + AllowedModels() + ")");
-  return *o;
+  SensorOptions o;
+  if (!DefaultOf(model, o))
+    throw std::invalid_argument("'" + model +
+                                "' is not a sensor model (allowed: " + AllowedModels() + ")");
+  return o;
 }
 
 SensorOptions ReadSensorOptions(const std::string& model, YamlMap& keys) {
-  auto o = DefaultOf(model);
-  if (!o) keys.Fail("model", "'" + model + "' is not a sensor model (allowed: " + AllowedModels() + ")");
-  std::visit([&](auto& opts) { opts.Table().Read(keys, opts); }, *o);
+  SensorOptions o;
+  if (!DefaultOf(model, o))
+    keys.Fail("model", "'" + model + "' is not a sensor model (allowed: " + AllowedModels() + ")");
+  std::visit([&](auto& opts) { opts.Table().Read(keys, opts); }, o);
   try {
-    ValidateSensorOptions(*o);
+    ValidateSensorOptions(o);
   } catch (const std::invalid_argument& e) {
     keys.Fail("", e.what());
   }
-  return *o;
+  return o;
 }
 
 std::unique_ptr<Sensor> MakeSensor(const SensorOptions& options, uint64_t seed) { return Construct(options, seed); }

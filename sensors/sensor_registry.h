@@ -16,12 +16,13 @@
 
 #include "sensors/kinect_options.h"
 #include "sensors/sensor.h"
+#include "sensors/stereo_options.h"
 
 namespace etasim {
 
 class YamlMap;
 
-using SensorOptions = std::variant<KinectOptions>;
+using SensorOptions = std::variant<KinectOptions, StereoOptions>;
 
 /// Names of the models, in registry order ("kinect_v1", ...).
 const std::vector<std::string>& SensorModelNames();

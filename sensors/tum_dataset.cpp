@@ -32,6 +32,18 @@ cv::Mat TumDepth(const cv::Mat& depth) {
   return out;
 }
 
+// KITTI stereo benchmark disparity PNG (Geiger et al. 2012): uint16 = disparity * 256, 0 = none.
+cv::Mat KittiDisparity(const cv::Mat& disparity) {
+  cv::Mat out(disparity.size(), CV_16U);
+  for (int v = 0; v < disparity.rows; ++v)
+    for (int u = 0; u < disparity.cols; ++u) {
+      const float d = disparity.at<float>(v, u);
+      out.at<uint16_t>(v, u) =
+          std::isfinite(d) && d > 0 ? uint16_t(std::lround(std::min(d * 256.0f, 65535.0f))) : 0;
+    }
+  return out;
+}
+
 cv::Mat FromTumDepth(const cv::Mat& raw) {
   cv::Mat out(raw.size(), CV_32F);
   for (int v = 0; v < raw.rows; ++v)
@@ -130,8 +142,15 @@ std::string TumWriter::Stamp(double t) {
 void TumWriter::Write(const Frame& f) {
   const std::string s = Stamp(f.observed.timestamp) + ".png";
   const std::string root = folder_ + "/";
+  const bool depth = !f.observed.depth.empty(), stereo = !f.observed.left.empty();
   if (!f.observed.rgb.empty()) WritePng(root + "rgb/" + s, f.observed.rgb);
-  WritePng(root + "depth/" + s, TumDepth(f.observed.depth));
+  if (depth) WritePng(root + "depth/" + s, TumDepth(f.observed.depth));
+  if (stereo) {
+    WritePng(root + "left/" + s, f.observed.left);
+    WritePng(root + "right/" + s, f.observed.right);
+  }
+  if (options_.truth && !f.truth.disparity.empty())
+    WritePng(root + "disparity_truth/" + s, KittiDisparity(f.truth.disparity));
   if (options_.ir && !f.observed.ir.empty()) WritePng(root + "ir/" + s, f.observed.ir);
   if (options_.player && !f.observed.player.empty()) WritePng(root + "player/" + s, f.observed.player);
   if (options_.truth) {
@@ -150,12 +169,14 @@ void TumWriter::Write(const Frame& f) {
     WritePng(root + "truth/normal/" + s, n16);
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  rows_[f.observed.index] = {f.observed.timestamp, f.truth.X_WC, f.observed.accel};
+  rows_[f.observed.index] = {f.observed.timestamp,    f.truth.X_WC, f.observed.accel, depth,
+                             !f.observed.rgb.empty(), stereo};
 }
 
 void TumWriter::Finish(const Scene& scene) {
   std::ofstream rgb(folder_ + "/rgb.txt"), depth(folder_ + "/depth.txt"), gt(folder_ + "/groundtruth.txt"),
       acc(folder_ + "/accelerometer.txt");
+  std::ofstream left, right;  // opened by the first stereo frame
   rgb << "# color images\n# file: etasim\n# timestamp filename\n";
   depth << "# depth maps\n# file: etasim\n# timestamp filename\n";
   gt << "# ground truth trajectory (camera in world, frames of docs/ARCHITECTURE.md §2)\n# file: etasim\n# timestamp tx ty tz qx qy qz qw\n";
@@ -163,8 +184,18 @@ void TumWriter::Finish(const Scene& scene) {
   char line[256];
   for (const auto& [index, r] : rows_) {
     const std::string s = Stamp(r.t);
-    rgb << s << " rgb/" << s << ".png\n";
-    depth << s << " depth/" << s << ".png\n";
+    // rgb.txt lists every frame, as before: the Kinect's TUM folders name its RGB images there.
+    if (r.rgb || !r.stereo) rgb << s << " rgb/" << s << ".png\n";
+    if (r.depth) depth << s << " depth/" << s << ".png\n";
+    if (r.stereo) {
+      if (!left.is_open()) {
+        left.open(folder_ + "/left.txt"), right.open(folder_ + "/right.txt");
+        left << "# left grey images (rectified)\n# file: etasim\n# timestamp filename\n";
+        right << "# right grey images (rectified)\n# file: etasim\n# timestamp filename\n";
+      }
+      left << s << " left/" << s << ".png\n";
+      right << s << " right/" << s << ".png\n";
+    }
     const Eigen::Quaterniond q(r.X_WC.linear());
     const Eigen::Vector3d p = r.X_WC.translation();
     std::snprintf(line, sizeof line, "%s %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n", s.c_str(), p.x(), p.y(), p.z(), q.x(), q.y(),

@@ -2,7 +2,9 @@
 // TUM RGB-D dataset folders (Sturm et al. 2012): rgb/ and depth/ PNGs (depth uint16 x 5000),
 // rgb.txt, depth.txt, groundtruth.txt (tx ty tz qx qy qz qw of the camera in the world),
 // accelerometer.txt. etasim adds truth/ (depth, class, instance, normal), ir/, player/,
-// classes.json and instances.json. The writer's folders can be read back by the reader, as can
+// classes.json and instances.json; a stereo device writes left/, right/ (8-bit grey, listed in
+// left.txt, right.txt) and disparity_truth/ (KITTI's format: uint16 disparity x 256, 0 = none)
+// instead of depth/. The writer's folders can be read back by the reader, as can
 // recorded Kinect sequences of the TUM benchmark.
 
 #include <map>
@@ -36,6 +38,7 @@ class TumWriter {
     double t;
     Eigen::Isometry3d X_WC;
     Eigen::Vector3d accel;
+    bool depth, rgb, stereo;  ///< which images the frame has
   };
   std::string folder_;
   TumWriteOptions options_;

@@ -6,25 +6,26 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
-#include <nlohmann/json.hpp>
 #include <vector>
 
-#include "scenes/input_error.h"
-#include "scenes/scenario_loader.h"
+#include "detectors/evaluation.h"
 #include "detectors/fast_plane_extractor.h"
 #include "detectors/organized_cloud.h"
 #include "detectors/plane_segmentation.h"
 #include "detectors/ransac_vlaminck.h"
+#include "scenes/input_error.h"
+#include "scenes/scenario_loader.h"
 #include "sensors/isa_report.h"
 #include "sensors/kinect_v1.h"
 #include "sensors/player_mask.h"
 #include "sensors/rgb_shader.h"
+#include "sensors/stereo_camera.h"
 #include "sim/cli_checks.h"
 #include "sim/device_rig.h"
 #include "sim/trial_runner.h"
-#include "detectors/evaluation.h"
 #include "sim/version.h"
 
 namespace etasim {
@@ -343,6 +344,56 @@ void BenchDetect(const BenchArgs& a) {
   for (const auto& [k, v] : out["pipeline_stages_ms"].items()) std::printf("  stage %-28s %8.3f\n", k.c_str(), v.get<double>());
 }
 
+// Stereo capture (both cameras) against one Kinect capture at the same resolution, the same
+// scene, pose and core (issue 12's target: stereo at most 2x the Kinect). The scenario's mount
+// is used; the sensors are both models' defaults (640x480, or 320x240 with --qvga).
+void BenchStereo(const BenchArgs& a) {
+  const Scenario s =
+      a.scenario.empty() || a.scenario == "default" ? DefaultScenario() : LoadScenario(a.scenario);
+  const DeviceRig rig = MakeDeviceRig(s);
+  auto scene = std::make_shared<Scene>(BuildScene(s));
+  const StereoOptions stereo_opts = StereoOptions{}.AtTrialResolution(!a.qvga);
+  KinectOptions kinect_opts = KinectOptions{}.AtTrialResolution(!a.qvga), depth_only = kinect_opts;
+  depth_only.KeepOnly({});
+  nlohmann::json out;
+  tbb::task_arena arena(1);
+  arena.execute([&] {
+    RayCaster caster(std::make_shared<SceneGeometry>(scene, 1));
+    const StereoCamera stereo(stereo_opts, s.seed);
+    const KinectV1 kinect(kinect_opts, s.seed), kinect_depth(depth_only, s.seed);
+    const StraightWalk body(s, *scene, 1.0, false);
+    caster.SetTime(a.time);
+    const MountedCamera cam = body.Camera(rig.mount, a.time);
+    const Eigen::Isometry3d X_WB = body.X_WB(a.time);
+    Interleaved t;
+    t.Add("stereo", [&] { (void)stereo.Capture(caster, cam, X_WB, a.time, 0); });
+    t.Add("kinect", [&] { (void)kinect.Capture(caster, cam, X_WB, a.time, 0); });
+    t.Add("kinect_depth", [&] { (void)kinect_depth.Capture(caster, cam, X_WB, a.time, 0); });
+    t.Run(a.reps);
+    out = {{"scenario", s.name},
+           {"etasim_version", kEtasimVersion},
+           {"threads", 1},
+           {"reps", a.reps},
+           {"resolution", {stereo_opts.intrinsics.width, stereo_opts.intrinsics.height}},
+           {"stereo_capture_ms", t.Median("stereo")},
+           {"kinect_capture_ms", t.Median("kinect")},
+           {"kinect_capture_depth_only_ms", t.Median("kinect_depth")},
+           {"ratio", t.Median("stereo") / t.Median("kinect")},
+           {"ratio_to_depth_only", t.Median("stereo") / t.Median("kinect_depth")},
+           {"target", {{"ratio_max", 2.0}}}};
+  });
+  ReportIsa(out, a.json);
+  if (a.json) {
+    std::printf("%s\n", out.dump(2).c_str());
+    return;
+  }
+  std::printf("etasim bench stereo  (%s, %dx%d, 1 thread, median of %d)\n", s.name.c_str(),
+              stereo_opts.intrinsics.width, stereo_opts.intrinsics.height, a.reps);
+  for (const char* k : {"stereo_capture_ms", "kinect_capture_ms", "kinect_capture_depth_only_ms",
+                        "ratio", "ratio_to_depth_only"})
+    std::printf("  %-34s %8.3f\n", k, out[k].get<double>());
+}
+
 }  // namespace
 
 void AddBenchCommand(CLI::App& app) {
@@ -358,6 +409,16 @@ void AddBenchCommand(CLI::App& app) {
   render->add_flag("--json", args->json, "Print JSON");
   render->add_flag("--qvga", args->qvga, "Render the Kinect's 320x240 mode (what `etasim trial` runs)");
   render->callback([args] { BenchRender(*args); });
+  CLI::App* stereo = bench->add_subcommand(
+      "stereo", "Stereo pair capture (both cameras) vs one Kinect v1 capture, same resolution");
+  stereo->add_option("--scenario", args->scenario, "Scenario YAML (default: built-in default)");
+  stereo->add_option("--reps", args->reps, "Timed repetitions (median reported)")
+      ->check(FiniteRange(1, 10000));
+  stereo->add_option("--time", args->time, "Scene time of the frame, s")
+      ->check(FiniteRange(0.0, 1e6));
+  stereo->add_flag("--json", args->json, "Print JSON");
+  stereo->add_flag("--qvga", args->qvga, "Both at 320x240 (what `etasim trial` runs)");
+  stereo->callback([args] { BenchStereo(*args); });
   CLI::App* detect = bench->add_subcommand("detect", "plane_segmentation at 320x240 vs PCL's normals + OMPS alone on the same frame");
   detect->add_option("--scenario", args->scenario, "Scenario YAML (default: built-in default)");
   detect->add_option("--reps", args->reps, "Timed repetitions (median reported)")

@@ -66,14 +66,30 @@ void Render(const RenderArgs& a) {
     caster->SetTime(t);
     const Frame f = sensor->Capture(*caster, body.Camera(rig.mount, t), body.X_WB(t), t, uint64_t(k));
     writer.Write(f);
-    if (!a.no_pcd) WriteFramePcd(f.observed, out.Path("cloud/" + TumWriter::Stamp(t) + ".pcd"));
+    const bool has_depth = !f.observed.depth.empty();  // a stereo pair has none: no cloud either
+    if (!a.no_pcd && has_depth)
+      WriteFramePcd(f.observed, out.Path("cloud/" + TumWriter::Stamp(t) + ".pcd"));
     if (previews.count(k)) {
       char name[64];
       std::snprintf(name, sizeof name, "%04d", k);
-      cv::imwrite(out.Path(std::string("preview/overview_") + name + ".png"), Overview(f, MinRange(rig.sensor), MaxRange(rig.sensor)));
-      cv::imwrite(out.Path(std::string("preview/depth_") + name + ".png"),
-                  ColorizeDepth(f.observed.depth, MinRange(rig.sensor), MaxRange(rig.sensor)));
-      cv::imwrite(out.Path(std::string("preview/labels_") + name + ".png"), ColorizeClasses(f.truth.cls));
+      auto preview = [&](const char* what) {
+        return out.Path(std::string("preview/") + what + "_" + name + ".png");
+      };
+      if (has_depth) {
+        cv::imwrite(preview("overview"), Overview(f, MinRange(rig.sensor), MaxRange(rig.sensor)));
+        cv::imwrite(preview("depth"),
+                    ColorizeDepth(f.observed.depth, MinRange(rig.sensor), MaxRange(rig.sensor)));
+      }
+      if (!f.observed.left.empty()) {
+        cv::imwrite(preview("left"), f.observed.left);
+        cv::imwrite(preview("right"), f.observed.right);
+        // Coloured over the disparities of the model's depth range (far = blue .. near = red).
+        const double fb = IntrinsicsOf(rig.sensor).fx * f.observed.stereo_baseline;
+        cv::imwrite(
+            preview("disparity_truth"),
+            ColorizeDepth(f.truth.disparity, fb / MaxRange(rig.sensor), fb / MinRange(rig.sensor)));
+      }
+      cv::imwrite(preview("labels"), ColorizeClasses(f.truth.cls));
     }
     progress.Advance();
   });
@@ -95,6 +111,7 @@ void Render(const RenderArgs& a) {
                          {"height_m", rig.mount.height},
                          {"pitch_rad", rig.mount.pitch},
                          {"depth_png_scale", 5000}});
+  if (ChannelsOf(rig.sensor).stereo) meta["sensor"]["disparity_png_scale"] = 256;
   WriteFileAtomic(out.Path("metadata.json"), meta.dump(2) + "\n");
   out.Commit();
   if (!a.quiet)
@@ -105,7 +122,9 @@ void Render(const RenderArgs& a) {
 
 void AddRenderCommand(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand("render", "Render Kinect v1 frames with ground truth as a TUM RGB-D folder");
+  CLI::App* cmd = app.add_subcommand("render",
+                                     "Render the device's frames with ground truth as a TUM RGB-D "
+                                     "folder (a stereo device: left/, right/, disparity_truth/)");
   cmd->add_option("scenario", args->scenario, "Scenario YAML (default or 'default': the built-in default scenario)");
   cmd->add_option("--frames,-n", args->frames, "Number of frames, at the device rate")
       ->check(FiniteRange(1, 100000));
