@@ -1,5 +1,8 @@
 #include "detectors/stereo_path_finder.h"
 
+#include "detectors/seed003_matcher.h"
+#include "detectors/stereo_matcher.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -24,16 +27,10 @@ double DistanceOf(int mode, double focal_baseline, const StereoPathFinderOptions
   return d > 0 ? focal_baseline / d : std::numeric_limits<double>::infinity();
 }
 
-// Until detectors/stereo_matcher.h (the seed 003 matcher and the OpenCV ones behind one
-// interface) is merged: OpenCV's StereoSGBM over the seed's range, scaled like the seed's map.
-cv::Mat SgbmDisparity255(const cv::Mat& left, const cv::Mat& right, double max_disparity) {
-  const int range = (int(std::ceil(max_disparity)) + 15) / 16 * 16;
-  auto sgbm = cv::StereoSGBM::create(0, range, 9);
-  cv::Mat d16;
-  sgbm->compute(left, right, d16);
-  cv::Mat out;
-  d16.convertTo(out, CV_8U, 255.0 / (16.0 * max_disparity));  // negative (no match) saturates to 0
-  return out;
+std::vector<std::pair<std::string, std::string>> NamedChoices(const std::vector<std::string>& names) {
+  std::vector<std::pair<std::string, std::string>> c;
+  for (const auto& n : names) c.emplace_back(n, n);
+  return c;
 }
 
 }  // namespace
@@ -46,6 +43,8 @@ const OptionTable<StereoPathFinderOptions>& StereoPathFinderOptions::Table() {
       OptionTable<O>()
           .Number("max_disparity", &O::max_disparity, "px", {0, 1000, true},
                   "disparity of level 255")
+          .Choice<std::string>("matcher", &O::matcher, NamedChoices(StereoMatcherNames()),
+                               "disparity matcher (seed 003's own, or OpenCV's SGBM / BM)")
           .Integer("blocked_mode", &O::blocked_mode, "levels", level,
                    "blocked when the smallest mode exceeds this")
           .Integer("head_mode", &O::head_mode, "levels", level,
@@ -162,9 +161,12 @@ StereoPathFinder::StereoPathFinder(StereoPathFinderOptions options, Matcher matc
 std::unique_ptr<Detector> StereoPathFinder::Make(YamlMap* m, const DeviceMounting&) {
   StereoPathFinderOptions o;
   if (m) StereoPathFinderOptions::Table().Read(*m, o);
-  const double range = o.max_disparity;
-  return std::make_unique<StereoPathFinder>(
-      o, [range](const cv::Mat& l, const cv::Mat& r) { return SgbmDisparity255(l, r, range); });
+  StereoMatcherOptions mo;
+  mo.max_disparity = int(std::lround(o.max_disparity));
+  std::shared_ptr<StereoMatcher> matcher = MakeStereoMatcher(o.matcher, mo);
+  return std::make_unique<StereoPathFinder>(o, [matcher, mo](const cv::Mat& l, const cv::Mat& r) {
+    return ScaleDisparity255(matcher->Match(l, r), mo.max_disparity);
+  });
 }
 
 Detections StereoPathFinder::Detect(const SensorFrame& f) {

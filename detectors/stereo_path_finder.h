@@ -28,6 +28,9 @@ namespace etasim {
 struct StereoPathFinderOptions {
   /** Disparity search range of the 0..255 scaling, px (seed 003: d in 0..110). */
   double max_disparity = 110;
+  /** The disparity matcher (detectors/stereo_matcher.h): the seed's own SAD-on-edges matcher
+      by default; "sgbm" or "bm" to compare with OpenCV's. */
+  std::string matcher = "seed003";
   /** Blocked when the smallest region mode exceeds this (Table 2 line 5: 130). */
   int blocked_mode = 130;
   /** Head alert when the head window's mode exceeds this (Table 3 line 3: 100). */

@@ -18,7 +18,8 @@ std::vector<std::string> DevicePresetNames() {
   return names;
 }
 
-DevicePreset LoadDevicePreset(const std::string& name_or_path, const std::string& referring_file, int line) {
+DevicePreset LoadDevicePreset(const std::string& name_or_path, const std::string& referring_file,
+                              int line) {
   const auto names = DevicePresetNames();
   std::string path;
   if (std::find(names.begin(), names.end(), name_or_path) != names.end()) {
@@ -27,7 +28,8 @@ DevicePreset LoadDevicePreset(const std::string& name_or_path, const std::string
     const std::string ext = std::filesystem::path(name_or_path).extension().string();
     if (name_or_path.find('/') == std::string::npos && ext != ".yaml" && ext != ".yml")
       ThrowInputError(referring_file, line, "device",
-                      "'" + name_or_path + "' is not a device preset (allowed: " + JoinNames(names) + ", or a .yaml file)");
+                      "'" + name_or_path + "' is not a device preset (allowed: " +
+                          JoinNames(names) + ", or a .yaml file)");
     path = ResolveUserPath(name_or_path, referring_file);
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
@@ -43,6 +45,8 @@ DevicePreset LoadDevicePreset(const std::string& name_or_path, const std::string
   return p;
 }
 
-void ApplyDevicePreset(Scenario& scenario, const DevicePreset& preset) { scenario.device = preset.device; }
+void ApplyDevicePreset(Scenario& scenario, const DevicePreset& preset) {
+  scenario.device = preset.device;
+}
 
 }  // namespace etasim

@@ -21,8 +21,8 @@ struct DevicePreset {
 std::vector<std::string> DevicePresetNames();
 /// A built-in preset by name, or a preset file (a path, or a name ending in .yaml); unknown
 /// names are an InputError at (referring_file, line, key) listing the built-ins.
-DevicePreset LoadDevicePreset(const std::string& name_or_path, const std::string& referring_file = "--device",
-                              int line = 0);
+DevicePreset LoadDevicePreset(const std::string& name_or_path,
+                              const std::string& referring_file = "--device", int line = 0);
 /// `scenario` with its device replaced by the preset's.
 void ApplyDevicePreset(Scenario& scenario, const DevicePreset& preset);
 

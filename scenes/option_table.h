@@ -7,7 +7,8 @@
 //   const OptionTable<WarningOptions>& Table() {
 //     static const auto t = OptionTable<WarningOptions>()
 //         .Number("near_max", &WarningOptions::near_max, "m", {0, 20, true}, "Upper bound of near")
-//         .Rule([](const WarningOptions& o) { return Need(o.near_max < o.medium_max, "near_max < medium_max"); });
+//         .Rule([](const WarningOptions& o) { return Need(o.near_max < o.medium_max, "near_max <
+//         medium_max"); });
 //     return t;
 //   }
 //
@@ -35,7 +36,8 @@ inline std::optional<std::string> Need(bool ok, std::string message) {
   return ok ? std::nullopt : std::optional<std::string>(std::move(message));
 }
 /// The same in the form of a range error: "key = value (allowed ...)".
-inline std::optional<std::string> Need(bool ok, const std::string& key, double value, const std::string& allowed) {
+inline std::optional<std::string> Need(bool ok, const std::string& key, double value,
+                                       const std::string& allowed) {
   return Need(ok, key + " = " + FormatValue(value) + " (allowed " + allowed + ")");
 }
 
@@ -47,8 +49,8 @@ class OptionTable {
   using Access = std::function<V&(T&)>;
 
   struct Field {
-    std::string key;    ///< as the user writes it
-    std::string unit;   ///< "m", "deg", "px", "" ...
+    std::string key;   ///< as the user writes it
+    std::string unit;  ///< "m", "deg", "px", "" ...
     std::string allowed;
     std::string doc;
     std::function<void(YamlMap&, T&)> read;
@@ -56,12 +58,14 @@ class OptionTable {
     std::function<nlohmann::json(const T&)> write;
   };
 
-  OptionTable& Number(std::string key, Access<double> f, std::string unit, Range r, std::string doc) {
+  OptionTable& Number(std::string key, Access<double> f, std::string unit, Range r,
+                      std::string doc) {
     return Scalar(std::move(key), std::move(f), std::move(unit), r, std::move(doc), 1.0);
   }
   /// An angle: stored in rad, `key` ends in `_deg`, `deg_range` in degrees.
   OptionTable& Angle(std::string key, Access<double> f, Range deg_range, std::string doc) {
-    return Scalar(std::move(key), std::move(f), "deg", deg_range, std::move(doc), std::numbers::pi / 180);
+    return Scalar(std::move(key), std::move(f), "deg", deg_range, std::move(doc),
+                  std::numbers::pi / 180);
   }
   OptionTable& Integer(std::string key, Access<int> f, std::string unit, Range r, std::string doc) {
     Field fld{key, unit, DescribeRange(r), std::move(doc), {}, {}, {}};
@@ -81,7 +85,8 @@ class OptionTable {
   }
   /// A choice among named values of E (an enum or a string).
   template <class E>
-  OptionTable& Choice(std::string key, Access<E> f, std::vector<std::pair<std::string, E>> names, std::string doc) {
+  OptionTable& Choice(std::string key, Access<E> f, std::vector<std::pair<std::string, E>> names,
+                      std::string doc) {
     std::string allowed;
     std::vector<std::string> keys;
     for (const auto& [n, v] : names) {
@@ -164,7 +169,9 @@ class OptionTable {
     for (const auto& f : fields_) {
       if (d[f.key].is_object()) continue;
       const nlohmann::json& v = d[f.key];
-      s << "| `" << f.key << "` | " << (v.is_number_float() ? FormatValue(v.get<double>()) : v.dump()) << " | " << f.unit << " | " << f.allowed << " | " << f.doc << " |\n";
+      s << "| `" << f.key << "` | "
+        << (v.is_number_float() ? FormatValue(v.get<double>()) : v.dump()) << " | " << f.unit
+        << " | " << f.allowed << " | " << f.doc << " |\n";
     }
     for (const auto& [key, md] : sections_) s << "\n`" << key << "`:\n\n" << md();
     return s.str();
@@ -172,10 +179,15 @@ class OptionTable {
   const std::vector<Field>& fields() const { return fields_; }
 
  private:
-  OptionTable& Scalar(std::string key, Access<double> f, std::string unit, Range r, std::string doc, double scale) {
+  OptionTable& Scalar(std::string key, Access<double> f, std::string unit, Range r, std::string doc,
+                      double scale) {
     Field fld{key, unit, DescribeRange(r), std::move(doc), {}, {}, {}};
-    fld.read = [key, f, r, scale](YamlMap& m, T& o) { f(o) = m.Number(key, f(o) / scale, r) * scale; };
-    fld.check = [key, f, r, scale](const T& o) { return RangeProblem(key, f(const_cast<T&>(o)) / scale, r); };
+    fld.read = [key, f, r, scale](YamlMap& m, T& o) {
+      f(o) = m.Number(key, f(o) / scale, r) * scale;
+    };
+    fld.check = [key, f, r, scale](const T& o) {
+      return RangeProblem(key, f(const_cast<T&>(o)) / scale, r);
+    };
     fld.write = [f, scale](const T& o) { return nlohmann::json(f(const_cast<T&>(o)) / scale); };
     fields_.push_back(std::move(fld));
     return *this;

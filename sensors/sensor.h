@@ -21,8 +21,8 @@ class Sensor {
   virtual SensorChannels channels() const = 0;
   /// The frame seen from `camera` at time t. `caster` must already be posed at t (SetTime).
   /// Identical inputs give identical bytes, whatever the number of threads.
-  virtual Frame Capture(const RayCaster& caster, const MountedCamera& camera, const Eigen::Isometry3d& X_WB,
-                        double t, uint64_t frame_index) const = 0;
+  virtual Frame Capture(const RayCaster& caster, const MountedCamera& camera,
+                        const Eigen::Isometry3d& X_WB, double t, uint64_t frame_index) const = 0;
 };
 
 }  // namespace etasim

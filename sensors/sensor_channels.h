@@ -17,8 +17,8 @@ struct SensorChannels {
 
   /// True when every channel `needed` asks for is here.
   bool Covers(const SensorChannels& needed) const {
-    return (!needed.depth || depth) && (!needed.ir || ir) && (!needed.rgb || rgb) && (!needed.player || player) &&
-           (!needed.stereo || stereo);
+    return (!needed.depth || depth) && (!needed.ir || ir) && (!needed.rgb || rgb) &&
+           (!needed.player || player) && (!needed.stereo || stereo);
   }
   /// "depth, rgb": for messages.
   std::string Describe() const;

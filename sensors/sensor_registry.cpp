@@ -47,7 +47,9 @@ bool DefaultOf(std::string_view model, SensorOptions& out) {
   }
 }
 
-std::string AllowedModels() { return JoinNames(SensorModelNames()); }
+std::string AllowedModels() {
+  return JoinNames(SensorModelNames());
+}
 
 }  // namespace
 
@@ -56,7 +58,8 @@ const std::vector<std::string>& SensorModelNames() {
     std::vector<std::string> n;
     [&]<size_t... I>(std::index_sequence<I...>) {
       (n.push_back(std::variant_alternative_t<I, SensorOptions>::kModel), ...);
-    }(std::make_index_sequence<std::variant_size_v<SensorOptions>>{});
+    }
+    (std::make_index_sequence<std::variant_size_v<SensorOptions>>{});
     return n;
   }();
   return names;
@@ -83,7 +86,9 @@ SensorOptions ReadSensorOptions(const std::string& model, YamlMap& keys) {
   return o;
 }
 
-std::unique_ptr<Sensor> MakeSensor(const SensorOptions& options, uint64_t seed) { return Construct(options, seed); }
+std::unique_ptr<Sensor> MakeSensor(const SensorOptions& options, uint64_t seed) {
+  return Construct(options, seed);
+}
 
 std::string_view ModelName(const SensorOptions& o) {
   return std::visit([](const auto& x) -> std::string_view { return x.kModel; }, o);
@@ -119,7 +124,12 @@ nlohmann::json DescribeSensor(const SensorOptions& o) {
         const PinholeIntrinsics& K = x.intrinsics;
         return nlohmann::json{{"model", x.kModel},
                               {"intrinsics",
-                               {{"width", K.width}, {"height", K.height}, {"fx", K.fx}, {"fy", K.fy}, {"cx", K.cx}, {"cy", K.cy}}},
+                               {{"width", K.width},
+                                {"height", K.height},
+                                {"fx", K.fx},
+                                {"fy", K.fy},
+                                {"cx", K.cx},
+                                {"cy", K.cy}}},
                               {"baseline_m", x.baseline},
                               {"min_range_m", x.min_range},
                               {"max_range_m", x.max_range},

@@ -45,7 +45,8 @@ double MinRange(const SensorOptions& options);
 double MaxRange(const SensorOptions& options);
 SensorChannels ChannelsOf(const SensorOptions& options);
 /// What a trial renders: its resolution mode, and only the channels its detector reads.
-SensorOptions ForTrial(const SensorOptions& options, bool full_resolution, const SensorChannels& needed);
+SensorOptions ForTrial(const SensorOptions& options, bool full_resolution,
+                       const SensorChannels& needed);
 void ValidateSensorOptions(const SensorOptions& options);
 /// The model, intrinsics, ranges and the model's keys as the user would write them (metadata).
 nlohmann::json DescribeSensor(const SensorOptions& options);

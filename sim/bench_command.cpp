@@ -405,6 +405,20 @@ void BenchDisparity(const BenchArgs& a) {
     out["seed003_edges_only_ms"] = t.Median("seed003_edges_only_ms");
   });
   cv::setNumThreads(threads);
+  ReportIsa(out, a.json);
+  if (a.json) {
+    std::printf("%s\n", out.dump(2).c_str());
+    return;
+  }
+  std::printf("etasim bench disparity  (%s, 640x480, d 0..%d, 1 thread, median of %d)\n",
+              pair.c_str(), opt.max_disparity, a.reps);
+  for (const char* k :
+       {"seed003_ms", "sgbm_ms", "bm_ms", "seed003_edges_only_ms", "ratio", "edge_fraction"})
+    std::printf("  %-34s %8.3f\n", k, out[k].get<double>());
+  for (const auto& [k, v] : out["fastest"].items())
+    std::printf("  fastest %-26s %8.3f\n", k.c_str(), v.get<double>());
+}
+
 // Stereo capture (both cameras) against one Kinect capture at the same resolution, the same
 // scene, pose and core (issue 12's target: stereo at most 2x the Kinect). The scenario's mount
 // is used; the sensors are both models' defaults (640x480, or 320x240 with --qvga).
@@ -448,13 +462,6 @@ void BenchStereo(const BenchArgs& a) {
     std::printf("%s\n", out.dump(2).c_str());
     return;
   }
-  std::printf("etasim bench disparity  (%s, 640x480, d 0..%d, 1 thread, median of %d)\n",
-              pair.c_str(), opt.max_disparity, a.reps);
-  for (const char* k :
-       {"seed003_ms", "sgbm_ms", "bm_ms", "seed003_edges_only_ms", "ratio", "edge_fraction"})
-    std::printf("  %-34s %8.3f\n", k, out[k].get<double>());
-  for (const auto& [k, v] : out["fastest"].items())
-    std::printf("  fastest %-26s %8.3f\n", k.c_str(), v.get<double>());
   std::printf("etasim bench stereo  (%s, %dx%d, 1 thread, median of %d)\n", s.name.c_str(),
               stereo_opts.intrinsics.width, stereo_opts.intrinsics.height, a.reps);
   for (const char* k : {"stereo_capture_ms", "kinect_capture_ms", "kinect_capture_depth_only_ms",

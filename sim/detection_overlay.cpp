@@ -9,7 +9,14 @@
 namespace etasim {
 
 cv::Mat DetectionOverlay(const SensorFrame& f, const Detections& d, double near_m, double far_m) {
-  cv::Mat base = ColorizeDepth(f.depth, near_m, far_m);
+  // A stereo device has no depth image: its left camera is what the detector looked at.
+  cv::Mat base;
+  if (!f.depth.empty())
+    base = ColorizeDepth(f.depth, near_m, far_m);
+  else if (!f.left.empty())
+    cv::cvtColor(f.left, base, cv::COLOR_GRAY2BGR);
+  else
+    base = cv::Mat(f.intrinsics.height, f.intrinsics.width, CV_8UC3, cv::Scalar::all(0));
   // Grey depth underneath so the tints read: ground blue, walls red, other planes grey,
   // obstacles yellow, people magenta, stairs / drops green.
   cv::Mat grey;

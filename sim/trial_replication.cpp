@@ -22,6 +22,8 @@ struct Condition {
   std::string profile;
   bool device = true;
   bool cane = true;  ///< false: the profile's cane is taken away
+  /// The seed's own device (assets/devices) worn in the device arm, replacing the scenario's.
+  std::string device_preset;
 };
 
 struct Arm {
@@ -47,6 +49,7 @@ Arm Run(const Condition& c, int walkers, Progress* progress) {
   ov.profile = c.profile;
   ov.no_device = !c.device;
   ov.no_cane = !c.cane;
+  if (c.device && !c.device_preset.empty()) ov.device = c.device_preset;
   a.plan = MakeTrialPlan(LoadScenario(AssetPath(c.scenario)), ov);
   const auto outcomes = RunTrials(a.plan, progress);
   for (const auto& o : outcomes) a.records.push_back(o.record);
@@ -122,8 +125,8 @@ nlohmann::json Seed003(int walkers, Progress* p, std::string& out) {
     const std::string file = "scenarios/seed003_path/obstacles_" + std::to_string(n) + ".yaml";
     std::vector<Arm> arms;
     for (const auto& c :
-         {Condition{"white cane (vi_cane_only)", file, "vi_cane_only", false},
-          Condition{"belt + cane (trained_vi_user)", file, "trained_vi_user", true}}) {
+         {Condition{"white cane (vi_cane_only)", file, "vi_cane_only", false, true, ""},
+          Condition{"belt + cane (seed003_belt)", file, "trained_vi_user", true, true, "seed003_belt"}}) {
       const Arm& a = arms.emplace_back(Run(c, walkers, p));
       const double av = AvoidanceRate(a);
       out += Printf("%-10d %-30s %-22s %-12s %-22s %s\n", n, c.label.c_str(),
@@ -179,8 +182,8 @@ nlohmann::json Seed004(int walkers, Progress* p, std::string& out) {
   for (bool device : {true, false})
     for (const auto& [env, label] : envs) {
       const std::string file = std::string("scenarios/seed004_table2/hallway_") + env + ".yaml";
-      const Condition c{device ? "Smart Walker (walker_handles)" : "Walker/Cane", file,
-                        "blindfolded_sighted", device};
+      const Condition c{device ? "Smart Walker (seed004_walker)" : "Walker/Cane", file,
+                        "blindfolded_sighted", device, true, "seed004_walker"};
       const Arm& a = arms.emplace_back(Run(c, walkers, p));
       const double t = a.summary["time"]["mean"].get<double>();
       out += Printf("%-34s %-20s %-10s %-22s %-10s %-14s %s\n", c.label.c_str(), label,
@@ -207,8 +210,9 @@ nlohmann::json Seed004(int walkers, Progress* p, std::string& out) {
 
 nlohmann::json Seed002(int walkers, Progress* p, std::string& out) {
   const std::string file = "scenarios/seed002_path/stairs_and_obstacles.yaml";
-  const Arm cane = Run({"cane", file, "blindfolded_sighted", false}, walkers, p);
-  const Arm both = Run({"cane + system (voice)", file, "blindfolded_sighted", true}, walkers, p);
+  const Arm cane = Run({"cane", file, "blindfolded_sighted", false, true, ""}, walkers, p);
+  const Arm both =
+      Run({"cane + system (seed002_voice)", file, "blindfolded_sighted", true, true, "seed002_voice"}, walkers, p);
   // The same walkers with both aids: the paired t test the seed used.
   const DifferenceTest diff =
       PairedT(MetricValues(cane, &TrialMetrics::time), MetricValues(both, &TrialMetrics::time));
