@@ -12,7 +12,7 @@
 
 #include "scenes/person.h"
 #include "scenes/yaml_reader.h"
-#include "sim/frame_source.h"
+#include "sim/engine/frame_source.h"
 
 namespace etasim::test {
 

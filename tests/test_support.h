@@ -17,7 +17,7 @@
 #include "sensors/geometry_buffer.h"
 #include "sensors/kinect_v1.h"
 #include "sensors/ray_caster.h"
-#include "sim/device_rig.h"
+#include "sim/engine/device_rig.h"
 
 namespace etasim::test {
 

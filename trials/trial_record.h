@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "detectors/detections.h"
 #include "detectors/warning.h"
+#include "sensors/sensor_frame.h"
 
 namespace etasim {
 
@@ -35,7 +37,7 @@ struct TrialEvent {
     kWarningIgnored,     ///< understood, but not heeded: low trust (trials/trust_model.h)
     kFalseAlarm,         ///< a warning episode with nothing found (what: the trust left)
   };
-  /// The last type: readers of event names (sim/suite_trial_line.cpp) iterate up to it, so a
+  /// The last type: readers of event names (sim/study/suite_trial_line.cpp) iterate up to it, so a
   /// new type is added here, after kFalseAlarm, and moves this line.
   static constexpr Type kLastType = Type::kFalseAlarm;
   double t = 0;
@@ -66,9 +68,13 @@ struct TrialMetrics {
 };
 
 /// A sensor frame kept for the report.
+/// A frame the report shows: the data, not a picture of it (the engine records, the report
+/// draws: sim/report/detection_overlay.h).
 struct FrameSnapshot {
   double t = 0;
-  cv::Mat overlay;  ///< BGR image with detections drawn
+  SensorFrame frame;             ///< what the device saw (its own copy of the images)
+  Detections detections;         ///< what its detector found in it
+  double near_m = 0, far_m = 0;  ///< the sensor's range, for the depth colours
   Warning warning;
 };
 

@@ -1,6 +1,6 @@
 # The CI gate (issue 14): every device preset (assets/devices) on its own seed's scene, and the
 # same walkers without a device as the baseline each is paired with (common random numbers:
-# the same people walk with and without it, sim/trial_loop.h SeedsOf). Bounds are set from the
+# the same people walk with and without it, sim/engine/trial_loop.h SeedsOf). Bounds are set from the
 # measured figures with room for the walker noise of 4 walkers; a change that breaks a device's
 # detector or encoding, or makes it worse than walking without it, fails them.
 # Budget: under 5 minutes on 2 cores. Measured: 32 trials, 44 s of CPU (5 min wall on this

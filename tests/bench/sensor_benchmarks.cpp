@@ -6,7 +6,7 @@
 
 #include "scenes/scenario_loader.h"
 #include "sensors/kinect_v1.h"
-#include "sim/device_rig.h"
+#include "sim/engine/device_rig.h"
 
 namespace etasim {
 namespace {

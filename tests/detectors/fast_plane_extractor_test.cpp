@@ -17,7 +17,7 @@
 #include "detectors/fast_plane_extractor.h"
 #include "detectors/organized_cloud.h"
 #include "scenes/scenario_loader.h"
-#include "sim/device_rig.h"
+#include "sim/engine/device_rig.h"
 #include "test_support.h"
 
 namespace etasim {

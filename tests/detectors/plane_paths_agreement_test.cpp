@@ -10,7 +10,7 @@
 
 #include "detectors/plane_segmentation.h"
 #include "scenes/asset_paths.h"
-#include "sim/frame_source.h"
+#include "sim/engine/frame_source.h"
 #include "test_support.h"
 
 namespace etasim {

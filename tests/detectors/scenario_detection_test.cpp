@@ -7,7 +7,7 @@
 #include "scenes/input_error.h"
 #include "scenes/scenario_loader.h"
 #include "scenes/yaml_reader.h"
-#include "sim/frame_source.h"
+#include "sim/engine/frame_source.h"
 #include "detectors/plane_segmentation.h"
 #include "test_support.h"
 

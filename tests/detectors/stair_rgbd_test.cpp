@@ -16,7 +16,7 @@
 #include "detectors/stair_walk_score.h"
 #include "scenes/scenario_loader.h"
 #include "scenes/yaml_reader.h"
-#include "sim/frame_source.h"
+#include "sim/engine/frame_source.h"
 #include "test_support.h"
 
 namespace etasim {

@@ -11,7 +11,7 @@
 #include "detectors/vdisparity_region_growth.h"
 #include "scenes/scenario_loader.h"
 #include "scenes/yaml_reader.h"
-#include "sim/frame_source.h"
+#include "sim/engine/frame_source.h"
 #include "test_support.h"
 
 namespace etasim {

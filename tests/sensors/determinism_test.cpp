@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "scenes/scenario_loader.h"
-#include "sim/device_rig.h"
+#include "sim/engine/device_rig.h"
 #include "test_support.h"
 
 namespace etasim {

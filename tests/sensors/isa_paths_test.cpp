@@ -14,7 +14,7 @@
 #include "scenes/scenario_loader.h"
 #include "scenes/sha256.h"
 #include "sensors/embree_device.h"
-#include "sim/device_rig.h"
+#include "sim/engine/device_rig.h"
 #include "test_support.h"
 
 namespace etasim {

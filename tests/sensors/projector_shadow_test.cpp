@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "scenes/scenario_loader.h"
-#include "sim/device_rig.h"
+#include "sim/engine/device_rig.h"
 #include "test_support.h"
 
 namespace etasim {

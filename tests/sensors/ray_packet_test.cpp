@@ -10,7 +10,7 @@
 
 #include "scenes/isa_path.h"
 #include "scenes/scenario_loader.h"
-#include "sim/device_rig.h"
+#include "sim/engine/device_rig.h"
 #include "test_support.h"
 
 namespace etasim {

@@ -5,7 +5,7 @@
 
 #include "scenes/scenario_loader.h"
 #include "scenes/yaml_reader.h"
-#include "sim/device_rig.h"
+#include "sim/engine/device_rig.h"
 #include "test_support.h"
 
 namespace etasim {

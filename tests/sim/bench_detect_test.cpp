@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "detectors/detector.h"
-#include "sim/detector_bench.h"
+#include "sim/study/detector_bench.h"
 #include "test_support.h"
 
 namespace etasim {

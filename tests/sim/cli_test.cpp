@@ -130,7 +130,7 @@ TEST(Cli, ZeroFramesIsAUsageError) {
   fs::remove_all(parent);
 }
 
-// Every numeric option of every command goes through sim/cli_checks.h: CLI::Range let NaN pass
+// Every numeric option of every command goes through sim/cli/cli_checks.h: CLI::Range let NaN pass
 // (`--start nan` stamped every frame `nan`, issue 15) and an open range let infinity pass.
 struct BadNumber {
   const char* args;      ///< OUT stands for an output path in a fresh folder

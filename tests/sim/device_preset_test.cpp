@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenes/scenario_loader.h"
-#include "sim/trial_runner.h"
+#include "sim/engine/trial_runner.h"
 #include "test_support.h"
 
 namespace etasim {

@@ -1,9 +1,9 @@
-// `etasim reproduce lighting` (sim/lighting_comparison.h): the two sensors fail where each
+// `etasim reproduce lighting` (sim/study/lighting_comparison.h): the two sensors fail where each
 // physically fails. The Kinect's structured light drowns in sunlight, passive stereo does not;
 // passive stereo finds nothing to match on a texture-less wall, the Kinect's own pattern does.
 // Everything is measured from rendered frames (valid depth against the true disparity, warnings
 // against the evaluator's truth), nothing is looked up.
-#include "sim/lighting_comparison.h"
+#include "sim/study/lighting_comparison.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Output paths as a careless or unlucky user spells them: every command that writes a folder or
 // a file resolves the path before it checks anything, refuses places it must never write, and
-// never removes what it did not write (sim/output_dir.h, sim/output_path.h).
+// never removes what it did not write (sim/output/output_dir.h, sim/output/output_path.h).
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 
 #include "scenes/input_error.h"
 #include "scenes/suite_spec.h"
-#include "sim/suite_results.h"
+#include "sim/study/suite_results.h"
 #include "test_support.h"
 
 namespace etasim {

@@ -1,6 +1,6 @@
 // The closed loop against answers known by construction: who hits what, whether the device
 // helps, the timing chain from capture to action, the gait's speed, and determinism.
-#include "sim/trial_loop.h"
+#include "sim/engine/trial_loop.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -9,7 +9,7 @@
 
 #include "scenes/asset_paths.h"
 #include "scenes/scenario_loader.h"
-#include "sim/trial_runner.h"
+#include "sim/engine/trial_runner.h"
 #include "trials/trial_summary.h"
 
 namespace etasim {

@@ -1,5 +1,5 @@
 // report.html: a hand-made trial run rendered to a self-contained page.
-#include "sim/trial_report.h"
+#include "sim/report/trial_report.h"
 
 #include <gtest/gtest.h>
 
@@ -126,13 +126,14 @@ ReportInput Example() {
   a.events.push_back({29.4, Type::kFall, 0.0, 24.0, 0, "stairs"});
   a.metrics.collisions = a.metrics.head_collisions = 1;
   a.metrics.falls = 1;
-  cv::Mat img(480, 640, CV_8UC3);
-  for (int v = 0; v < img.rows; ++v)
-    for (int u = 0; u < img.cols; ++u) img.at<cv::Vec3b>(v, u) = cv::Vec3b(u % 256, v % 256, 128);
-  cv::rectangle(img, {250, 150}, {400, 400}, {0, 255, 0}, 4);
+  // The engine records the frame and its detections; the report draws them.
   FrameSnapshot snap;
   snap.t = 12.5;
-  snap.overlay = img;
+  snap.frame.intrinsics.width = 640, snap.frame.intrinsics.height = 480;
+  snap.frame.depth = cv::Mat(480, 640, CV_32F);
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 640; ++u) snap.frame.depth.at<float>(v, u) = 0.8f + 0.005f * float(u % 500);
+  snap.near_m = 0.8, snap.far_m = 4.0;
   snap.warning.cls = Warning::Class::kStationary;
   snap.warning.level = Warning::Level::kNear;
   snap.warning.distance = 0.93;

@@ -1,4 +1,4 @@
-# The lighting comparison (`etasim reproduce lighting`, sim/lighting_comparison.h): a walker
+# The lighting comparison (`etasim reproduce lighting`, sim/study/lighting_comparison.h): a walker
 # approaches a wall across an open yard (no ceiling, no side walls), from 7 m to 1 m before it,
 # with the sun behind them so the wall and the floor ahead are lit. No obstacle but the wall:
 # whether each device warns of it, and how much of the view each sensor measures, depends only

@@ -1,4 +1,4 @@
-# Seed 002 Table 6 set (sim/reproduce_seed002_table6.cpp): obstacle. A carton 2 m ahead in a
+# Seed 002 Table 6 set (sim/study/reproduce_seed002_table6.cpp): obstacle. A carton 2 m ahead in a
 # plain corridor. Every scene of this set is walked for a few frames by each detector's own
 # device (the device below is replaced by it); the truth per frame is detectors/evaluation.h's.
 name: table6-obstacle-box

@@ -1,4 +1,4 @@
-# Seed 003 decision set (sim/reproduce_seed003_decisions.cpp): straight. An open concrete road
+# Seed 003 decision set (sim/study/reproduce_seed003_decisions.cpp): straight. An open concrete road
 # (seed 003 section V tested outdoors), nothing ahead: every region is free, no vibration.
 # The belt camera stands at the start facing the goal; the truth is
 # detectors/path_decision_truth.h's. Surfaces are textured: passive stereo needs texture.
