@@ -1,5 +1,6 @@
 #include "detectors/vdisparity_region_growth.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -43,6 +44,22 @@ cv::Mat RemoveEdges(const cv::Mat& p, int th) {
     }
   }
   return out;
+}
+
+// Unit normal of the least-squares plane through `p` (the smallest principal axis), on the
+// side of `up`.
+Eigen::Vector3f FloorNormal(const std::vector<Eigen::Vector3f>& p, const Eigen::Vector3f& up) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& q : p) mean += q.cast<double>();
+  mean /= double(p.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& q : p) {
+    const Eigen::Vector3d e = q.cast<double>() - mean;
+    cov += e * e.transpose();
+  }
+  const Eigen::Vector3f n =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0).cast<float>();
+  return n.dot(up) >= 0 ? n : Eigen::Vector3f(-n);
 }
 
 }  // namespace
@@ -131,7 +148,8 @@ Detections VDisparityRegionGrowth::Detect(const SensorFrame& f, VDisparityStages
   // Pixel sizes are stated at 640 wide (seed 002 section 3: 640x480), counts at 640x480.
   const double sx = W / 640.0, area = double(W) * H / (640.0 * 480.0);
   const PinholeIntrinsics& K = f.intrinsics;
-  const UserFrame uf = UserFrame::FromAccelerometer(f.accel);
+  // The accelerometer's frame, until the ground pixels give the floor's own (step 7).
+  UserFrame uf = UserFrame::FromAccelerometer(f.accel);
   d.up_C = uf.up_C;
   const double to_m = o.max_depth / 255.0;
 
@@ -287,15 +305,25 @@ Detections VDisparityRegionGrowth::Detect(const SensorFrame& f, VDisparityStages
   for (int i = 0; i < W * H; ++i)
     if (const int id = labels.ptr<int>()[i]; id && sizes[size_t(id)] >= min_pixels)
       members[size_t(id)].push_back(i);
-  // The floor's height below the sensor from the ground pixels (sampled), else the mount's.
+  // The floor from the ground pixels (sampled): its plane gives "up" (seed 002 section 2.6
+  // determines the ground plane in 3D, "because the sensor cannot be fixed"), its median the
+  // height below the sensor; without ground, the accelerometer and the mount's height. A
+  // walking chest's accelerometer reads the gait's sway and bounce as well as gravity (a few
+  // degrees, sensors/body_mount.cpp): a wall beside the path then leans into the front sector.
   double ground_height = sensor_height_;
   {
-    std::vector<double> h;
+    std::vector<Eigen::Vector3f> g;
     for (int v = 0; v < H; v += 4)
       for (int u = 0; u < W; u += 4)
-        if (ground.at<uint8_t>(v, u)) h.push_back(-uf.Up(point(u, v)));
-    d.ground_found = h.size() >= size_t(std::max(1.0, 200 * area / 16));
-    if (d.ground_found) ground_height = Median(h);
+        if (ground.at<uint8_t>(v, u)) g.push_back(point(u, v));
+    d.ground_found = g.size() >= size_t(std::max(1.0, 200 * area / 16));
+    if (d.ground_found) {
+      uf = UserFrame::FromAccelerometer(-FloorNormal(g, uf.up_C).cast<double>());
+      d.up_C = uf.up_C;
+      std::vector<double> h;
+      for (const auto& p : g) h.push_back(-uf.Up(p));
+      ground_height = Median(h);
+    }
   }
   struct Flight {
     DetectedObstacle extent;
@@ -312,9 +340,12 @@ Detections VDisparityRegionGrowth::Detect(const SensorFrame& f, VDisparityStages
     for (int i : idx) pts.push_back(point(i % W, i / W)), mask.ptr<uint8_t>()[i] = 255;
     DetectedObstacle ob = MakeObstacle(pts, uf, mask, false);
     ob.bottom_height = BottomHeight(ob, ground_height, H);
-    // A region reaching the top of the image wholly beside the front sector is a side wall.
-    if (ob.rect.y <= 1 &&
-        o.warning.DirectionOf(ob.box_min.x(), ob.box_max.x()) != Warning::Direction::kFront) {
+    // A region reaching the top of the image beside the front sector is a side wall: what of
+    // it lies in the sector (Kinect noise and the gait's sway on a wall a hand's width from the
+    // shoulder) is smaller than an object.
+    int in_front = 0;
+    for (const auto& p : pts) in_front += std::abs(uf.ToG(p).x()) <= o.warning.front_half_width;
+    if (ob.rect.y <= 1 && in_front < min_pixels) {
       label_of[id] = kLabelWall;
       continue;
     }

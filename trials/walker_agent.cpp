@@ -57,8 +57,12 @@ double WalkerAgent::HalfWidth() const {
   return scene_.corridor_width > 0 ? scene_.corridor_width / 2 - half_body - 0.05 : 1e9;
 }
 
+double WalkerAgent::LineLimit() const { return HalfWidth() - 0.1; }  // not brushing the wall
+
 int WalkerAgent::FreeSide() {
-  if (avoid_side_ != 0) return avoid_side_;  // already going round on that side: keep it
+  // Already going round on that side: keep it, unless the line is at the wall there (the cane
+  // finds it; seed 002 section 3.9's cane users did): the way round is on the other side.
+  if (avoid_side_ != 0) return avoid_side_ * lateral_target_ < LineLimit() - 0.05 ? avoid_side_ : -avoid_side_;
   if (scene_.corridor_width > 0 && std::abs(p_.x()) > 0.25 * HalfWidth()) return p_.x() > 0 ? -1 : 1;
   return rng_.Uniform(coins_++, 2) < 0.5 ? -1 : 1;  // nothing tells which side is free
 }
@@ -91,7 +95,7 @@ void WalkerAgent::Avoid(int side, double obstacle_y, How how, double max_height,
     if (counts) ++blind_stops_;
     const bool continuing = avoid_side_ == side && p_.y() < avoid_until_y_;
     const double base = continuing ? lateral_target_ : p_.x();
-    const double limit = HalfWidth() - 0.1;  // not brushing the wall
+    const double limit = LineLimit();
     lateral_target_ = std::clamp(base + side * w_.sidestep * (continuing ? 0.5 : 1.0), -limit, limit);
     avoid_side_ = side;
   }

@@ -89,6 +89,8 @@ class WalkerAgent {
   /// Side to step to when the percept says "in front": away from the nearer wall, else a coin.
   int FreeSide();
   double HalfWidth() const;
+  /// m: the farthest the walking line goes from the corridor's middle.
+  double LineLimit() const;
   /// The turn_back_reason() text for the current give-up.
   std::string TurnBackReason() const;
 

@@ -208,6 +208,32 @@ TEST_P(VDispDepths, RisingStairsFromTheHierarchicalDepth) {
   EXPECT_EQ(r.e.predicted, Situation::kUpstairs);
 }
 
+// Seed 002's chest Kinect (assets/devices/seed002_voice.yaml) walking 0.15 m from a side wall
+// (the walker's closest line, trials/walker_agent.cpp LineLimit): the wall is 0.40 m from the
+// sensor, 5 cm outside the front sector. Walking, the accelerometer reads the gait's sway and
+// bounce too; "up" from it tilted the wall into the sector ("stationary front near" on most
+// frames) until the floor's plane gave "up".
+TEST(VDisparity, SideWallBesideTheShoulderIsNotInFrontWhileWalking) {
+  const std::string yaml =
+      "world:\n  corridor: {length: 12, width: 2.4}\n"
+      "device:\n  sensor: {model: kinect_v1, mount: chest, height: 1.3, pitch_deg: -20, rate: "
+      "10}\n  detector: vdisparity_region_growth\n"
+      "walker: {profile: blindfolded_sighted, start: [-0.8, 0.5], goal: [-0.8, 11]}\n";
+  FrameSourceOptions o;
+  o.frames = 20, o.walk = true, o.seed = 3;
+  const auto src = OpenScenarioSource(ParseScenario(yaml, "test.yaml"), o);
+  auto det = MakeDetector("vdisparity_region_growth", nullptr, src->mounting());
+  int front = 0, walls = 0;
+  for (size_t k = 0; k < src->size(); ++k) {
+    const Detections d = det->Detect(src->Get(k).observed);
+    front +=
+        d.warning.cls != Warning::Class::kNone && d.warning.direction == Warning::Direction::kFront;
+    walls += cv::countNonZero(d.labels == kLabelWall) > 0;
+  }
+  EXPECT_EQ(front, 0) << "of " << src->size() << " frames";
+  EXPECT_GE(walls, int(src->size()) - 2) << "the wall is seen and called a wall";
+}
+
 INSTANTIATE_TEST_SUITE_P(NoisyAndClean, VDispDepths, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "clean" : "kinect"; });
 

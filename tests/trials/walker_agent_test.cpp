@@ -302,6 +302,42 @@ TEST(WalkerAgent, NearFrontStopsAndSidestepsSideWarningsSlowAndEdgeAwayFarOnesVe
   EXPECT_NEAR(std::abs(far.target), sidestep, 0.05) << "but an early veer";
 }
 
+// Told "obstacle ahead, near" again and again while going round on the left, the walker reaches
+// the left wall; then the way round is on the right, not further into the wall (the walker used
+// to stand at the wall, re-stepping left, until the trial timed out).
+TEST(WalkerAgent, AtTheWallTheWayRoundIsTheOtherSide) {
+  World w(kEmpty);
+  WalkerProfile p = Steady("blindfolded_sighted");
+  p.veer = 0;
+  WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 25}, 7);
+  a.SetDevicePreview(3.0, 1.0);
+  std::vector<TrialEvent> ev;
+  std::vector<double> targets;  // the line after each warning has been acted on
+  double t = 0;
+  int k = 0;
+  for (int warning = 0; warning < 6; ++warning) {
+    Percept pc;
+    pc.t = t;
+    pc.meaning.cls = Warning::Class::kStationary;
+    pc.meaning.level = Warning::Level::kNear;
+    pc.knows_distance = true, pc.meaning.distance = 0.7;
+    a.Perceive(pc);
+    for (int j = 0; j < 60; ++j, t = ++k * 0.05) a.Step(t, 0.05, ev);
+    targets.push_back(a.lateral_target());
+  }
+  const double limit = 2.2 / 2 - p.body_radius - 0.05 - 0.1;  // LineLimit
+  std::string seen;
+  for (double x : targets) seen += std::to_string(x) + " ";
+  size_t at_wall = targets.size();
+  for (size_t i = 0; i < targets.size() && at_wall == targets.size(); ++i)
+    if (std::abs(targets[i]) > limit - 0.01) at_wall = i;
+  ASSERT_LT(at_wall, targets.size() - 1)
+      << "the repeated warnings take the line to a wall: " << seen;
+  const double wall_side = targets[at_wall] > 0 ? 1 : -1;
+  EXPECT_LT(wall_side * targets[at_wall + 1], limit - 0.05) << "then off it: " << seen;
+  for (double x : targets) EXPECT_LE(std::abs(x), limit + 1e-9) << seen;
+}
+
 // A rollator user (seed 004): the frame goes 0.55 m ahead of the body and is 0.7 m wide. A box
 // the body clears but the frame runs into is a contact (a collision in the trial loop); one
 // beside the frame, clear of it, is not.
