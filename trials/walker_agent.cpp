@@ -61,8 +61,9 @@ double WalkerAgent::LineLimit() const { return HalfWidth() - 0.1; }  // not brus
 
 int WalkerAgent::FreeSide() {
   // Already going round on that side: keep it, unless the line is at the wall there (the cane
-  // finds it; seed 002 section 3.9's cane users did): the way round is on the other side.
-  if (avoid_side_ != 0) return avoid_side_ * lateral_target_ < LineLimit() - 0.05 ? avoid_side_ : -avoid_side_;
+  // or the hand meets it): then the way round is on the other side.
+  if (avoid_side_ != 0)
+    return avoid_side_ * lateral_target_ < LineLimit() - 0.05 ? avoid_side_ : -avoid_side_;
   if (scene_.corridor_width > 0 && std::abs(p_.x()) > 0.25 * HalfWidth()) return p_.x() > 0 ? -1 : 1;
   return rng_.Uniform(coins_++, 2) < 0.5 ? -1 : 1;  // nothing tells which side is free
 }
