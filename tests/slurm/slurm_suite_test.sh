@@ -19,15 +19,25 @@ cleanup() {
 }
 trap cleanup EXIT INT TERM
 
+# One `slurm-status:` line either way, with the start script's own reason: scripts/test.sh
+# reads it back from ctest's JUnit output for the line .ci/run prints.
 set +e
-env_line=$("$src/scripts/slurm-cluster.sh" start "$work/cluster")
+env_line=$("$src/scripts/slurm-cluster.sh" start "$work/cluster" 2>"$work/start.err")
 rc=$?
 set -e
+reason=$({ grep -v '^[[:space:]]*$' "$work/start.err" || true; } | tail -n 1 | sed 's/^slurm-cluster: //')
 if [[ $rc -eq 3 ]]; then
+  echo "slurm-status: not-started: ${reason:-scripts/slurm-cluster.sh exit 3}"
   echo "slurm: no cluster could be started here (scripts/slurm-cluster.sh exit 3): skipped"
   exit 77
 fi
-[[ $rc -eq 0 ]] || { echo "slurm: scripts/slurm-cluster.sh start failed ($rc)"; exit 1; }
+if [[ $rc -ne 0 ]]; then
+  echo "slurm-status: start-failed: ${reason:-scripts/slurm-cluster.sh exit $rc}"
+  echo "slurm: scripts/slurm-cluster.sh start failed ($rc)"
+  cat "$work/start.err"
+  exit 1
+fi
+echo "slurm-status: started"
 eval "$env_line"
 
 cat >"$work/array.sh" <<SCRIPT
