@@ -4,12 +4,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "scenes/input_error.h"
+#include "sensors/png_check.h"
 
 namespace etasim {
 namespace fs = std::filesystem;
@@ -19,7 +21,8 @@ const float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 void WritePng(const std::string& path, const cv::Mat& img) {
   fs::create_directories(fs::path(path).parent_path());
-  if (!cv::imwrite(path, img, {cv::IMWRITE_PNG_COMPRESSION, 3})) throw std::runtime_error("cannot write " + path);
+  if (!cv::imwrite(path, img, {cv::IMWRITE_PNG_COMPRESSION, 3}))
+    throw std::runtime_error("cannot write " + path);
 }
 
 cv::Mat TumDepth(const cv::Mat& depth) {
@@ -27,7 +30,9 @@ cv::Mat TumDepth(const cv::Mat& depth) {
   for (int v = 0; v < depth.rows; ++v)
     for (int u = 0; u < depth.cols; ++u) {
       const float z = depth.at<float>(v, u);
-      out.at<uint16_t>(v, u) = std::isfinite(z) && z > 0 && z * 5000.0f < 65535.0f ? uint16_t(std::lround(z * 5000.0f)) : 0;
+      out.at<uint16_t>(v, u) = std::isfinite(z) && z > 0 && z * 5000.0f < 65535.0f
+                                   ? uint16_t(std::lround(z * 5000.0f))
+                                   : 0;
     }
   return out;
 }
@@ -60,7 +65,8 @@ cv::Mat FromTumDepth(const cv::Mat& raw) {
   return FromScaledPng(raw, 5000.0f);
 }
 
-std::vector<std::vector<std::string>> ReadTable(const std::string& path, size_t min_fields, bool required) {
+std::vector<std::vector<std::string>> ReadTable(const std::string& path, size_t min_fields,
+                                                bool required) {
   std::vector<std::vector<std::string>> rows;
   std::ifstream in(path);
   if (!in) {
@@ -76,7 +82,9 @@ std::vector<std::vector<std::string>> ReadTable(const std::string& path, size_t 
     std::vector<std::string> f;
     for (std::string x; s >> x;) f.push_back(x);
     if (f.size() < min_fields)
-      ThrowInputError(path, n, "", "'" + line + "' has " + std::to_string(f.size()) + " fields (need " + std::to_string(min_fields) + ")");
+      ThrowInputError(path, n, "",
+                      "'" + line + "' has " + std::to_string(f.size()) + " fields (need " +
+                          std::to_string(min_fields) + ")");
     rows.push_back(f);
   }
   return rows;
@@ -118,10 +126,21 @@ cv::Mat ReadImage(const std::string& path, int flags, int type, const cv::Size& 
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))
     ThrowInputError(path, 0, "", std::string("no such file (the frame's ") + what + " image)");
-  cv::Mat img = cv::imread(path, flags);
+  // The bytes are checked before OpenCV sees them: its PNG decoder lets libpng print
+  // "libpng error: ..." to stderr for a corrupt file (sensors/png_check.h).
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string problem = HasPngSignature(bytes) ? PngProblem(bytes) : "";
+  const bool decodable =
+      in && problem.empty() && !bytes.empty() && bytes.size() < size_t(INT32_MAX);
+  const cv::Mat img =
+      decodable ? cv::imdecode(
+                      cv::Mat(1, int(bytes.size()), CV_8U, const_cast<char*>(bytes.data())), flags)
+                : cv::Mat();
   if (img.empty())
     ThrowInputError(path, 0, "",
-                    std::string("not a readable image (the frame's ") + what + " image)");
+                    std::string("not a readable image (the frame's ") + what + " image)" +
+                        (problem.empty() ? "" : ": " + problem));
   if (img.type() != type)
     ThrowInputError(
         path, 0, "",
@@ -137,7 +156,8 @@ cv::Mat ReadImage(const std::string& path, int flags, int type, const cv::Size& 
 
 }  // namespace
 
-TumWriter::TumWriter(std::string folder, TumWriteOptions options) : folder_(std::move(folder)), options_(options) {}
+TumWriter::TumWriter(std::string folder, TumWriteOptions options)
+    : folder_(std::move(folder)), options_(options) {}
 
 std::string TumWriter::Stamp(double t) {
   char b[32];
@@ -158,7 +178,8 @@ void TumWriter::Write(const Frame& f) {
   if (options_.truth && !f.truth.disparity.empty())
     WritePng(root + "disparity_truth/" + s, KittiDisparity(f.truth.disparity));
   if (options_.ir && !f.observed.ir.empty()) WritePng(root + "ir/" + s, f.observed.ir);
-  if (options_.player && !f.observed.player.empty()) WritePng(root + "player/" + s, f.observed.player);
+  if (options_.player && !f.observed.player.empty())
+    WritePng(root + "player/" + s, f.observed.player);
   if (options_.truth) {
     WritePng(root + "truth/depth/" + s, TumDepth(f.truth.depth));
     WritePng(root + "truth/class/" + s, f.truth.cls);
@@ -180,13 +201,15 @@ void TumWriter::Write(const Frame& f) {
 }
 
 void TumWriter::Finish(const Scene& scene) {
-  std::ofstream rgb(folder_ + "/rgb.txt"), depth(folder_ + "/depth.txt"), gt(folder_ + "/groundtruth.txt"),
-      acc(folder_ + "/accelerometer.txt");
+  std::ofstream rgb(folder_ + "/rgb.txt"), depth(folder_ + "/depth.txt"),
+      gt(folder_ + "/groundtruth.txt"), acc(folder_ + "/accelerometer.txt");
   std::ofstream left, right;  // opened by the first stereo frame
   rgb << "# color images\n# file: etasim\n# timestamp filename\n";
   depth << "# depth maps\n# file: etasim\n# timestamp filename\n";
-  gt << "# ground truth trajectory (camera in world, frames of docs/ARCHITECTURE.md §2)\n# file: etasim\n# timestamp tx ty tz qx qy qz qw\n";
-  acc << "# accelerometer data (m/s^2, camera frame: gravity minus acceleration)\n# file: etasim\n# timestamp ax ay az\n";
+  gt << "# ground truth trajectory (camera in world, frames of docs/ARCHITECTURE.md §2)\n# file: "
+        "etasim\n# timestamp tx ty tz qx qy qz qw\n";
+  acc << "# accelerometer data (m/s^2, camera frame: gravity minus acceleration)\n# file: "
+         "etasim\n# timestamp ax ay az\n";
   char line[256];
   for (const auto& [index, r] : rows_) {
     const std::string s = Stamp(r.t);
@@ -205,23 +228,27 @@ void TumWriter::Finish(const Scene& scene) {
     }
     const Eigen::Quaterniond q(r.X_WC.linear());
     const Eigen::Vector3d p = r.X_WC.translation();
-    std::snprintf(line, sizeof line, "%s %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n", s.c_str(), p.x(), p.y(), p.z(), q.x(), q.y(),
-                  q.z(), q.w());
+    std::snprintf(line, sizeof line, "%s %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n", s.c_str(), p.x(),
+                  p.y(), p.z(), q.x(), q.y(), q.z(), q.w());
     gt << line;
-    std::snprintf(line, sizeof line, "%s %.6f %.6f %.6f\n", s.c_str(), r.accel.x(), r.accel.y(), r.accel.z());
+    std::snprintf(line, sizeof line, "%s %.6f %.6f %.6f\n", s.c_str(), r.accel.x(), r.accel.y(),
+                  r.accel.z());
     acc << line;
   }
   nlohmann::json classes = nlohmann::json::object();
   for (int c = 0; c < kSemanticClassCount; ++c) {
     const auto cls = static_cast<SemanticClass>(c);
     const auto col = ClassColor(cls);
-    classes[std::to_string(c)] = {{"name", ClassName(cls)}, {"color_rgb", {col[0], col[1], col[2]}},
+    classes[std::to_string(c)] = {{"name", ClassName(cls)},
+                                  {"color_rgb", {col[0], col[1], col[2]}},
                                   {"obstacle", IsObstacle(cls)}};
   }
   std::ofstream(folder_ + "/classes.json") << classes.dump(2) << "\n";
   nlohmann::json inst = nlohmann::json::array();
   for (size_t i = 0; i < scene.instances.size(); ++i)
-    inst.push_back({{"id", i}, {"class", ClassName(scene.instances[i].cls)}, {"name", scene.instances[i].name},
+    inst.push_back({{"id", i},
+                    {"class", ClassName(scene.instances[i].cls)},
+                    {"name", scene.instances[i].name},
                     {"moving", scene.instances[i].moving}});
   std::ofstream(folder_ + "/instances.json") << inst.dump(2) << "\n";
 }
@@ -243,7 +270,8 @@ TumReader::TumReader(const std::string& folder) : folder_(folder) {
                           std::to_string(depth_.size()) + " left ones (allowed: one per pair)");
   }
   if (depth_.empty()) ThrowInputError(folder + "/depth.txt", 0, "", "lists no depth images");
-  for (const auto& r : ReadTable(folder + "/rgb.txt", 2, false)) rgb_.push_back({ToDouble(r[0], folder + "/rgb.txt"), r[1]});
+  for (const auto& r : ReadTable(folder + "/rgb.txt", 2, false))
+    rgb_.push_back({ToDouble(r[0], folder + "/rgb.txt"), r[1]});
   const std::string acc = folder + "/accelerometer.txt", gt = folder + "/groundtruth.txt";
   for (const auto& r : ReadTable(acc, 4, false))
     accel_.push_back(
@@ -261,7 +289,9 @@ TumReader::TumReader(const std::string& folder) : folder_(folder) {
   }
 }
 
-bool TumReader::has_truth() const { return fs::is_directory(folder_ + "/truth/class"); }
+bool TumReader::has_truth() const {
+  return fs::is_directory(folder_ + "/truth/class");
+}
 
 TumFrame TumReader::Read(size_t i, const PinholeIntrinsics& K) const {
   TumFrame out;

@@ -374,6 +374,35 @@ std::vector<Case> Cases() {
        EditedTum([](const std::string& t) { fs::remove(t + "/depth/" + kFrame); }),
        kDetectTum,
        {"depth/" + kFrame, "no such file"}},
+      // libpng printed "libpng error: ..." before etasim's line for these until the bytes were
+      // checked before decoding (sensors/png_check.h).
+      {"tum_depth_truncated",
+       EditedTum([](const std::string& t) {
+         const std::string p = t + "/depth/" + kFrame;
+         const std::string b = ReadFile(p);
+         Write(p, b.substr(0, b.size() / 2));
+       }),
+       kDetectTum,
+       {"depth/" + kFrame, "not a readable image", "truncated: chunk IDAT"}},
+      {"tum_depth_garbage",
+       EditedTum([](const std::string& t) {
+         Write(t + "/depth/" + kFrame, "\x89PNG\r\n\x1a\n garbage, not chunks");
+       }),
+       kDetectTum,
+       {"depth/" + kFrame, "not a readable image", "the first chunk is bage, not a 13-byte IHDR"}},
+      {"tum_depth_byte_flipped",
+       EditedTum([](const std::string& t) {
+         const std::string p = t + "/depth/" + kFrame;
+         std::string b = ReadFile(p);
+         b[b.find("IDAT") + 100] ^= 0x20;
+         Write(p, b);
+       }),
+       kDetectTum,
+       {"depth/" + kFrame, "not a readable image", "IDAT at byte 33 has a wrong CRC"}},
+      {"tum_depth_empty",
+       EditedTum([](const std::string& t) { Write(t + "/depth/" + kFrame, ""); }),
+       kDetectTum,
+       {"depth/" + kFrame, "not a readable image"}},
       {"tum_player_mask_rgb",
        EditedTum([](const std::string& t) {
          fs::create_directories(t + "/player");
@@ -480,33 +509,6 @@ std::vector<Case> Cases() {
        kRenderIn,
        {"gltf_dag_2pow30.gltf", "node instances (allowed: at most 1000000)"}},
   };
-}
-
-// Not yet one line: libpng prints "libpng error: Read Error" (and warnings) on stderr before
-// etasim's own line for a truncated or corrupt PNG (sensors/tum_dataset.cpp, ReadImage, calls
-// cv::imread). Open in issue 14 ("More than one line"); move them into Cases() once fixed.
-std::vector<Case> OpenCases() {
-  return {
-      {"tum_depth_truncated",
-       EditedTum([](const std::string& t) {
-         const std::string p = t + "/depth/" + kFrame;
-         std::string b = ReadFile(p);
-         Write(p, b.substr(0, b.size() / 2));
-       }),
-       kDetectTum,
-       {"depth/" + kFrame, "not a readable image"}},
-      {"tum_depth_garbage",
-       EditedTum([](const std::string& t) {
-         Write(t + "/depth/" + kFrame, "\x89PNG\r\n\x1a\n garbage, not chunks");
-       }),
-       kDetectTum,
-       {"depth/" + kFrame, "not a readable image"}},
-  };
-}
-
-// Run by hand (--gtest_also_run_disabled_tests) until the libpng messages are silenced.
-TEST(BadInputCatalogueOpen, DISABLED_CorruptPngsGiveOneLine) {
-  for (const Case& c : OpenCases()) Check(c);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, BadInputCatalogue, ::testing::ValuesIn(Cases()),
