@@ -4,10 +4,9 @@
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
-#include <pcl/search/kdtree.h>
-#include <pcl/segmentation/extract_clusters.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -15,6 +14,7 @@
 
 #include "detectors/obstacle_fusion.h"
 #include "detectors/organized_cloud.h"
+#include "detectors/ransac_vlaminck_clusters.h"
 #include "detectors/user_frame.h"
 
 namespace etasim {
@@ -31,8 +31,8 @@ double Ms(Clock::time_point& t) {
 }
 
 // One RANSAC plane with an axis constraint; returns inlier indices and the coefficients.
-bool FitPlane(const Cloud::Ptr& cloud, int model, const Eigen::Vector3f& axis, double eps, double distance, int iterations,
-              pcl::PointIndices& inliers, Eigen::Vector4f& plane) {
+bool FitPlane(const Cloud::Ptr& cloud, int model, const Eigen::Vector3f& axis, double eps,
+              double distance, int iterations, pcl::PointIndices& inliers, Eigen::Vector4f& plane) {
   if (cloud->size() < 10) return false;
   pcl::SACSegmentation<pcl::PointXYZ> seg;
   seg.setOptimizeCoefficients(true);
@@ -60,25 +60,49 @@ const OptionTable<RansacVlaminckOptions>& RansacVlaminckOptions::Table() {
   const Range count = Range::Between(1, 1e7), height = {0, 3, true}, angle = {0, 60, true};
   static const auto t =
       OptionTable<R>()
+          .Integer("downsample", &R::downsample, "px", Range::Between(1, 8),
+                   "block size of the downsampling")
           .Number("voxel", &R::voxel, "m", Range::Between(0.005, 0.5), "voxel grid leaf")
-          .Number("max_depth", &R::max_depth, "m", {0, 10, true}, "points are used up to this depth")
-          .Number("ransac_distance", &R::ransac_distance, "m", {0, 0.5, true}, "RANSAC inlier distance")
-          .Integer("ransac_iterations", &R::ransac_iterations, "", Range::Between(1, 1e6), "RANSAC iterations per plane")
-          .Angle("ground_angle_deg", &R::ground_angle, angle, "ground: normal within this angle of gravity")
-          .Number("ground_height_min", &R::ground_height_min, "m", height, "ground: at least this far below the sensor")
-          .Number("ground_height_max", &R::ground_height_max, "m", height, "ground: at most this far below the sensor")
-          .Integer("ground_min_voxels", &R::ground_min_voxels, "voxels", count, "ground: at least this many voxels")
-          .Angle("wall_angle_deg", &R::wall_angle, angle, "walls: normal within this angle of horizontal")
-          .Integer("wall_min_voxels", &R::wall_min_voxels, "voxels", count, "walls: at least this many voxels")
-          .Integer("max_walls", &R::max_walls, "", Range::Between(0, 100), "at most this many walls are removed")
-          .Number("cluster_tolerance", &R::cluster_tolerance, "m", {0, 1, true}, "Euclidean clustering tolerance")
-          .Integer("min_obstacle_voxels", &R::min_obstacle_voxels, "voxels", count, "obstacles: at least this many voxels")
-          .Number("min_obstacle_height", &R::min_obstacle_height, "m", Range::Between(0, 2), "obstacle points: lowest height")
+          .Number("max_depth", &R::max_depth, "m", {0, 10, true},
+                  "points are used up to this depth")
+          .Number("ransac_distance", &R::ransac_distance, "m", {0, 0.5, true},
+                  "RANSAC inlier distance")
+          .Integer("ransac_iterations", &R::ransac_iterations, "", Range::Between(1, 1e6),
+                   "RANSAC iterations per plane")
+          .Angle("ground_angle_deg", &R::ground_angle, angle,
+                 "ground: normal within this angle of gravity")
+          .Number("ground_height_min", &R::ground_height_min, "m", height,
+                  "ground: at least this far below the sensor")
+          .Number("ground_height_max", &R::ground_height_max, "m", height,
+                  "ground: at most this far below the sensor")
+          .Integer("ground_min_voxels", &R::ground_min_voxels, "voxels", count,
+                   "ground: at least this many voxels")
+          .Angle("wall_angle_deg", &R::wall_angle, angle,
+                 "walls: normal within this angle of horizontal")
+          .Integer("wall_min_voxels", &R::wall_min_voxels, "voxels", count,
+                   "walls: at least this many voxels")
+          .Integer("max_walls", &R::max_walls, "", Range::Between(0, 100),
+                   "at most this many walls are removed")
+          .Number("cluster_tolerance", &R::cluster_tolerance, "m", {0, 1, true},
+                  "Euclidean clustering tolerance")
+          .Integer("min_obstacle_voxels", &R::min_obstacle_voxels, "voxels", count,
+                   "obstacles: at least this many voxels")
+          .Number("min_obstacle_height", &R::min_obstacle_height, "m", Range::Between(0, 2),
+                  "obstacle points: lowest height")
           .Number("max_obstacle_height", &R::max_obstacle_height, "m", Range::Between(0.1, 10),
                   "obstacle points: highest height")
-          .Section<WarningOptions>("warning", &R::warning, WarningOptions::Table(), "quantisation of the warning")
-          .Rule([](const R& o) { return Need(o.ground_height_max > o.ground_height_min, "ground_height_max", o.ground_height_max, "> ground_height_min = " + FormatValue(o.ground_height_min)); })
-          .Rule([](const R& o) { return Need(o.max_obstacle_height > o.min_obstacle_height, "max_obstacle_height", o.max_obstacle_height, "> min_obstacle_height = " + FormatValue(o.min_obstacle_height)); });
+          .Section<WarningOptions>("warning", &R::warning, WarningOptions::Table(),
+                                   "quantisation of the warning")
+          .Rule([](const R& o) {
+            return Need(o.ground_height_max > o.ground_height_min, "ground_height_max",
+                        o.ground_height_max,
+                        "> ground_height_min = " + FormatValue(o.ground_height_min));
+          })
+          .Rule([](const R& o) {
+            return Need(o.max_obstacle_height > o.min_obstacle_height, "max_obstacle_height",
+                        o.max_obstacle_height,
+                        "> min_obstacle_height = " + FormatValue(o.min_obstacle_height));
+          });
   return t;
 }
 
@@ -90,7 +114,9 @@ std::unique_ptr<Detector> RansacVlaminck::Make(YamlMap* m, const DeviceMounting&
   return std::make_unique<RansacVlaminck>(o);
 }
 
-RansacVlaminck::RansacVlaminck(RansacVlaminckOptions options) : options_(std::move(options)) { options_.Validate(); }
+RansacVlaminck::RansacVlaminck(RansacVlaminckOptions options) : options_(std::move(options)) {
+  options_.Validate();
+}
 
 Detections RansacVlaminck::Detect(const SensorFrame& f) {
   const RansacVlaminckOptions& o = options_;
@@ -103,25 +129,23 @@ Detections RansacVlaminck::Detect(const SensorFrame& f) {
   const PinholeIntrinsics& K = f.intrinsics;
   const int W = f.depth.cols, H = f.depth.rows;
 
-  // Full-resolution points (valid only), each with its pixel for the back-projection; the
-  // grid is built from 2x2 blocks, the configuration seed 000 compared both methods in.
-  Cloud::Ptr full(new Cloud), blocks(new Cloud);
+  // The cloud of the blocks (seed 000 §4.4: both methods ran on 2x2 blocks, 76 800 points at
+  // VGA), each point with its block pixel for the back-projection; labels are upsampled to the
+  // full image at the end, as plane_segmentation does.
+  const int ds = std::max(1, std::min(o.downsample, W / 320));
+  const cv::Mat small = DownsampleDepth(f.depth, ds);
+  const PinholeIntrinsics K2 = K.Downsampled(ds);
+  const int Ws = small.cols, Hs = small.rows;
+  Cloud::Ptr blocks(new Cloud);
   std::vector<int> pixel_of;
-  full->reserve(size_t(W) * H);
-  for (int v = 0; v < H; ++v)
-    for (int u = 0; u < W; ++u) {
-      const float z = f.depth.at<float>(v, u);
-      if (!std::isfinite(z) || z > o.max_depth) continue;
-      full->push_back({float((u - K.cx) / K.fx * z), float((v - K.cy) / K.fy * z), z});
-      pixel_of.push_back(v * W + u);
-    }
-  const cv::Mat small = DownsampleDepth(f.depth, 2);
-  const PinholeIntrinsics K2 = K.Downsampled(2);
-  for (int v = 0; v < small.rows; ++v)
-    for (int u = 0; u < small.cols; ++u) {
+  blocks->reserve(size_t(Ws) * Hs);
+  pixel_of.reserve(size_t(Ws) * Hs);
+  for (int v = 0; v < Hs; ++v)
+    for (int u = 0; u < Ws; ++u) {
       const float z = small.at<float>(v, u);
-      if (std::isfinite(z) && z <= o.max_depth)
-        blocks->push_back({float((u - K2.cx) / K2.fx * z), float((v - K2.cy) / K2.fy * z), z});
+      if (!std::isfinite(z) || z > o.max_depth) continue;
+      blocks->push_back({float((u - K2.cx) / K2.fx * z), float((v - K2.cy) / K2.fy * z), z});
+      pixel_of.push_back(v * Ws + u);
     }
   // Voxel grid (with its leaf layout saved, to back-project voxel labels onto pixels).
   Cloud::Ptr voxels(new Cloud);
@@ -136,11 +160,11 @@ Detections RansacVlaminck::Detect(const SensorFrame& f) {
   std::vector<uint8_t> voxel_label(voxels->size(), kLabelObstacle);
   pcl::PointIndices ground;
   Eigen::Vector4f gp;
-  const bool have = FitPlane(voxels, pcl::SACMODEL_PERPENDICULAR_PLANE, uf.up_C, o.ground_angle, o.ransac_distance,
-                             o.ransac_iterations, ground, gp);
+  const bool have = FitPlane(voxels, pcl::SACMODEL_PERPENDICULAR_PLANE, uf.up_C, o.ground_angle,
+                             o.ransac_distance, o.ransac_iterations, ground, gp);
   const double ground_height = have ? gp[3] * gp.head<3>().dot(uf.up_C) : 0.0;
-  d.ground_found = have && int(ground.indices.size()) >= o.ground_min_voxels && ground_height >= o.ground_height_min &&
-                   ground_height <= o.ground_height_max;
+  d.ground_found = have && int(ground.indices.size()) >= o.ground_min_voxels &&
+                   ground_height >= o.ground_height_min && ground_height <= o.ground_height_max;
   d.timings_ms.emplace_back("ransac_ground", Ms(t));
   if (!d.ground_found) {
     // Vlaminck et al. assume obstacles stand on the ground: without it, nothing is reported.
@@ -166,7 +190,8 @@ Detections RansacVlaminck::Detect(const SensorFrame& f) {
     for (int i : remaining) rest->push_back(voxels->points[size_t(i)]);
     pcl::PointIndices in;
     Eigen::Vector4f wp;
-    if (!FitPlane(rest, pcl::SACMODEL_PARALLEL_PLANE, uf.up_C, o.wall_angle, o.ransac_distance, o.ransac_iterations, in, wp))
+    if (!FitPlane(rest, pcl::SACMODEL_PARALLEL_PLANE, uf.up_C, o.wall_angle, o.ransac_distance,
+                  o.ransac_iterations, in, wp))
       break;
     if (int(in.indices.size()) < o.wall_min_voxels) break;
     DetectedPlane wall;
@@ -180,9 +205,11 @@ Detections RansacVlaminck::Detect(const SensorFrame& f) {
       voxel_label[size_t(vi)] = kLabelWall;
       const auto& p = voxels->points[size_t(vi)];
       const Eigen::Vector3f g = uf.ToG({p.x, p.y, p.z});
-      if (std::abs(g.x()) <= o.warning.front_half_width) nearest = std::min(nearest, double(std::hypot(g.x(), g.z())));
+      if (std::abs(g.x()) <= o.warning.front_half_width)
+        nearest = std::min(nearest, double(std::hypot(g.x(), g.z())));
     }
-    if (wall.normal_G.z() < -0.8f && nearest <= o.warning.blocked_distance && (!d.blocked_at || nearest < *d.blocked_at))
+    if (wall.normal_G.z() < -0.8f && nearest <= o.warning.blocked_distance &&
+        (!d.blocked_at || nearest < *d.blocked_at))
       d.blocked_at = nearest;
     d.planes.push_back(wall);
     std::vector<int> next;
@@ -206,51 +233,55 @@ Detections RansacVlaminck::Detect(const SensorFrame& f) {
     rest_voxel.push_back(i);
   }
   std::vector<int> cluster_of_voxel(voxels->size(), -1);
-  std::vector<pcl::PointIndices> clusters;
-  if (!rest->empty()) {
-    auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
-    tree->setInputCloud(rest);
-    pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-    ec.setClusterTolerance(o.cluster_tolerance);
-    ec.setMinClusterSize(o.min_obstacle_voxels);
-    ec.setMaxClusterSize(int(rest->size()));
-    ec.setSearchMethod(tree);
-    ec.setInputCloud(rest);
-    ec.extract(clusters);
-  }
+  // PCL's EuclideanClusterExtraction's clusters, its kd-tree replaced by a cell grid
+  // (detectors/ransac_vlaminck_clusters.h): the kd-tree was most of the frame's time.
+  const std::vector<pcl::PointIndices> clusters =
+      EuclideanClustersOnGrid(*rest, o.cluster_tolerance, o.min_obstacle_voxels, int(rest->size()));
   for (size_t c = 0; c < clusters.size(); ++c)
     for (int k : clusters[c].indices) cluster_of_voxel[size_t(rest_voxel[size_t(k)])] = int(c);
   for (size_t i = 0; i < voxels->size(); ++i)
     if (voxel_label[i] == kLabelObstacle && cluster_of_voxel[i] < 0) voxel_label[i] = kLabelNone;
   d.timings_ms.emplace_back("clustering", Ms(t));
 
-  // Back-projection of the voxel results onto the image (seed 000 section 4.4).
-  d.labels = cv::Mat::zeros(H, W, CV_8U);
+  // Back-projection of the voxel results onto the image (seed 000 section 4.4): onto the
+  // blocks, then nearest-neighbour up to the full image.
+  cv::Mat small_labels = cv::Mat::zeros(Hs, Ws, CV_8U);
   std::vector<cv::Mat> masks(clusters.size());
   std::vector<std::vector<Eigen::Vector3f>> points(clusters.size());
-  for (auto& m : masks) m = cv::Mat::zeros(H, W, CV_8U);
+  for (auto& m : masks) m = cv::Mat::zeros(Hs, Ws, CV_8U);
   const Eigen::Vector3i lo = grid.getMinBoxCoordinates(), hi = grid.getMaxBoxCoordinates();
   const Eigen::Vector3i mul = grid.getDivisionMultiplier();
   const std::vector<int> layout = grid.getLeafLayout();
-  for (size_t i = 0; i < full->size(); ++i) {
-    const auto& p = full->points[i];
+  for (size_t i = 0; i < blocks->size(); ++i) {
+    const auto& p = blocks->points[i];
     // PCL's index arithmetic wraps for cells outside the grid box: check the box first.
     const Eigen::Vector3i ijk = grid.getGridCoordinates(p.x, p.y, p.z);
-    if (ijk.x() < lo.x() || ijk.y() < lo.y() || ijk.z() < lo.z() || ijk.x() > hi.x() || ijk.y() > hi.y() || ijk.z() > hi.z())
+    if (ijk.x() < lo.x() || ijk.y() < lo.y() || ijk.z() < lo.z() || ijk.x() > hi.x() ||
+        ijk.y() > hi.y() || ijk.z() > hi.z())
       continue;
     // getCentroidIndexAt() without its 128-bit load of a 3-int vector (GCC -Warray-bounds).
-    const int cell = (ijk.x() - lo.x()) * mul.x() + (ijk.y() - lo.y()) * mul.y() + (ijk.z() - lo.z()) * mul.z();
+    const int cell =
+        (ijk.x() - lo.x()) * mul.x() + (ijk.y() - lo.y()) * mul.y() + (ijk.z() - lo.z()) * mul.z();
     const int vi = cell >= 0 && cell < int(layout.size()) ? layout[size_t(cell)] : -1;
     if (vi < 0) continue;
     const int px = pixel_of[i];
-    d.labels.ptr<uint8_t>()[px] = voxel_label[size_t(vi)];
-    if (const int c = cluster_of_voxel[size_t(vi)]; c >= 0 && voxel_label[size_t(vi)] == kLabelObstacle) {
+    small_labels.ptr<uint8_t>()[px] = voxel_label[size_t(vi)];
+    if (const int c = cluster_of_voxel[size_t(vi)];
+        c >= 0 && voxel_label[size_t(vi)] == kLabelObstacle) {
       masks[size_t(c)].ptr<uint8_t>()[px] = 255;
       points[size_t(c)].push_back({p.x, p.y, p.z});
     }
   }
+  // A width or height not a multiple of the block leaves its last pixels unlabelled.
+  const auto full_size = [&](const cv::Mat& m) {
+    if (ds == 1) return m;
+    cv::Mat out = cv::Mat::zeros(H, W, CV_8U);
+    UpsampleNearest(m, ds).copyTo(out(cv::Rect(0, 0, Ws * ds, Hs * ds)));
+    return out;
+  };
+  d.labels = full_size(small_labels);
   for (size_t c = 0; c < clusters.size(); ++c) {
-    DetectedObstacle ob = MakeObstacle(points[c], uf, masks[c], false);
+    DetectedObstacle ob = MakeObstacle(points[c], uf, full_size(masks[c]), false);
     ob.points = int(clusters[c].indices.size());
     ob.bottom_height = BottomHeight(ob, ground_height, H);
     d.obstacles.push_back(std::move(ob));

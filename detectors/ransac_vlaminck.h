@@ -9,6 +9,10 @@
 namespace etasim {
 
 struct RansacVlaminckOptions {
+  /** Block size of the depth downsampling before the cloud is built, px (seed 000 §4.4 timed
+      both methods on 640x480 in 2x2 blocks, 76 800 points; 1 = every pixel); never below
+      320 px wide, as plane_segmentation (QVGA input is used as it is). */
+  int downsample = 2;
   /** Voxel grid leaf, m (NOTES-PCL: 3 cm VoxelGrid 4.7 ms at 320x240). */
   double voxel = 0.03;
   /** Points are used up to this depth, m (Kinect range). */
@@ -37,7 +41,9 @@ struct RansacVlaminckOptions {
 
   /// The user-facing schema (`device.detector_options`), declared once.
   static const OptionTable<RansacVlaminckOptions>& Table();
-  void Validate() const { Table().Validate(*this); }  ///< std::invalid_argument naming every bad field
+  void Validate() const {
+    Table().Validate(*this);
+  }  ///< std::invalid_argument naming every bad field
 };
 
 class RansacVlaminck final : public Detector {

@@ -2,6 +2,8 @@
 
 #include <tbb/global_control.h>
 
+#include <algorithm>
+#include <ctime>
 #include <opencv2/core/utility.hpp>
 #include <stdexcept>
 
@@ -13,6 +15,24 @@
 #include "sim/interleaved_timer.h"
 
 namespace etasim {
+namespace {
+
+// CPU time of the calling thread, ms: on a loaded machine the wall clock also counts the
+// time other processes held the core; with one thread for TBB and OpenCV every detector
+// runs on this thread.
+double ThreadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
+double MedianAfterWarmUp(std::vector<double> v) {
+  v.erase(v.begin());  // Interleaved's untimed warm-up call
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
 
 const std::vector<DetectorBenchSpec>& DetectorBenchSpecs() {
   // Each detector on a scene of its own seed's experiment, wearing that seed's device. All five
@@ -58,6 +78,7 @@ nlohmann::json BenchDetectors(const DetectorBenchOptions& o) {
     std::vector<SensorFrame> frames;
     std::unique_ptr<Detector> detector;
     size_t next = 0;
+    std::vector<double> cpu_ms;  ///< this thread's CPU time per call, the warm-up first
   };
   std::vector<Bench> benches;
   for (const auto& entry : DetectorRegistry()) {
@@ -86,8 +107,11 @@ nlohmann::json BenchDetectors(const DetectorBenchOptions& o) {
   {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     for (auto& b : benches)
-      t.Add(b.spec->detector,
-            [&b] { (void)b.detector->Detect(b.frames[b.next++ % b.frames.size()]); });
+      t.Add(b.spec->detector, [&b] {
+        const double cpu0 = ThreadCpuMs();
+        (void)b.detector->Detect(b.frames[b.next++ % b.frames.size()]);
+        b.cpu_ms.push_back(ThreadCpuMs() - cpu0);
+      });
     t.Run(o.reps);
   }
   cv::setNumThreads(cv_threads);
@@ -103,6 +127,7 @@ nlohmann::json BenchDetectors(const DetectorBenchOptions& o) {
                    {"device", b.spec->device},
                    {"ms", ms},
                    {"fastest_ms", t.Min(b.spec->detector)},
+                   {"cpu_ms", MedianAfterWarmUp(b.cpu_ms)},
                    {"paper_ms", b.spec->paper_ms ? nlohmann::json(*b.spec->paper_ms) : none},
                    {"paper_source", b.spec->paper_source},
                    {"speedup", b.spec->paper_ms ? nlohmann::json(*b.spec->paper_ms / ms) : none},

@@ -34,8 +34,10 @@ struct DetectorBenchOptions {
 inline constexpr double kDetectorSpeedupMin = 10.0;
 
 /// One entry per registry detector, in registry order: {"detector", "sensor", "resolution",
-/// "scenario", "device", "ms" (median), "fastest_ms", "paper_ms" (null if none), "paper_source",
-/// "speedup" (paper_ms / ms, null), "target_speedup_min", "target_holds" (null without paper)}.
+/// "scenario", "device", "ms" (median wall time), "fastest_ms", "cpu_ms" (median CPU time of
+/// the one thread: what a loaded machine does not inflate), "paper_ms" (null if none),
+/// "paper_source", "speedup" (paper_ms / ms, null), "target_speedup_min", "target_holds" (null
+/// without paper)}.
 nlohmann::json BenchDetectors(const DetectorBenchOptions& options);
 
 }  // namespace etasim

@@ -43,6 +43,9 @@ TEST(BenchDetect, JsonHasEveryDetectorWithItsPaperTimeAndTheRatios) {
     const std::string name = DetectorNames()[i];
     ASSERT_EQ(d["detector"], name);
     EXPECT_GT(d["ms"].get<double>(), 0.0) << name;
+    // One thread: each call's CPU time is at most its wall time, so the medians are ordered.
+    EXPECT_GT(d["cpu_ms"].get<double>(), 0.0) << name;
+    EXPECT_LE(d["cpu_ms"].get<double>(), d["ms"].get<double>() + 1e-3) << name;
     EXPECT_EQ(d["resolution"], nlohmann::json::array({640, 480})) << name;
     EXPECT_EQ(d["sensor"], name == "stereo_path_finder" ? "stereo_camera" : "kinect_v1") << name;
     if (paper.count(name)) {
