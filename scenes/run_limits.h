@@ -21,5 +21,11 @@ inline constexpr int kMaxWalkers = 10000;
 inline constexpr size_t kMaxObstacles = 10000;
 /// Entries of world.people: each moves and is re-meshed every frame.
 inline constexpr size_t kMaxPeople = 200;
+/// Points of one `etasim sweep` grid (the product of its --param lists): each is a trial run
+/// of its own, so 10 000 points are days of work even with one walker each.
+inline constexpr size_t kMaxSweepPoints = 10000;
+/// Trials of one sweep (points x walkers), as many as an unsharded suite runs
+/// (sim/suite_runner.cpp kMaxUnshardedTrials).
+inline constexpr size_t kMaxSweepTrials = 100000;
 
 }  // namespace etasim

@@ -9,6 +9,7 @@ add_library(etasim_sim STATIC
   disparity_command.cpp
   encoding_comparison.cpp
   encodings_command.cpp
+  device_metrics.cpp
   device_rig.cpp
   frame_source.cpp
   html_text.cpp
@@ -24,12 +25,17 @@ add_library(etasim_sim STATIC
   reproduce_seed001_stairs.cpp
   reproduce_seed002_table6.cpp
   reproduce_seed003_decisions.cpp
+  scenario_edit.cpp
   scene_command.cpp
   suite_command.cpp
   suite_results.cpp
   suite_runner.cpp
   suite_trial_line.cpp
+  sweep_command.cpp
+  sweep_grid.cpp
+  sweep_outputs.cpp
   sweep_plot.cpp
+  sweep_runner.cpp
   temporary_paths.cpp
   trial_command.cpp
   trial_replication.cpp
@@ -37,6 +43,7 @@ add_library(etasim_sim STATIC
   trial_outputs.cpp
   trial_runner.cpp
   trial_report.cpp
+  valid_depth.cpp
 )
 add_library(etasim::sim ALIAS etasim_sim)
 target_include_directories(etasim_sim PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/generated")

@@ -154,10 +154,10 @@ cv::Mat PlotOf(const std::vector<LightingCondition>& sweep, const std::string& t
   p.title = title, p.x_label = x_label, p.y_label = "fraction";
   for (const auto& c : sweep) p.x.push_back(c.value), p.x_ticks.push_back(c.label);
   const cv::Scalar kinect_color(40, 90, 220), stereo_color(200, 120, 30);  // BGR: red, blue
-  PlotSeries kv{"Kinect valid depth", kinect_color, false, {}},
-      sv{"stereo valid depth", stereo_color, false, {}};
-  PlotSeries kr{"Kinect recall", kinect_color, true, {}},
-      sr{"stereo recall", stereo_color, true, {}};
+  PlotSeries kv{"Kinect valid depth", kinect_color, false, {}, {}, {}},
+      sv{"stereo valid depth", stereo_color, false, {}, {}, {}};
+  PlotSeries kr{"Kinect recall", kinect_color, true, {}, {}, {}},
+      sr{"stereo recall", stereo_color, true, {}, {}, {}};
   for (const auto& c : sweep) {
     kv.values.push_back(c.kinect.valid), sv.values.push_back(c.stereo.valid);
     kr.values.push_back(c.kinect.recall()), sr.values.push_back(c.stereo.recall());

@@ -18,6 +18,7 @@
 #include "sim/reproduce_command.h"
 #include "sim/scene_command.h"
 #include "sim/suite_command.h"
+#include "sim/sweep_command.h"
 #include "sim/trial_command.h"
 #include "sim/version.h"
 #include "scenes/isa_path.h"
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
   etasim::AddBenchCommand(app);
   etasim::AddSuiteCommand(app);
   etasim::AddMergeCommand(app);
+  etasim::AddSweepCommand(app);
   try {
     (void)etasim::ActiveIsa();  // a bad ETASIM_ISA is an input error before any work
     app.parse(argc, argv);

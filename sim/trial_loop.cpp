@@ -192,6 +192,7 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
         const Frame f = sensor->Capture(caster, cam, agent.X_WB(), t, frame++);
         Detections d = detector->Detect(f.observed);
         out.detection.push_back(Evaluate(d, f.truth, *s.scene, f.observed.intrinsics));
+        out.depth.Add(CountValidDepth(f, s.sensor));
         if (int(rec.snapshots.size()) < s.snapshots && !(d.warning == last_snapshot_warning)) {
           rec.snapshots.push_back({t, DetectionOverlay(f.observed, d, MinRange(s.sensor), MaxRange(s.sensor)), d.warning});
           last_snapshot_warning = d.warning;

@@ -20,6 +20,7 @@
 #include "sensors/body_mount.h"
 #include "sensors/sensor_registry.h"
 #include "sensors/ray_caster.h"
+#include "sim/valid_depth.h"
 #include "trials/encoding.h"
 #include "trials/perception.h"
 #include "trials/trial_record.h"
@@ -57,6 +58,7 @@ struct TrialSetup {
 struct TrialOutcome {
   TrialRecord record;
   std::vector<FrameEvaluation> detection;  ///< one per processed frame
+  DepthCount depth;                        ///< valid depth over those frames (sim/valid_depth.h)
   double simulated_s = 0, compute_s = 0;   ///< simulated time, and wall time spent on it
 };
 
