@@ -73,9 +73,9 @@ cv::Mat Plot(const SweepResult& r, const SweepMetric& m, size_t a) {
              std::strtod(axis.values[j].c_str(), nullptr);
     });
   SweepPlot p;
-  p.title = std::string(m.label) + " over " + axis.path;
+  // The unit in the title: the y label's corner has room for a word, not "% of preferred".
+  p.title = std::string(m.label) + " (" + m.unit + ") over " + axis.path;
   p.x_label = axis.path;
-  p.y_label = m.unit;  // the title names the figure
   for (size_t k = 0; k < order.size(); ++k) {
     p.x.push_back(numeric ? std::strtod(axis.values[order[k]].c_str(), nullptr) : double(k));
     p.x_ticks.push_back(axis.values[order[k]]);
