@@ -200,6 +200,31 @@ SuiteSpec ParseSuite(const std::string& text, const std::string& file) {
                         "'" + e.text +
                             "' compares with a baseline but the group names none (allowed: set "
                             "baseline: DEVICE)");
+    const bool cane_with_device = g.Bool("cane_with_device", true);
+    // The published figures, each for every case of the group or only for one device's.
+    std::vector<std::pair<SuitePaper, std::string>> paper;  // with its device ("" = all)
+    std::vector<YamlMap> paper_maps;
+    if (g.Has("paper") && g.node()["paper"].IsMap())
+      paper_maps.push_back(g.Map("paper"));
+    else
+      paper_maps = g.MapList("paper");
+    for (YamlMap& pm : paper_maps) {
+      SuitePaper sp;
+      sp.figure = pm.RequiredString("figure");
+      sp.file = file, sp.line = pm.LineOf("figure");
+      if (sp.figure.find_first_of(" \t") != std::string::npos)
+        pm.Fail("figure", "'" + sp.figure +
+                              "' is not a figure name (allowed: one name such as "
+                              "walking_speed.mean)");
+      sp.value = pm.RequiredNumber("value");
+      sp.source = pm.RequiredString("source");
+      const std::string device = pm.String("device", "");
+      if (!device.empty() && std::find(devices.begin(), devices.end(), device) == devices.end())
+        pm.Fail("device", "'" + device + "' is not one of the group's devices (allowed: " +
+                              JoinNames(devices) + ")");
+      pm.Finish();
+      paper.emplace_back(sp, device);
+    }
     g.Finish();
     for (const auto& scenario : scenarios)
       for (const auto& device : devices)
@@ -217,6 +242,9 @@ SuiteSpec ParseSuite(const std::string& text, const std::string& file) {
             c.is_baseline = !baseline.empty() && device == baseline;
             if (!baseline.empty() && !c.is_baseline) c.baseline = id_of(baseline);
             if (!c.is_baseline) c.expects = expects;
+            c.no_cane = !cane_with_device && device != "none" && !c.is_baseline;
+            for (const auto& [sp, dev] : paper)
+              if (dev.empty() || dev == device) c.paper.push_back(sp);
             if (!ids.insert(c.id).second)
               g.Fail("scenarios",
                      "case '" + c.id +

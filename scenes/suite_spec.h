@@ -23,6 +23,13 @@
 //       expect:
 //         - collisions.mean <= 0.2      # FIGURE OP NUMBER, OP one of <= >= < >
 //         - collisions - baseline <= 0  # paired with the baseline case: the interval's bound
+//       cane_with_device: false         # the device cases walk without the profile's cane
+//                                       # (the seed's device replaced it, seed 004); default true
+//       paper:                          # the published figure beside ours (reports only: never
+//         - figure: walking_speed.mean  # a pass or fail), one map or a list of them
+//           value: 0.61
+//           source: seed 003 section V
+//           device: seed003_belt        # optional: only the cases of that device
 
 #include <cstdint>
 #include <string>
@@ -47,6 +54,16 @@ struct SuiteExpect {
 SuiteExpect ParseSuiteExpect(const std::string& text, const std::string& file, int line,
                              const std::string& key);
 
+/// A published figure to show beside the case's own (the `replication` suite): the report says
+/// whether it lies inside the case's 95 % interval. Not a threshold.
+struct SuitePaper {
+  std::string figure;  ///< a summary figure, as in `expect:` ("walking_speed.mean")
+  double value = 0;
+  std::string source;  ///< "seed 003 section V"
+  std::string file;
+  int line = 0;
+};
+
 struct SuiteCase {
   std::string id;  ///< "group/scenario/device/profile[/rN]", unique in the suite
   std::string group;
@@ -59,6 +76,8 @@ struct SuiteCase {
   std::string baseline;      ///< id of the case this one is paired with ("" for none)
   bool is_baseline = false;  ///< a reference for the others: not checked itself
   std::vector<SuiteExpect> expects;
+  bool no_cane = false;  ///< a device case of a group with cane_with_device: false
+  std::vector<SuitePaper> paper;
 };
 
 struct SuiteSpec {

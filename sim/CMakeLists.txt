@@ -13,6 +13,7 @@ add_library(etasim_sim STATIC
   frame_source.cpp
   html_text.cpp
   image_previews.cpp
+  interval_plot.cpp
   lighting_comparison.cpp
   output_dir.cpp
   output_path.cpp
@@ -26,6 +27,7 @@ add_library(etasim_sim STATIC
   reproduce_seed003_decisions.cpp
   scene_command.cpp
   suite_command.cpp
+  suite_report.cpp
   suite_results.cpp
   suite_runner.cpp
   suite_trial_line.cpp

@@ -2,13 +2,57 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace etasim {
 
+std::string FormatDuration(double s) {
+  if (!std::isfinite(s) || s < 0) return "--";
+  const long t = std::lround(s);
+  char buf[32];
+  if (t < 60)
+    std::snprintf(buf, sizeof buf, "%lds", t);
+  else if (t < 3600)
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t % 3600) / 60);
+  return buf;
+}
+
+double EtaSeconds(size_t done, size_t total, double elapsed_s) {
+  if (done == 0) return NAN;
+  if (done >= total) return 0;
+  return elapsed_s / double(done) * double(total - done);
+}
+
+std::string ProgressText(const std::string& label, size_t done, size_t total, double elapsed_s,
+                         bool bar) {
+  const double frac = total > 0 ? double(done) / double(total) : 1.0;
+  const std::string eta =
+      done >= total ? "done" : "eta " + FormatDuration(EtaSeconds(done, total, elapsed_s));
+  char buf[256];
+  if (bar) {
+    constexpr int kWidth = 30;
+    const int filled = int(std::min(1.0, frac) * kWidth);
+    std::snprintf(buf, sizeof buf, "%s [%.*s%*s] %zu/%zu %s %s", label.c_str(), filled,
+                  "##############################", kWidth - filled, "", done, total,
+                  FormatDuration(elapsed_s).c_str(), eta.c_str());
+  } else {
+    std::snprintf(buf, sizeof buf, "%s: %zu/%zu (%.0f%%) %s, %s", label.c_str(), done, total,
+                  frac * 100, FormatDuration(elapsed_s).c_str(), eta.c_str());
+  }
+  return buf;
+}
+
 Progress::Progress(std::string label, size_t total, bool quiet)
-    : label_(std::move(label)), total_(total), quiet_(quiet), tty_(::isatty(2)),
-      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+    : label_(std::move(label)),
+      total_(total),
+      quiet_(quiet),
+      tty_(::isatty(2)),
+      start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
 
 Progress::~Progress() {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -25,19 +69,16 @@ void Progress::Draw(bool final) {
   if (quiet_ || total_ == 0) return;
   const auto now = std::chrono::steady_clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double frac = double(done_) / double(total_);
   if (tty_) {
     if (!final && now - last_draw_ < std::chrono::milliseconds(100)) return;
     last_draw_ = now;
-    const int width = 30, filled = int(frac * width);
-    const double eta = done_ > 0 ? elapsed / frac - elapsed : 0.0;
-    std::fprintf(stderr, "\r%s [%.*s%*s] %zu/%zu %.1fs eta %.1fs ", label_.c_str(), filled,
-                 "##############################", width - filled, "", done_, total_, elapsed, eta);
+    // Trailing blanks wipe what a longer earlier line left behind.
+    std::fprintf(stderr, "\r%s   ", ProgressText(label_, done_, total_, elapsed, true).c_str());
   } else {
-    const int decile = int(frac * 10);
+    const int decile = int(double(done_) / double(total_) * 10);
     if (decile == last_decile_ && !final) return;
     last_decile_ = decile;
-    std::fprintf(stderr, "%s: %zu/%zu (%.0f%%) %.1fs\n", label_.c_str(), done_, total_, frac * 100, elapsed);
+    std::fprintf(stderr, "%s\n", ProgressText(label_, done_, total_, elapsed, false).c_str());
   }
   std::fflush(stderr);
 }

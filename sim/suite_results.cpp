@@ -8,6 +8,7 @@
 #include "detectors/evaluation.h"
 #include "scenes/input_error.h"
 #include "sim/html_text.h"
+#include "sim/suite_report.h"
 #include "sim/version.h"
 #include "trials/statistics.h"
 #include "trials/trial_summary.h"
@@ -64,6 +65,26 @@ std::string Num(double v) {
   return std::isfinite(v) ? FormatValue(R(v)) : "-";
 }
 
+// The 95 % interval of a summary figure: "METRIC.mean" its Student t interval, "OUTCOME" or
+// "OUTCOME.fraction" its Wilson interval; none for the other figures (sd, n, detection).
+std::optional<std::pair<double, double>> FigureInterval(const TrialSummary& s,
+                                                        const std::string& figure) {
+  std::string base = figure;
+  if (const size_t dot = figure.rfind('.'); dot != std::string::npos) {
+    const std::string tail = figure.substr(dot + 1);
+    if (tail != "mean" && tail != "fraction") return std::nullopt;
+    base = figure.substr(0, dot);
+  }
+  const auto lo = s.Figure(base + ".ci95_lo"), hi = s.Figure(base + ".ci95_hi");
+  // One walker has no interval (the t interval is NaN): not one that contains nothing.
+  if (!lo || !hi || !std::isfinite(*lo) || !std::isfinite(*hi)) return std::nullopt;
+  return std::make_pair(*lo, *hi);
+}
+
+nlohmann::json IntervalJson(const std::optional<std::pair<double, double>>& ci) {
+  return ci ? nlohmann::json::array({R(ci->first), R(ci->second)}) : nlohmann::json();
+}
+
 struct CaseData {
   nlohmann::json meta;
   std::vector<TrialRecord> records;  // walker order
@@ -95,6 +116,11 @@ nlohmann::json SuiteManifest(const SuiteSpec& spec, int shard_index, int shard_c
                      {"baseline", c.baseline},
                      {"is_baseline", c.is_baseline},
                      {"expect", expects}});
+    // Only when used: the manifests of suites without them stay as they were.
+    if (c.no_cane) cases.back()["no_cane"] = true;
+    for (const auto& pp : c.paper)
+      cases.back()["paper"].push_back(
+          {{"figure", pp.figure}, {"value", pp.value}, {"source", pp.source}, {"line", pp.line}});
   }
   return {{"suite", spec.name},
           {"description", spec.description},
@@ -114,6 +140,11 @@ void ValidateSuiteFigures(const SuiteSpec& spec) {
   std::vector<std::string> metrics;
   for (const auto& m : TrialSummary::Metrics()) metrics.push_back(m.name);
   for (const auto& [key, label] : CompletionRows()) metrics.push_back(key);
+  for (const auto& c : spec.cases)
+    for (const auto& p : c.paper)
+      if (std::find(names.begin(), names.end(), p.figure) == names.end())
+        ThrowInputError(p.file, p.line, "paper.figure",
+                        "'" + p.figure + "' is not a figure (allowed: " + JoinNames(names) + ")");
   for (const auto& c : spec.cases)
     for (const auto& e : c.expects) {
       if (e.paired ? PairedMetric(e.figure)
@@ -142,7 +173,7 @@ SuiteResults ComputeSuiteResults(const nlohmann::json& manifest, std::vector<Sui
   SuiteResults out;
   nlohmann::json cases = nlohmann::json::array();
   const std::string suite = manifest.at("suite").get<std::string>();
-  std::string testcases, rows;
+  std::string testcases;
   int failed = 0;
   for (const auto& cm : manifest.at("cases")) {
     const std::string id = cm.at("id").get<std::string>();
@@ -162,9 +193,28 @@ SuiteResults ComputeSuiteResults(const nlohmann::json& manifest, std::vector<Sui
     if (d.has_detection) detection = DetectionJson(d.detection.Summary());
     if (detection) cj["detection"] = *detection;
     if (cm.at("is_baseline").get<bool>()) cj["baseline_of_group"] = true;
+    if (cm.value("no_cane", false)) cj["no_cane"] = true;
+    // A figure of this case (NaN when it has none, e.g. detection without a device) and how the
+    // tables show it.
+    auto figure = [&](const std::string& name) -> std::pair<double, std::string> {
+      if (name.rfind("detection.", 0) == 0) {
+        // "detection.object.recall" -> "/object/recall" (no string concatenation: GCC 12's
+        // -Wrestrict false positive on "/" + std::string).
+        std::string path = name.substr(9);
+        std::replace(path.begin(), path.end(), '.', '/');
+        const nlohmann::json::json_pointer ptr(path);
+        if (detection && detection->contains(ptr)) {
+          const double v = (*detection)[ptr].get<double>();
+          return {v, Num(v)};
+        }
+        return {NAN, "none (no device)"};
+      }
+      const double v = *summary.Figure(name);
+      return {v, Num(v)};
+    };
     nlohmann::json checks = nlohmann::json::array();
     bool pass = true;
-    std::string failure_text, check_cells;
+    std::string failure_text;
     for (const auto& ej : cm.at("expect")) {
       const SuiteExpect e = ParseSuiteExpect(ej.at("text").get<std::string>(), file,
                                              ej.at("line").get<int>(), "expect");
@@ -188,22 +238,14 @@ SuiteResults ComputeSuiteResults(const nlohmann::json& manifest, std::vector<Sui
         check["difference"] = ToJson(diff);
         check["figure"] = R(tested);
         shown = "difference " + Num(diff.mean) + " [" + Num(diff.lo) + ", " + Num(diff.hi) + "]";
-      } else if (e.figure.rfind("detection.", 0) == 0) {
-        // "detection.object.recall" -> "/object/recall" (no string concatenation: GCC 12's
-        // -Wrestrict false positive on "/" + std::string).
-        std::string path = e.figure.substr(9);
-        std::replace(path.begin(), path.end(), '.', '/');
-        const nlohmann::json::json_pointer ptr(path);
-        if (detection && detection->contains(ptr)) tested = (*detection)[ptr].get<double>();
-        check["figure"] = std::isfinite(tested) ? nlohmann::json(R(tested)) : nlohmann::json();
-        shown = std::isfinite(tested) ? Num(tested) : "none (no device)";
       } else {
-        tested = *summary.Figure(e.figure);
-        check["figure"] = R(tested);
-        shown = Num(tested);
+        std::tie(tested, shown) = figure(e.figure);
+        check["figure"] = std::isfinite(tested) ? nlohmann::json(R(tested)) : nlohmann::json();
+        if (const auto ci = FigureInterval(summary, e.figure)) check["ci95"] = IntervalJson(ci);
       }
       const bool ok = e.Holds(R(tested));
       check["pass"] = ok;
+      check["shown"] = shown;
       checks.push_back(check);
       if (!ok) {
         pass = false;
@@ -214,46 +256,57 @@ SuiteResults ComputeSuiteResults(const nlohmann::json& manifest, std::vector<Sui
         failure_text +=
             e.text + ": " + shown + ", bound " + e.op + " " + Num(e.bound) + " (by " + by + ")\n";
       }
-      check_cells += Printf("<div class=\"%s\">%s: <b>%s</b></div>", ok ? "ok" : "bad",
-                            Xml(e.text).c_str(), Xml(shown).c_str());
     }
     cj["checks"] = checks;
+    // The published figures beside ours: reported, never a pass or a fail.
+    std::string paper_text;
+    if (cm.contains("paper")) {
+      nlohmann::json papers = nlohmann::json::array();
+      for (const auto& pm : cm["paper"]) {
+        const std::string name = pm.at("figure").get<std::string>();
+        const double value = pm.at("value").get<double>();
+        const auto [ours, shown] = figure(name);
+        const auto ci = FigureInterval(summary, name);
+        nlohmann::json pj = {
+            {"figure", name},
+            {"paper", value},
+            {"source", pm.at("source")},
+            {"ours", std::isfinite(ours) ? nlohmann::json(R(ours)) : nlohmann::json()},
+            {"ci95", IntervalJson(ci)}};
+        std::string where = "no interval";
+        if (ci) {
+          const bool inside = value >= R(ci->first) && value <= R(ci->second);
+          pj["inside"] = inside;
+          where = inside ? "inside" : "outside";
+        }
+        const std::string line =
+            name + ": paper " + Num(value) + " (" + pm["source"].get<std::string>() + "), ours " +
+            shown + (ci ? " [" + Num(ci->first) + ", " + Num(ci->second) + "]" : "") + ", " + where;
+        pj["text"] = line;
+        paper_text += line + "\n";
+        papers.push_back(pj);
+      }
+      cj["paper"] = papers;
+    }
     cj["pass"] = pass;
     cases.push_back(cj);
+    out.case_records.push_back(d.records);
     if (!pass) ++failed;
     const std::string group = cm["group"].get<std::string>();
     testcases +=
         "    <testcase classname=\"" + Xml(suite + "." + group) + "\" name=\"" + Xml(id) + "\"";
-    if (pass) {
+    if (pass && paper_text.empty()) {
       testcases += "/>\n";
-    } else {
-      testcases += ">\n      <failure message=\"" +
-                   Xml(failure_text.substr(0, failure_text.find('\n'))) + "\" type=\"threshold\">" +
-                   Xml(failure_text) + "</failure>\n    </testcase>\n";
+      continue;
     }
-    const auto& s = summary;
-    rows += Printf(
-        "<tr><td>%s</td><td "
-        "class=\"%s\">%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td>"
-        "</tr>\n",
-        Xml(id).c_str(),
-        cm.at("is_baseline").get<bool>() ? "base"
-        : pass                           ? "ok"
-                                         : "bad",
-        cm.at("is_baseline").get<bool>() ? "baseline"
-        : pass                           ? "pass"
-                                         : "FAIL",
-        Xml(cm["device"].get<std::string>()).c_str(),
-        Printf("%d", cm["walkers"].get<int>()).c_str(),
-        (Num(s.collisions.mean) + " [" + Num(s.collisions.lo) + ", " + Num(s.collisions.hi) + "]")
-            .c_str(),
-        (Num(100 * s.completion[0].p) + "% [" + Num(100 * s.completion[0].lo) + ", " +
-         Num(100 * s.completion[0].hi) + "]")
-            .c_str(),
-        (Num(s.walking_speed.mean) + " [" + Num(s.walking_speed.lo) + ", " +
-         Num(s.walking_speed.hi) + "]")
-            .c_str(),
-        check_cells.empty() ? "-" : check_cells.c_str());
+    testcases += ">\n";
+    if (!pass)
+      testcases += "      <failure message=\"" +
+                   Xml(failure_text.substr(0, failure_text.find('\n'))) + "\" type=\"threshold\">" +
+                   Xml(failure_text) + "</failure>\n";
+    if (!paper_text.empty())
+      testcases += "      <system-out>" + Xml(paper_text) + "</system-out>\n";
+    testcases += "    </testcase>\n";
   }
   out.pass = failed == 0;
   const int n = int(cases.size());
@@ -272,22 +325,9 @@ SuiteResults ComputeSuiteResults(const nlohmann::json& manifest, std::vector<Sui
       Printf("  <testsuite name=\"%s\" tests=\"%d\" failures=\"%d\" errors=\"0\" skipped=\"0\">\n",
              Xml(suite).c_str(), n, failed) +
       testcases + "  </testsuite>\n</testsuites>\n";
-  out.html =
-      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>etasim suite " + Xml(suite) +
-      "</title>\n<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}"
-      "td,th{border:1px solid #ccc;padding:4px 8px;text-align:left;vertical-align:top}"
-      ".ok{color:#060}.bad{color:#b00;font-weight:bold}.base{color:#555}</style></"
-      "head><body>\n<h1>Suite " +
-      Xml(suite) + "</h1>\n<p>" + Xml(manifest["description"].get<std::string>()) + "</p>\n<p>" +
-      Printf("%d cases, %d failed; %s trials; seed %s; etasim %s.", n, failed,
-             manifest["trials"].dump().c_str(), manifest["seed"].dump().c_str(), kEtasimVersion) +
-      " Intervals are 95 % (Student t for means, Wilson for proportions); a paired check holds "
-      "when the whole "
-      "interval of the difference to the baseline case holds its bound.</p>\n"
-      "<table><tr><th>case</th><th>result</th><th>device</th><th>walkers</th><th>collisions per "
-      "walker</th>"
-      "<th>reached goal</th><th>walking speed m/s</th><th>checks</th></tr>\n" +
-      rows + "</table>\n</body></html>\n";
+  const SuiteReport report = RenderSuiteReport(out.results, manifest);
+  out.html = report.html;
+  out.plots = report.plots;
   return out;
 }
 

@@ -27,6 +27,8 @@ struct SuiteResults {
   std::vector<std::string>
       failures;  ///< table lines of what failed and by how much (none: all passed)
   bool pass = true;
+  std::vector<std::pair<std::string, std::string>> plots;  ///< "plots/NAME.png", its bytes
+  std::vector<std::vector<TrialRecord>> case_records;      ///< per case, the manifest's order
 };
 
 /// `trials` in any order; each case must have all its walkers (the caller checks).

@@ -25,8 +25,11 @@
 #include "sim/output_dir.h"
 #include "sim/output_path.h"
 #include "sim/progress.h"
+#include "sim/suite_report.h"
 #include "sim/suite_results.h"
 #include "sim/suite_trial_line.h"
+#include "sim/trial_outputs.h"
+#include "sim/trial_report.h"
 #include "sim/trial_runner.h"
 
 namespace etasim {
@@ -145,19 +148,67 @@ nlohmann::json ReadManifest(const fs::path& dir) {
   }
 }
 
+// The trial plan of a case of suite.json: its scenario, device, profile, cane, walkers, seed.
+TrialPlan PlanOfCase(const nlohmann::json& c) {
+  const std::string device = c.at("device").get<std::string>();
+  const std::string profile = c.at("profile").get<std::string>();
+  const std::string scenario = c.at("scenario").get<std::string>();
+  TrialOverrides ov;
+  if (device == "none")
+    ov.no_device = true;
+  else if (device != "scenario")
+    ov.device = device;
+  if (profile != "scenario") ov.profile = profile;
+  ov.no_cane = c.value("no_cane", false);
+  ov.walkers = c.at("walkers").get<int>();
+  ov.seed = c.at("seed").get<uint64_t>();
+  Scenario s = scenario == "default" ? DefaultScenario() : LoadScenario(scenario);
+  return MakeTrialPlan(std::move(s), ov);
+}
+
+using Plans = std::map<int, std::unique_ptr<TrialPlan>>;
+
+// A case's trial report (sim/trial_report.h) from its trial lines: the map, paths (the lines'
+// one-second tracks), events, speeds and per-walker table; no sensor frames (not logged).
+std::string CaseReport(const nlohmann::json& result, const TrialPlan& plan,
+                       const std::string& suite, std::vector<TrialRecord> records) {
+  ReportInput in;
+  in.title = suite + ": " + result["id"].get<std::string>();
+  in.scenario_name = plan.scenario.name;
+  in.device_summary =
+      plan.device_name == "none" ? "no device (" + plan.setup.profile.name + ")" : plan.device_name;
+  in.results = result;
+  in.scene = ReportSceneOf(plan.scenario, *plan.setup.scene);
+  in.trials = std::move(records);
+  if (plan.setup.device) in.actuators = ActuatorPictureOf(*plan.setup.encoding);
+  return RenderTrialReport(in);
+}
+
 // Writes the results, prints what failed and returns the exit code. `write(name, text)` puts a
-// file into the output folder atomically.
+// file into the output folder atomically (creating its subfolder). `plans` holds the plans the
+// run made; the rest (all of them for a merge) are made here for the case reports.
 int Finish(const nlohmann::json& manifest, const std::vector<LoggedTrial>& logged,
            const nlohmann::json& timing,
            const std::function<void(const std::string&, const std::string&)>& write,
-           const std::string& where, bool quiet) {
+           const std::string& where, bool quiet, Plans& plans) {
   std::vector<SuiteTrial> trials;
   for (const auto& t : logged) trials.push_back(t.trial);
   SuiteResults r = ComputeSuiteResults(manifest, std::move(trials));
   r.results["timing"] = timing;  // the only block that varies between identical runs
+  const std::string suite = manifest["suite"].get<std::string>();
+  for (size_t i = 0; i < manifest["cases"].size(); ++i)
+    if (!plans.count(int(i)))
+      plans[int(i)] = std::make_unique<TrialPlan>(PlanOfCase(manifest["cases"][i]));
   try {
     write("results.json", r.results.dump(2) + "\n");
     write("junit.xml", r.junit);
+    for (const auto& [name, bytes] : r.plots) write(name, bytes);
+    for (size_t i = 0; i < manifest["cases"].size(); ++i) {
+      const nlohmann::json& c = r.results["cases"][i];
+      write(CaseReportPath(i, c["id"].get<std::string>()),
+            CaseReport(c, *plans.at(int(i)), suite, std::move(r.case_records[i])));
+    }
+    // Last: a report.html is there only when every page it links to is.
     write("report.html", r.html);
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const InputError*>(&e)) throw;
@@ -288,21 +339,10 @@ int RunSuite(const SuiteSpec& spec, const SuiteRunOptions& o) {
   const fs::path dir = ResolveOutputPath(o.out, "--out");
   const std::string shown = DescribeOutputPath(o.out, dir);
   // Every plan first: a bad scenario, device or profile is refused before any folder or trial.
-  std::map<int, std::unique_ptr<TrialPlan>> plans;
-  for (const auto& [c, w] : units) {
-    if (plans.count(c)) continue;
-    const SuiteCase& sc = spec.cases[size_t(c)];
-    TrialOverrides ov;
-    if (sc.device == "none")
-      ov.no_device = true;
-    else if (sc.device != "scenario")
-      ov.device = sc.device;
-    if (sc.profile != "scenario") ov.profile = sc.profile;
-    ov.walkers = sc.walkers;
-    ov.seed = sc.seed;
-    Scenario s = sc.scenario == "default" ? DefaultScenario() : LoadScenario(sc.scenario);
-    plans[c] = std::make_unique<TrialPlan>(MakeTrialPlan(std::move(s), ov));
-  }
+  Plans plans;
+  for (const auto& [c, w] : units)
+    if (!plans.count(c))
+      plans[c] = std::make_unique<TrialPlan>(PlanOfCase(manifest["cases"][size_t(c)]));
   PrepareRunFolder(dir, shown, manifest, o.resume);
   std::vector<LoggedTrial> logged = ReadTrialLog(dir / kTrials, true);
   std::set<std::pair<std::string, int>> done;
@@ -372,9 +412,10 @@ int RunSuite(const SuiteSpec& spec, const SuiteRunOptions& o) {
   return Finish(
       manifest, logged, timing,
       [&](const std::string& name, const std::string& text) {
+        fs::create_directories((dir / name).parent_path());
         WriteFileAtomic((dir / name).string(), text);
       },
-      dir.string(), o.quiet);
+      dir.string(), o.quiet, plans);
 }
 
 int MergeSuiteShards(const std::vector<std::string>& dirs, const std::string& out, bool quiet) {
@@ -411,12 +452,14 @@ int MergeSuiteShards(const std::vector<std::string>& dirs, const std::string& ou
   for (const auto& t : logged) lines += t.line + "\n";
   WriteFileAtomic(dir.Path(kTrials), lines);
   WriteFileAtomic(dir.Path(kManifest), manifest->dump(2) + "\n");
+  Plans plans;
   const int code = Finish(
       *manifest, logged, {{"merged_shards", dirs.size()}},
       [&](const std::string& name, const std::string& text) {
+        fs::create_directories(fs::path(dir.Path(name)).parent_path());
         WriteFileAtomic(dir.Path(name), text);
       },
-      dir.final_path(), quiet);
+      dir.final_path(), quiet, plans);
   dir.Commit();
   return code;
 }

@@ -1,5 +1,6 @@
 #include "sim/suite_trial_line.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "scenes/input_error.h"
@@ -10,6 +11,9 @@ namespace etasim {
 namespace {
 
 using Type = TrialEvent::Type;
+
+// Seconds between the track's samples: a walk of 100 s is 100 samples, about 3 kB a line.
+constexpr double kTrackStep = 1.0;
 
 Type EventType(const std::string& name) {
   for (int t = 0; t <= int(TrialEvent::kLastType); ++t)
@@ -55,8 +59,20 @@ std::string SuiteTrialLine(const std::string& case_id, const TrialOutcome& o, bo
     ev.push_back(
         {e.t, ToString(e.type), e.x, e.y, e.instance, e.what});  // [t, type, x, y, instance, what]
   j["events"] = ev;
-  j["end"] = r.path.empty() ? nlohmann::json()
-                            : nlohmann::json::array({r.path.back().y, r.path.back().speed});
+  // The end exactly (summaries read it), and the way there every kTrackStep s at mm / ms for
+  // the case's trial report (its map and speed profile); summaries never read the track.
+  const PathSample* end = r.path.empty() ? nullptr : &r.path.back();
+  j["end"] = end ? nlohmann::json::array({end->y, end->speed, end->t, end->x}) : nlohmann::json();
+  nlohmann::json track = nlohmann::json::array();
+  double next_t = -1;
+  auto mm = [](double v) { return std::round(v * 1000) / 1000; };
+  for (size_t i = 0; i + 1 < r.path.size(); ++i)
+    if (r.path[i].t >= next_t) {
+      const PathSample& p = r.path[i];
+      track.push_back({mm(p.t), mm(p.x), mm(p.y), mm(p.speed)});
+      next_t = p.t + kTrackStep;
+    }
+  j["track"] = track;
   if (device) {
     nlohmann::json frames = nlohmann::json::array();
     for (const auto& f : o.detection)
@@ -85,10 +101,17 @@ SuiteTrial ParseSuiteTrial(const std::string& text, const std::string& file, int
       r.events.push_back({e.at(0).get<double>(), EventType(e.at(1).get<std::string>()),
                           e.at(2).get<double>(), e.at(3).get<double>(), e.at(4).get<int>(),
                           e.at(5).get<std::string>()});
+    if (j.contains("track"))
+      for (const auto& q : j["track"])
+        r.path.push_back({.t = q.at(0).get<double>(),
+                          .x = q.at(1).get<double>(),
+                          .y = q.at(2).get<double>(),
+                          .speed = q.at(3).get<double>()});
     if (!j.at("end").is_null()) {
       PathSample p;
       p.y = j["end"].at(0).get<double>();
       p.speed = j["end"].at(1).get<double>();
+      if (j["end"].size() >= 4) p.t = j["end"][2].get<double>(), p.x = j["end"][3].get<double>();
       r.path.push_back(p);
     }
     t.simulated_s = j.at("simulated_s").get<double>();

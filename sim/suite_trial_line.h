@@ -19,7 +19,8 @@ struct TrialOutcome;
 struct SuiteTrial {
   std::string case_id;
   int walker = 0;
-  /// The record as far as summaries read it: metrics, events, and the last path sample only.
+  /// The record as far as summaries read it: metrics, events, the last path sample exactly, and
+  /// before it the path every second (for the case's trial report).
   TrialRecord record;
   bool has_detection = false;           ///< the walker wore a device
   std::vector<FrameEvaluation> frames;  ///< counts, distance error and situations per frame
@@ -27,9 +28,10 @@ struct SuiteTrial {
 };
 
 /// {"case", "walker", "seed", "device_seed", "profile", "preferred_speed", "outcome",
-///  "metrics", "events", "end": [y, speed] | null, "detection": [[pixel tp, fp, fn, object tp,
-///  fp, fn, |distance error| | null, false warning, truth, predicted], ...] (with a device),
-///  "simulated_s"}, one line without the newline.
+///  "metrics", "events", "end": [y, speed, t, x] | null,
+///  "track": [[t, x, y, speed] every 1 s, rounded to 1e-3],  "detection": [[pixel tp, fp, fn,
+///  object tp, fp, fn, |distance error| | null, false warning, truth, predicted], ...] (with a
+///  device), "simulated_s"}, one line without the newline.
 std::string SuiteTrialLine(const std::string& case_id, const TrialOutcome& outcome, bool device);
 
 /// Reads a line back; InputError naming `file`:`line` when it is not one.

@@ -15,22 +15,7 @@
 #include "trials/trial_summary.h"
 
 namespace etasim {
-namespace {
-
-using Type = TrialEvent::Type;
-
-constexpr int kShownWalkers = 5;         // timelines and speed profiles
-constexpr int kMaxSnapshots = 12;        // sensor frames of the first walker
-constexpr int kSnapshotWidth = 320;      // px
-constexpr int kPathPointBudget = 20000;  // map polyline points over all walkers
-constexpr double kHeadHeight = 1.0;      // m: obstacles whose bottom is higher are drawn dashed
-
-/// An SVG coordinate.
-std::string C(double v) {
-  return Printf("%.1f", std::isfinite(v) ? v : 0.0);
-}
-
-std::string Base64(const std::vector<uchar>& data) {
+std::string Base64(const std::vector<unsigned char>& data) {
   static constexpr char kAlphabet[] =
       "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
@@ -57,6 +42,22 @@ std::string Base64(const std::vector<uchar>& data) {
   }
   return out;
 }
+
+namespace {
+
+using Type = TrialEvent::Type;
+
+constexpr int kShownWalkers = 5;         // timelines and speed profiles
+constexpr int kMaxSnapshots = 12;        // sensor frames of the first walker
+constexpr int kSnapshotWidth = 320;      // px
+constexpr int kPathPointBudget = 20000;  // map polyline points over all walkers
+constexpr double kHeadHeight = 1.0;      // m: obstacles whose bottom is higher are drawn dashed
+
+/// An SVG coordinate.
+std::string C(double v) {
+  return Printf("%.1f", std::isfinite(v) ? v : 0.0);
+}
+
 
 std::string JsonScalar(const nlohmann::json& j) {
   if (j.is_string()) return Esc(j.get<std::string>());

@@ -65,6 +65,8 @@ struct ReportInput {
 /// A self-contained HTML page (inline CSS, inline SVG, images as base64 PNG data URIs; no
 /// scripts required, no external resources).
 std::string RenderTrialReport(const ReportInput& input);
+/// RFC 4648 base64 of `data` (the reports' PNG data URIs).
+std::string Base64(const std::vector<unsigned char>& data);
 /// Writes it atomically (temp file + rename).
 void WriteTrialReport(const ReportInput& input, const std::string& path);
 
