@@ -1,6 +1,7 @@
 #include "sim/suite_report.h"
 
 #include <cmath>
+#include <deque>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 
@@ -57,8 +58,9 @@ SuiteReport RenderSuiteReport(const nlohmann::json& results, const nlohmann::jso
   const nlohmann::json& cases = results.at("cases");
   const std::string suite = results.at("suite").get<std::string>();
   // The plots, in the order shown: per-case figures, then each checked figure, then each paper
-  // figure (a std::map would sort them by name; the suite's own order reads better).
-  std::vector<std::pair<std::string, IntervalPlot>> plots;
+  // figure (a std::map would sort them by name; the suite's own order reads better). A deque:
+  // the references plot() hands out stay valid as plots are added.
+  std::deque<std::pair<std::string, IntervalPlot>> plots;
   auto plot = [&](const std::string& name, const std::string& title,
                   const std::string& x_label) -> IntervalPlot& {
     for (auto& [n, p] : plots)

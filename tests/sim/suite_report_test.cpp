@@ -133,11 +133,14 @@ TEST(SuiteReport, OneRowPerCaseWithPlotsAndLinksToCaseReportsAndNoNetwork) {
   for (const auto& c : results["cases"])
     EXPECT_TRUE(Contains(html, "<tr><td>" + c["id"].get<std::string>() + "</td>"));
   // Plots: embedded, and the same PNGs as files for a paper.
-  const auto images = Matches(html,
-                              "<img src=\"data:image/png;base64,[A-Za-z0-9+/=]+\" "
-                              "alt=\"[^\"]*\"><figcaption>[^<]*<code>([^<]+)</code>");
+  // (Found by hand: std::regex recurses per character and overflows on a PNG's base64.)
+  std::vector<std::string> images;
+  for (size_t at = html.find("<img "); at != std::string::npos; at = html.find("<img ", at + 1)) {
+    EXPECT_EQ(html.compare(at, 37, "<img src=\"data:image/png;base64,iVBOR"), 0);  // a PNG
+    const size_t code = html.find("<code>", at) + 6;
+    images.push_back(html.substr(code, html.find("</code>", code) - code));
+  }
   EXPECT_GE(images.size(), 4u);  // collisions, speed, and the three checks
-  EXPECT_EQ(Count(html, "<img "), images.size());
   for (const auto& f : images) {
     EXPECT_TRUE(fs::is_regular_file(dir + "/o/" + f)) << f;
     EXPECT_EQ(test::ReadFile(dir + "/o/" + f).substr(1, 3), "PNG") << f;
@@ -151,7 +154,8 @@ TEST(SuiteReport, OneRowPerCaseWithPlotsAndLinksToCaseReportsAndNoNetwork) {
     const std::string page = test::ReadFile(dir + "/o/" + l);
     EXPECT_TRUE(Contains(page, "<svg"));  // the map of the walkers' paths
     // Self-contained: SVG's namespace is the only URL, nothing is fetched.
-    EXPECT_EQ(Matches(page, "(src=\"http|href=\"http|url\\(http|@import)").size(), 0u) << l;
+    for (const char* fetch : {"src=\"http", "href=\"http", "url(http", "@import"})
+      EXPECT_EQ(page.find(fetch), std::string::npos) << l << " " << fetch;
   }
   EXPECT_EQ(html.find("http"), std::string::npos);
   // The case reports are what the run's trial lines give: a merge writes the same.
@@ -169,8 +173,11 @@ TEST(SuiteReplication, LoadsValidatesAndRunsOneCaseWithThePapersFigure) {
                                            "seed004_empty", "seed004_obstacles"}));
   EXPECT_EQ(with_paper, s.cases.size() - 1);  // all but seed 000's (its figures are per side)
   // The smart walker replaced the cane; the walker-and-cane arm keeps it.
-  for (const auto& c : s.cases)
-    if (c.group.rfind("seed004", 0) == 0) EXPECT_EQ(c.no_cane, c.device == "seed004_walker");
+  for (const auto& c : s.cases) {
+    if (c.group.rfind("seed004", 0) == 0) {
+      EXPECT_EQ(c.no_cane, c.device == "seed004_walker");
+    }
+  }
   // One case at two walkers (one has no interval): the belt on the empty path, its paper figure
   // beside ours.
   SuiteSpec one = s;
