@@ -45,3 +45,14 @@ add_test(NAME slurm_suite_array
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_suite_test.sh" "$<TARGET_FILE:etasim>" "${PROJECT_SOURCE_DIR}"
           "${CMAKE_CURRENT_SOURCE_DIR}/data/suites/tiny.yaml")
 set_tests_properties(slurm_suite_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The soak test (issue 14): 2 000 trials in one process, RSS flat after warm-up. Label `soak`:
+# minutes of CPU, so scripts/test.sh leaves it out unless asked (ETASIM_TEST_ARGS="-L soak").
+# Its checker's own test (synthetic RSS series, milliseconds) runs by default.
+add_test(NAME soak_2000_trials
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/soak/soak_test.sh" "$<TARGET_FILE:etasim>"
+          "${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.yaml")
+set_tests_properties(soak_2000_trials PROPERTIES LABELS soak TIMEOUT 3600 RUN_SERIAL TRUE)
+add_test(NAME soak_rss_check COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/soak/rss_check_test.sh")
+set_tests_properties(soak_rss_check PROPERTIES LABELS soak_check)
+
