@@ -56,3 +56,13 @@ set_tests_properties(soak_2000_trials PROPERTIES LABELS soak TIMEOUT 3600 RUN_SE
 add_test(NAME soak_rss_check COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/soak/rss_check_test.sh")
 set_tests_properties(soak_rss_check PROPERTIES LABELS soak_check)
 
+# The stress suites (scenes/suites/stress-*.yaml), whole: about 25 CPU-seconds together, so
+# every case and its expect bounds run (a --shard run checks none). Label `stress`: left out
+# of scripts/test.sh's default run, run by .ci/run.
+foreach(suite stress-lighting stress-occlusion)
+  add_test(NAME suite_${suite}
+    COMMAND sh -c "rm -rf \"$1\" && exec \"$0\" suite \"$2\" --quiet --jobs 2 --out \"$1\""
+            "$<TARGET_FILE:etasim>" "${CMAKE_CURRENT_BINARY_DIR}/${suite}"
+            "${PROJECT_SOURCE_DIR}/scenes/suites/${suite}.yaml")
+  set_tests_properties(suite_${suite} PROPERTIES LABELS stress TIMEOUT 180)
+endforeach()
