@@ -10,7 +10,7 @@ trap 'rm -rf "$work"' EXIT
 failures=0
 expect() {  # expect CODE NAME: runs the checker on $work/NAME
   local want=$1 name=$2 got=0
-  "$check" "$work/$name" 200 2000 24 >"$work/$name.out" || got=$?
+  "$check" "$work/$name" 200 2000 16 >"$work/$name.out" || got=$?
   if [[ $got -ne $want ]]; then
     echo "FAIL $name: exit $got, expected $want: $(cat "$work/$name.out")"
     failures=$((failures + 1))
@@ -21,7 +21,7 @@ expect() {  # expect CODE NAME: runs the checker on $work/NAME
 # 150 MB, wandering +-4 MB with the trial number (a deterministic "noise").
 awk 'BEGIN { for (t = 0; t <= 2000; t += 10) print t, 153600 + ((t * 7919) % 8192) - 4096 }' >"$work/flat"
 expect 0 flat
-# 20 KB per trial: 36 MB over trials 200..2000.
+# 20 KB per trial: 36 MB over trials 200..2000, bound 16 MB (tests/soak/soak_test.sh).
 awk 'BEGIN { for (t = 0; t <= 2000; t += 10) print t, 153600 + 20 * t }' >"$work/leak"
 expect 1 leak
 # A flat run that jumps by 30 MB at trial 1500 and stays there.

@@ -5,11 +5,12 @@
 # judged by tests/soak/rss_check.sh: after warm-up (trial 200) RSS may not grow by more than
 # BOUND_MB.
 #
-# Why 24 MB: on this 2-core machine the measured series stays within a few MB of its value at
-# trial 200 (frames of 320x240 are allocated and freed every step, and glibc keeps freed blocks
-# in its per-thread arenas, so RSS wanders by a frame set or two). A leak of a single 320x240
-# depth frame per trial (300 KB) would add 540 MB over the 1 800 trials; 24 MB catches anything
-# from about 14 KB per trial, one walker's trial record with its path and events.
+# Why 16 MB: measured on a 2-core machine (2026-12-17, 38 min under a load of ~18 from other
+# builds; about 340 CPU-seconds) RSS went from 144.5 MB at trial 200 to a peak of 144.8 MB
+# (0.3 MB) by trial 1999, so the bound leaves 50 times the measured drift for other allocators,
+# thread counts and page sizes, and it still catches a leak from about 9 KB per trial (one
+# walker's trial record with its path and events); a leak of one 320x240 depth frame per trial
+# (300 KB) would add 540 MB over the 1 800 trials.
 #
 #   tests/soak/soak_test.sh ETASIM SUITE [WARMUP TOTAL BOUND_MB]
 set -euo pipefail
@@ -17,7 +18,7 @@ etasim=$1
 suite=$2
 warmup=${3:-200}
 total=${4:-2000}
-bound_mb=${5:-24}
+bound_mb=${5:-16}
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 work=$(mktemp -d /tmp/etasim-soak.XXXXXX)
 pid=
