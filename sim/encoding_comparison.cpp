@@ -201,21 +201,21 @@ nlohmann::json CompareEncodings(const Scenario& scenario, const EncodingComparis
     if (o.device) j["device"] = *o.device;
   }
   std::vector<std::vector<TrialRecord>> records;
+  ArmSummaries arms;
   for (size_t k = 0; k < plans.size(); ++k) {
     const auto outcomes = RunTrials(plans[k], progress);
     const nlohmann::json results = ResultsJson(plans[k], outcomes, 0);
-    predictions[k]["trial"] = {{"summary", results["summary"]},
+    records.emplace_back();
+    for (const auto& oc : outcomes) records.back().push_back(oc.record);
+    const TrialSummary summary = TrialSummary::Of(records.back());
+    predictions[k]["trial"] = {{"summary", summary.ToJson()},
                                {"device", results["device"]},
                                {"realtime_factor", results["timing"]["realtime_factor"]}};
     if (results.contains("detection"))
       predictions[k]["trial"]["detection_frames"] = results["detection"]["frames"];
-    records.emplace_back();
-    for (const auto& oc : outcomes) records.back().push_back(oc.record);
+    arms.emplace_back(predictions[k]["name"].get<std::string>(), summary);
   }
   j["encodings"] = predictions;
-  ArmSummaries arms;
-  for (const auto& e : predictions)
-    if (e.contains("trial")) arms.emplace_back(e["name"].get<std::string>(), e["trial"]["summary"]);
   j["completion_warning"] = CompletionWarning(arms);
   nlohmann::json paired = nlohmann::json::array();
   for (size_t k = 1; k < records.size(); ++k) {

@@ -34,31 +34,31 @@ struct TrialArgs {
   bool quiet = false;
 };
 
-void PrintTable(const nlohmann::json& r) {
-  const auto& s = r["summary"];
-  auto row = [&](const char* label, const char* key, const char* unit, double scale = 1) {
-    const auto& m = s[key];
-    std::printf("  %-20s %8.2f   [%6.2f, %6.2f] %s\n", label, scale * m["mean"].get<double>(), scale * m["ci95"][0].get<double>(),
-                scale * m["ci95"][1].get<double>(), unit);
+// The table of a run: `r` is its results.json (scenario, device, timing), `summary` the typed
+// summary of its trials (results.json's "summary" block is its ToJson()).
+void PrintTable(const nlohmann::json& r, const TrialSummary& summary) {
+  // The digits results.json has.
+  const TrialSummary s = summary.Rounded();
+  auto row = [&](const char* label, const MeanInterval& m, const char* unit) {
+    std::printf("  %-20s %8.2f   [%6.2f, %6.2f] %s\n", label, m.mean, m.lo, m.hi, unit);
   };
   std::printf("%s, %d walkers (%s), device %s\n", r["scenario"].get<std::string>().c_str(), r["walkers"].get<int>(),
               r["profile"].get<std::string>().c_str(),
               r["device"].is_null() ? "none" : (r["device"]["detector"].get<std::string>() + " + " +
                                                 r["device"]["encoding"].get<std::string>()).c_str());
   std::printf("  %-20s %8s   %-16s\n", "metric", "mean", "95% interval");
-  row("collisions", "collisions", "per walker");
-  row("  of them head", "head_collisions", "per walker");
-  row("falls", "falls", "per walker");
-  row("near misses", "near_misses", "per walker");
-  row("walking speed", "walking_speed", "m/s");
-  row("PPWS", "ppws", "% of preferred");
-  row("time", "time", "s");
+  row("collisions", s.collisions, "per walker");
+  row("  of them head", s.head_collisions, "per walker");
+  row("falls", s.falls, "per walker");
+  row("near misses", s.near_misses, "per walker");
+  row("walking speed", s.walking_speed, "m/s");
+  row("PPWS", s.ppws, "% of preferred");
+  row("time", s.time, "s");
   // Completion: % of walkers with its Wilson interval, and why the others did not reach the goal.
-  for (const auto& [key, label] : CompletionRows()) {
-    const auto& p = s["completion"][key];
-    std::printf("  %-20s %7.0f%%   [%5.0f%%, %5.0f%%] of walkers\n", label,
-                100 * p["fraction"].get<double>(), 100 * p["ci95"][0].get<double>(),
-                100 * p["ci95"][1].get<double>());
+  for (size_t k = 0; k < CompletionRows().size(); ++k) {
+    const ProportionInterval& p = s.completion[k];
+    std::printf("  %-20s %7.0f%%   [%5.0f%%, %5.0f%%] of walkers\n", CompletionRows()[k].second,
+                100 * p.p, 100 * p.lo, 100 * p.hi);
   }
   for (const auto& why : NotReachedLines(s)) std::printf("    %s\n", why.c_str());
   std::printf("  realtime factor %.1f x per walker (one core), wall %.1f s\n", r["timing"]["realtime_factor"].get<double>(),
@@ -100,7 +100,9 @@ void Trial(const TrialArgs& a) {
   const nlohmann::json results = WriteTrialOutputs(plan, outcomes, wall, out);
   out.Commit();
   if (!a.quiet) {
-    PrintTable(results);
+    std::vector<TrialRecord> records;
+    for (const auto& o : outcomes) records.push_back(o.record);
+    PrintTable(results, TrialSummary::Of(records));
     std::fprintf(stderr, "trial: %d walkers -> %s (report.html)\n", plan.walkers, out.final_path().c_str());
   }
 }

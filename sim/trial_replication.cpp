@@ -30,7 +30,8 @@ struct Arm {
   Condition c;
   TrialPlan plan;
   std::vector<TrialRecord> records;
-  nlohmann::json summary;
+  /// As results.json states it (TrialSummary::Rounded()): tables and JSON show the same digits.
+  TrialSummary summary;
 };
 
 // Obstacles the walker met: collisions with anything but walls, people and the floor.
@@ -53,7 +54,7 @@ Arm Run(const Condition& c, int walkers, Progress* progress) {
   a.plan = MakeTrialPlan(LoadScenario(AssetPath(c.scenario)), ov);
   const auto outcomes = RunTrials(a.plan, progress);
   for (const auto& o : outcomes) a.records.push_back(o.record);
-  a.summary = SummaryJson(a.records);
+  a.summary = TrialSummary::Of(a.records).Rounded();
   return a;
 }
 
@@ -75,16 +76,14 @@ double AvoidanceRate(const Arm& a) {
   return 1.0 - double(hit) / double(n * a.records.size());
 }
 
-std::string MeanCiText(const nlohmann::json& m, int decimals) {
-  return Fmt(m["mean"].get<double>(), decimals) + " [" + Fmt(m["ci95"][0].get<double>(), decimals) +
-         ", " + Fmt(m["ci95"][1].get<double>(), decimals) + "]";
+std::string MeanCiText(const MeanInterval& m, int decimals) {
+  return Fmt(m.mean, decimals) + " [" + Fmt(m.lo, decimals) + ", " + Fmt(m.hi, decimals) + "]";
 }
 
 // "100% / 0%": reached goal / turned back of an arm, the columns every table here shows.
 std::string CompletionCells(const Arm& a) {
-  const auto& c = a.summary["completion"];
-  return Printf("%.0f%% / %.0f%%", 100 * c["reached_goal"]["fraction"].get<double>(),
-                100 * c["turned_back"]["fraction"].get<double>());
+  return Printf("%.0f%% / %.0f%%", 100 * a.summary.Completion(TrialOutcomeKind::kReachedGoal).p,
+                100 * a.summary.Completion(TrialOutcomeKind::kTurnedBack).p);
 }
 
 // The warning and the turn-back reasons under a comparison of `arms`, as printed lines.
@@ -131,20 +130,20 @@ nlohmann::json Seed003(int walkers, Progress* p, std::string& out) {
       const Arm& a = arms.emplace_back(Run(c, walkers, p));
       const double av = AvoidanceRate(a);
       out += Printf("%-10d %-30s %-22s %-12s %-22s %s\n", n, c.label.c_str(),
-                    MeanCiText(a.summary["walking_speed"], 2).c_str(),
+                    MeanCiText(a.summary.walking_speed, 2).c_str(),
                     std::isfinite(av) ? Printf("%.0f%%", 100 * av).c_str() : "-",
-                    MeanCiText(a.summary["collisions"], 2).c_str(), CompletionCells(a).c_str());
+                    MeanCiText(a.summary.collisions, 2).c_str(), CompletionCells(a).c_str());
       j["cells"].push_back(
           {{"obstacles", n},
            {"aid", c.label},
            {"profile", c.profile},
            {"device", c.device},
-           {"walking_speed", a.summary["walking_speed"]},
-           {"collisions", a.summary["collisions"]},
+           {"walking_speed", ToJson(a.summary.walking_speed)},
+           {"collisions", ToJson(a.summary.collisions)},
            {"avoidance",
             std::isfinite(av) ? nlohmann::json(std::round(av * 1e4) / 1e4) : nlohmann::json()},
-           {"reached_goal", a.summary["reached_goal"]},
-           {"completion", a.summary["completion"]}});
+           {"reached_goal", a.summary.Completion(TrialOutcomeKind::kReachedGoal).p},
+           {"completion", a.summary.CompletionToJson()}});
     }
     // Cane and belt users are different profiles (different people): Welch's test, not paired.
     const DifferenceTest speed = WelchT(MetricValues(arms[0], &TrialMetrics::walking_speed),
@@ -191,18 +190,19 @@ nlohmann::json Seed004(int walkers, Progress* p, std::string& out) {
                         !device,
                         "seed004_walker"};
       const Arm& a = arms.emplace_back(Run(c, walkers, p));
-      const double t = a.summary["time"]["mean"].get<double>();
+      const double t = a.summary.time.mean;
       out += Printf("%-34s %-20s %-10s %-22s %-10s %-14s %s\n", c.label.c_str(), label,
-                    MinSec(t).c_str(), MeanCiText(a.summary["time"], 0).c_str(),
-                    Fmt(a.summary["collisions"]["mean"].get<double>(), 1).c_str(),
+                    MinSec(t).c_str(), MeanCiText(a.summary.time, 0).c_str(),
+                    Fmt(a.summary.collisions.mean, 1).c_str(),
                     seed.at(std::to_string(device) + env).c_str(), CompletionCells(a).c_str());
-      j["cells"].push_back({{"aid", c.label},
-                            {"environment", label},
-                            {"device", device},
-                            {"time", a.summary["time"]},
-                            {"hits", a.summary["collisions"]},
-                            {"reached_goal", a.summary["reached_goal"]},
-                            {"completion", a.summary["completion"]}});
+      j["cells"].push_back(
+          {{"aid", c.label},
+           {"environment", label},
+           {"device", device},
+           {"time", ToJson(a.summary.time)},
+           {"hits", ToJson(a.summary.collisions)},
+           {"reached_goal", a.summary.Completion(TrialOutcomeKind::kReachedGoal).p},
+           {"completion", a.summary.CompletionToJson()}});
     }
   // The seed compares the aids within each environment: smart walker (arms 0, 1) vs walker and
   // cane (arms 2, 3).
@@ -230,15 +230,15 @@ nlohmann::json Seed002(int walkers, Progress* p, std::string& out) {
       {"seed_reports",
        "time 176.5 s (cane) vs 164.4 s (cane + system), paired, p = 0.0015 (two-tailed)"},
       {"cane",
-       {{"time", cane.summary["time"]},
-        {"collisions", cane.summary["collisions"]},
-        {"falls", cane.summary["falls"]},
-        {"completion", cane.summary["completion"]}}},
+       {{"time", ToJson(cane.summary.time)},
+        {"collisions", ToJson(cane.summary.collisions)},
+        {"falls", ToJson(cane.summary.falls)},
+        {"completion", cane.summary.CompletionToJson()}}},
       {"cane_and_system",
-       {{"time", both.summary["time"]},
-        {"collisions", both.summary["collisions"]},
-        {"falls", both.summary["falls"]},
-        {"completion", both.summary["completion"]}}},
+       {{"time", ToJson(both.summary.time)},
+        {"collisions", ToJson(both.summary.collisions)},
+        {"falls", ToJson(both.summary.falls)},
+        {"completion", both.summary.CompletionToJson()}}},
       {"paired_time_difference_s", ToJson(diff)},
       {"completion_warning",
        CompletionWarning({{cane.c.label, cane.summary}, {both.c.label, both.summary}})}};
@@ -249,10 +249,10 @@ nlohmann::json Seed002(int walkers, Progress* p, std::string& out) {
   out += Printf("%-24s %-24s %-22s %-22s %s\n", "aid", "time s [95% CI]", "collisions/walker",
                 "falls/walker", "reached goal / turned back");
   for (const Arm* a : {&cane, &both})
-    out += Printf("%-24s %-24s %-22s %-22s %s\n", a->c.label.c_str(),
-                  MeanCiText(a->summary["time"], 1).c_str(),
-                  MeanCiText(a->summary["collisions"], 2).c_str(),
-                  MeanCiText(a->summary["falls"], 2).c_str(), CompletionCells(*a).c_str());
+    out +=
+        Printf("%-24s %-24s %-22s %-22s %s\n", a->c.label.c_str(),
+               MeanCiText(a->summary.time, 1).c_str(), MeanCiText(a->summary.collisions, 2).c_str(),
+               MeanCiText(a->summary.falls, 2).c_str(), CompletionCells(*a).c_str());
   out += Printf("paired (same walkers): system - cane time %+.1f s [%+.1f, %+.1f], paired t %s\n",
                 diff.mean, diff.lo, diff.hi, PValueText(ToJson(diff)["p"]).c_str());
   out += CompletionNotes({&cane, &both});
@@ -326,7 +326,7 @@ nlohmann::json Seed000(int walkers, Progress* p, std::string& out) {
     j["sides"][name] = {{"obstacles_met", met}, {"avoided", ToJson(w)}};
     if (lateral) j["sides"][name]["interval_meets_seed_range"] = inside;
   }
-  j["completion"] = a.summary["completion"];
+  j["completion"] = a.summary.CompletionToJson();
   out += CompletionNotes({&a});
   out +=
       "Seed 000: warnings were pseudo-signals given by the experimenters; ours come from its own "

@@ -104,13 +104,32 @@ nlohmann::json CompletionJson(const std::vector<TrialRecord>& records) {
   return TrialSummary::Of(records).CompletionToJson();
 }
 
+namespace {
+
+std::string ProportionText(double p, double lo, double hi) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.0f%% [%.0f, %.0f]", 100 * p, 100 * lo, 100 * hi);
+  return b;
+}
+
+std::string NotReachedLine(const std::string& outcome, const std::string& reason, int walkers) {
+  std::string label = outcome;
+  for (const auto& [key, text] : CompletionRows())
+    if (label == key) label = text;
+  return std::to_string(walkers) + " " + label + ": " + reason;
+}
+
+}  // namespace
+
+std::string ProportionText(const ProportionInterval& p) {
+  return ProportionText(R(p.p), R(p.lo), R(p.hi));
+}
+
 std::string ProportionText(const nlohmann::json& completion, const char* key) {
   if (!completion.is_object() || !completion.contains(key)) return "-";
   const auto& p = completion[key];
-  char b[64];
-  std::snprintf(b, sizeof b, "%.0f%% [%.0f, %.0f]", 100 * p["fraction"].get<double>(),
-                100 * p["ci95"][0].get<double>(), 100 * p["ci95"][1].get<double>());
-  return b;
+  return ProportionText(p["fraction"].get<double>(), p["ci95"][0].get<double>(),
+                        p["ci95"][1].get<double>());
 }
 
 std::string PValueText(const nlohmann::json& p) {
@@ -125,18 +144,18 @@ std::string PValueText(const nlohmann::json& p) {
 std::string CompletionWarning(const ArmSummaries& arms) {
   if (arms.size() < 2) return "";
   std::string differs;
-  for (const auto& [key, label] : CompletionRows()) {
+  for (size_t k = 0; k < CompletionRows().size(); ++k) {
+    // The fractions as results.json rounds them: the warning agrees with the file.
     double lo = 1, hi = 0;
     for (const auto& [name, s] : arms) {
-      if (!s.contains("completion")) return "";  // an old results.json: nothing to compare
-      const double f = s["completion"][key]["fraction"].get<double>();
+      const double f = R(s.completion[k].p);
       lo = std::min(lo, f), hi = std::max(hi, f);
     }
     if (hi - lo <= kCompletionTolerance + 1e-9) continue;
     differs += differs.empty() ? "" : "; ";
-    differs += std::string(label) + ":";
+    differs += std::string(CompletionRows()[k].second) + ":";
     for (const auto& [name, s] : arms)
-      differs += " " + name + " " + ProportionText(s["completion"], key);
+      differs += " " + name + " " + ProportionText(s.completion[k]);
   }
   if (differs.empty()) return "";
   return "warning: the arms differ in completion by more than " +
@@ -144,16 +163,19 @@ std::string CompletionWarning(const ArmSummaries& arms) {
          "); their other rows compare different walks";
 }
 
+std::vector<std::string> NotReachedLines(const TrialSummary& summary) {
+  std::vector<std::string> out;
+  for (const auto& n : summary.not_reached)
+    out.push_back(NotReachedLine(n.outcome, n.reason, n.walkers));
+  return out;
+}
+
 std::vector<std::string> NotReachedLines(const nlohmann::json& summary) {
   std::vector<std::string> out;
   if (!summary.contains("completion") || !summary["completion"].contains("not_reached")) return out;
-  for (const auto& r : summary["completion"]["not_reached"]) {
-    std::string label = r["outcome"].get<std::string>();
-    for (const auto& [key, text] : CompletionRows())
-      if (label == key) label = text;
-    out.push_back(std::to_string(r["walkers"].get<int>()) + " " + label + ": " +
-                  r["reason"].get<std::string>());
-  }
+  for (const auto& r : summary["completion"]["not_reached"])
+    out.push_back(NotReachedLine(r["outcome"].get<std::string>(), r["reason"].get<std::string>(),
+                                 r["walkers"].get<int>()));
   return out;
 }
 
@@ -262,6 +284,16 @@ std::vector<std::string> TrialSummary::FigureNames() {
       names.push_back(std::string(key) + "." + f);
   }
   return names;
+}
+
+TrialSummary TrialSummary::Rounded() const {
+  TrialSummary s = *this;
+  for (const Metric& m : Metrics()) {
+    MeanInterval& v = s.*m.summary;
+    v.mean = R(v.mean), v.lo = R(v.lo), v.hi = R(v.hi), v.sd = R(v.sd);
+  }
+  for (auto& p : s.completion) p.p = R(p.p), p.lo = R(p.lo), p.hi = R(p.hi);
+  return s;
 }
 
 nlohmann::json SummaryJson(const std::vector<TrialRecord>& records) {

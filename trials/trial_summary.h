@@ -67,6 +67,14 @@ struct TrialSummary {
   std::optional<double> Figure(const std::string& name) const;
   /// Every name Figure() knows, for messages.
   static std::vector<std::string> FigureNames();
+
+  /// The summary as results.json states it: every mean, sd, bound and fraction rounded as
+  /// ToJson() rounds it, so that tables printed from it show the file's digits.
+  TrialSummary Rounded() const;
+  /// The completion proportion of `outcome`.
+  const ProportionInterval& Completion(TrialOutcomeKind outcome) const {
+    return completion[int(outcome)];
+  }
 };
 
 /// TrialSummary::Of(records).ToJson().
@@ -81,15 +89,18 @@ nlohmann::json CompletionJson(const std::vector<TrialRecord>& records);
 /// The completion outcomes in the order the tables show them: {key, label}.
 const std::vector<std::pair<const char*, const char*>>& CompletionRows();
 
-/// "40% [17, 69]": a completion proportion of a summary with its Wilson interval, in percent.
-/// `completion` is a summary's "completion" object, `key` one of CompletionRows().
+/// "40% [17, 69]": a completion proportion with its Wilson interval, in percent (of the
+/// fraction and bounds rounded as results.json has them).
+std::string ProportionText(const ProportionInterval& p);
+/// The same of a summary's JSON "completion" object (documents that hold summaries as JSON,
+/// sim/encoding_comparison.cpp); `key` one of CompletionRows(), "-" where it is missing.
 std::string ProportionText(const nlohmann::json& completion, const char* key);
 
 /// "p = 0.012", "p < 0.001", or "" when `p` (a DifferenceTest's JSON p) is null.
 std::string PValueText(const nlohmann::json& p);
 
-/// Arms of a comparison: a label and its summary (SummaryJson).
-using ArmSummaries = std::vector<std::pair<std::string, nlohmann::json>>;
+/// Arms of a comparison: a label and its summary.
+using ArmSummaries = std::vector<std::pair<std::string, TrialSummary>>;
 
 /// The warning a comparison table prints when its arms did not complete alike, or "" when
 /// they did. Criterion: any completion outcome (reached goal, turned back, fell, timed out)
@@ -101,7 +112,10 @@ std::string CompletionWarning(const ArmSummaries& arms);
 constexpr double kCompletionTolerance = 0.10;
 
 /// "9 turned back: 8 blind side-steps without getting forward, last on ... (at stairs down)",
-/// one line per "not_reached" entry of a summary; none when every walker reached the goal.
+/// one line per not_reached entry of a summary; none when every walker reached the goal.
+std::vector<std::string> NotReachedLines(const TrialSummary& summary);
+/// The same of a summary as JSON (documents that hold summaries as JSON); none without a
+/// "completion" object.
 std::vector<std::string> NotReachedLines(const nlohmann::json& summary);
 
 /// One walker's line of trials.jsonl: walker, seed, profile, preferred speed, metrics, events

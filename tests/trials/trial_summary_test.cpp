@@ -36,12 +36,12 @@ TrialRecord Ended(TrialOutcomeKind k, const std::string& why = "") {
 }
 
 // `reached` of 10 walkers reached the goal, the others turned back at the stairs.
-nlohmann::json Arm(int reached) {
+TrialSummary Arm(int reached) {
   std::vector<TrialRecord> v;
   for (int i = 0; i < 10; ++i)
     v.push_back(i < reached ? Ended(TrialOutcomeKind::kReachedGoal)
                             : Ended(TrialOutcomeKind::kTurnedBack, "stairs"));
-  return SummaryJson(v);
+  return TrialSummary::Of(v);
 }
 
 TEST(TrialSummaryTest, TypedFiguresAreTheJsonOnesAndUnknownNamesAreNone) {
@@ -69,6 +69,13 @@ TEST(TrialSummaryTest, TypedFiguresAreTheJsonOnesAndUnknownNamesAreNone) {
   EXPECT_FALSE(s.Figure("collisions"));  // a metric needs its statistic
   // Every listed name resolves.
   for (const auto& name : TrialSummary::FigureNames()) EXPECT_TRUE(s.Figure(name)) << name;
+  // Rounded() holds the file's numbers exactly, and rounding them again changes nothing.
+  const TrialSummary r = s.Rounded();
+  EXPECT_EQ(r.walking_speed.hi, j["walking_speed"]["ci95"][1].get<double>());
+  EXPECT_EQ(r.collisions.sd, j["collisions"]["sd"].get<double>());
+  EXPECT_EQ(r.Completion(TrialOutcomeKind::kReachedGoal).lo,
+            j["completion"]["reached_goal"]["ci95"][0].get<double>());
+  EXPECT_EQ(r.ToJson(), j);
 }
 
 TEST(TrialSummaryTest, CompletionCountsEveryOutcomeWithItsWilsonInterval) {
@@ -110,6 +117,10 @@ TEST(TrialSummaryTest, CompletionCountsEveryOutcomeWithItsWilsonInterval) {
   EXPECT_TRUE(has("1 fell: stepped into an unwarned drop at y 24 m"));
   EXPECT_TRUE(has("1 timed out: standing at y 20 m at the time limit, last code perceived 'head'"));
   EXPECT_EQ(ProportionText(c, "reached_goal"), "42% [19, 68]");
+  // The typed summary reads the same lines and text.
+  const TrialSummary typed = TrialSummary::Of(v);
+  EXPECT_EQ(NotReachedLines(typed), lines);
+  EXPECT_EQ(ProportionText(typed.Completion(TrialOutcomeKind::kReachedGoal)), "42% [19, 68]");
   EXPECT_EQ(TrialJson(v[9])["outcome"], "fell");
   EXPECT_EQ(TrialJson(v[10])["outcome"], "timed_out");
 }
