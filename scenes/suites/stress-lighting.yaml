@@ -14,9 +14,9 @@ expect:
   # The device never makes walkers fall more than walking without it.
   - falls - baseline <= 0.5
 groups:
-  # Full sun: the sunlit patches fall on the left wall, the flight stays in the Kinect's pattern
-  # (accuracy 0.90, distance error 0.03 m); the stereo belt tells no stairs (accuracy is its
-  # barrier-free frames, 0.52).
+  # Full sun: the model's Kinect stair device still tells the rising flight (accuracy 0.90,
+  # distance error 0.03 m): on this scene 900 W/m^2 costs it little; the stereo belt tells no
+  # stairs (its accuracy is its barrier-free frames, 0.52).
   - name: sun-kinect
     scenarios: [assets/scenarios/stairs/bright.yaml]
     devices: [scenario, none]
