@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # README command 2: set up (installs what is missing, builds) and run every test with ctest.
-# ETASIM_TEST_ARGS passes extra ctest arguments (e.g. "-L slow" or "-LE slow").
+# ETASIM_TEST_ARGS passes extra ctest arguments (e.g. "-L slow" or "-LE slow"). Without it the
+# labels `soak` (2 000 trials, minutes) and `stress` (the stress suites, .ci/run runs them) are
+# left out: ETASIM_TEST_ARGS="-L soak" runs the soak test.
 # Then one line on the Slurm test (label `slurm`, issue 14), read back from ctest's JUnit
 # output: whether its one-node cluster started and the array test's result, or why not.
 set -euo pipefail
@@ -11,7 +13,7 @@ junit="$root/build/ctest-junit.xml"
 rm -f "$junit"
 rc=0
 # shellcheck disable=SC2086
-ctest --output-on-failure --output-junit "$junit" -j "$(nproc)" ${ETASIM_TEST_ARGS:-} || rc=$?
+ctest --output-on-failure --output-junit "$junit" -j "$(nproc)" ${ETASIM_TEST_ARGS--LE ^(soak|stress)$} || rc=$?
 START_TIMEOUT=${START_TIMEOUT:-60} python3 - "$junit" <<'PY' || true
 import os, sys, xml.etree.ElementTree as ET
 # tests/slurm/slurm_suite_test.sh prints "slurm-status: started | not-started: WHY |
