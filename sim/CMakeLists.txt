@@ -3,6 +3,10 @@ configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/sim/version.h
 
 add_library(etasim_sim STATIC
   bench_command.cpp
+  calibrate_command.cpp
+  calibrate_figures.cpp
+  calibrate_file.cpp
+  calibrate_fit.cpp
   detect_command.cpp
   detector_bench.cpp
   detection_overlay.cpp
@@ -14,6 +18,7 @@ add_library(etasim_sim STATIC
   html_text.cpp
   image_previews.cpp
   lighting_comparison.cpp
+  nelder_mead.cpp
   output_dir.cpp
   output_path.cpp
   pcd_export.cpp

@@ -11,6 +11,7 @@
 
 #include "scenes/input_error.h"
 #include "sim/bench_command.h"
+#include "sim/calibrate_command.h"
 #include "sim/detect_command.h"
 #include "sim/disparity_command.h"
 #include "sim/encodings_command.h"
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
   etasim::AddSceneCommand(app);
   etasim::AddReproduceCommand(app);
   etasim::AddTrialCommand(app);
+  etasim::AddCalibrateCommand(app);
   etasim::AddEncodingsCommand(app);
   etasim::AddBenchCommand(app);
   etasim::AddSuiteCommand(app);

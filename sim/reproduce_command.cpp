@@ -13,6 +13,7 @@
 #include "detectors/evaluation.h"
 #include "scenes/asset_paths.h"
 #include "scenes/run_limits.h"
+#include "sim/calibrate_file.h"
 #include "sim/cli_checks.h"
 #include "sim/lighting_comparison.h"
 #include "sim/output_dir.h"
@@ -170,6 +171,7 @@ void AddReproduceCommand(CLI::App& app) {
 
   struct TrialsArgs {
     TrialReplicationOptions o;
+    std::string calibration;
     int jobs = 0;
     std::string json;
     bool quiet = false;
@@ -183,9 +185,14 @@ void AddReproduceCommand(CLI::App& app) {
   tr->add_option("--only", targs->o.only, "Run only these experiments: seed003, seed004, seed002");
   tr->add_option("--jobs,-j", targs->jobs, "Threads (results do not depend on it)")
       ->check(FiniteRange(1, 1024));
+  tr->add_option("--calibration", targs->calibration,
+                 "calibration.yaml of `etasim calibrate`: its fitted free parameters over the "
+                 "profiles' values");
   tr->add_option("--json", targs->json, "Also write the tables as JSON to this file");
   tr->add_flag("--quiet,-q", targs->quiet, "No progress output");
   tr->callback([targs] {
+    if (!targs->calibration.empty())
+      targs->o.calibration = LoadCalibration(targs->calibration).values;
     targs->o.Validate();
     std::optional<OutputFile> json;  // checked before the run, not after it
     if (!targs->json.empty()) json.emplace(targs->json, "--json");

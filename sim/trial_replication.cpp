@@ -8,8 +8,10 @@
 #include "scenes/input_error.h"
 #include "scenes/scenario_loader.h"
 #include "scenes/semantic_class.h"
+#include "sim/calibrate_figures.h"
 #include "sim/html_text.h"
 #include "sim/trial_runner.h"
+#include "trials/free_parameters.h"
 #include "trials/trial_summary.h"
 
 namespace etasim {
@@ -17,6 +19,7 @@ namespace {
 
 // One arm of an experiment: a scenario walked by one kind of person with or without the device.
 struct Condition {
+  std::string id;  ///< ReplicationArmIds(): names the arm in the JSON's "arms" and in figures
   std::string label;
   std::string scenario;  ///< relative to assets/
   std::string profile;
@@ -41,19 +44,70 @@ bool IsObstacleHit(const TrialEvent& e) {
          w != "stairs";
 }
 
-Arm Run(const Condition& c, int walkers, Progress* progress) {
+// Every arm that `reproduce trials` runs, once: the experiments below and `etasim calibrate`
+// (sim/calibrate_fit.h) look them up by id, so both run the same trials.
+const std::vector<Condition>& Conditions() {
+  static const std::vector<Condition> c = [] {
+    std::vector<Condition> v;
+    for (int n : {0, 2, 5}) {
+      const std::string file = "scenarios/seed003_path/obstacles_" + std::to_string(n) + ".yaml";
+      v.push_back({"seed003_cane_" + std::to_string(n), "white cane (vi_cane_only)", file,
+                   "vi_cane_only", false, true, ""});
+      v.push_back({"seed003_belt_" + std::to_string(n), "belt + cane (seed003_belt)", file,
+                   "trained_vi_user", true, true, "seed003_belt"});
+    }
+    // Seed 004's subjects pushed a rollator; the smart walker replaced the cane.
+    for (const char* env : {"empty", "obstacles"}) {
+      const std::string file = std::string("scenarios/seed004_table2/hallway_") + env + ".yaml";
+      v.push_back({std::string("seed004_smart_") + env, "Smart Walker (seed004_walker)", file,
+                   "blindfolded_walker_user", true, false, "seed004_walker"});
+      v.push_back({std::string("seed004_cane_") + env, "Walker/Cane", file,
+                   "blindfolded_walker_user", false, true, "seed004_walker"});
+    }
+    const std::string s002 = "scenarios/seed002_path/stairs_and_obstacles.yaml";
+    v.push_back({"seed002_cane", "cane", s002, "blindfolded_sighted", false, true, ""});
+    v.push_back({"seed002_system", "cane + system (seed002_voice)", s002, "blindfolded_sighted",
+                 true, true, "seed002_voice"});
+    // The seed's subjects: blindfolded, trained 30 min with the display, no cane mentioned.
+    v.push_back({"seed000_tongue", "tongue (seed000_tongue), no cane",
+                 "scenarios/seed000_avoidance/corridor.yaml", "blindfolded_sighted", true, false,
+                 "seed000_tongue"});
+    return v;
+  }();
+  return c;
+}
+
+const Condition& ConditionById(const std::string& id) {
+  for (const auto& c : Conditions())
+    if (c.id == id) return c;
+  std::vector<std::string> ids;
+  for (const auto& c : Conditions()) ids.push_back(c.id);
+  ThrowInputError("reproduce trials", 0, id, "is not an arm (allowed: " + JoinNames(ids) + ")");
+}
+
+// The run's options and the summaries of the arms it has run (the JSON's "arms").
+struct Replication {
+  const TrialReplicationOptions& o;
+  Progress* progress;
+  nlohmann::json arms = nlohmann::json::object();
+};
+
+Arm Run(const std::string& id, Replication& x) {
   Arm a;
-  a.c = c;
+  const Condition& c = a.c = ConditionById(id);
   TrialOverrides ov;
-  ov.walkers = walkers;
+  ov.walkers = x.o.walkers;
   ov.profile = c.profile;
   ov.no_device = !c.device;
   ov.no_cane = !c.cane;
   if (c.device && !c.device_preset.empty()) ov.device = c.device_preset;
   a.plan = MakeTrialPlan(LoadScenario(AssetPath(c.scenario)), ov);
-  const auto outcomes = RunTrials(a.plan, progress);
+  // The calibration's free parameters (trials/free_parameters.h) over the profile's own.
+  ApplyProfileValues(x.o.calibration, &a.plan.setup.profile, "--calibration");
+  const auto outcomes = RunTrials(a.plan, x.progress);
   for (const auto& o : outcomes) a.records.push_back(o.record);
   a.summary = SummaryJson(a.records);
+  x.arms[id] = a.summary;
   return a;
 }
 
@@ -111,7 +165,8 @@ std::string MinSec(double s) {
   return Printf("%d:%02d", t / 60, t % 60);
 }
 
-nlohmann::json Seed003(int walkers, Progress* p, std::string& out) {
+nlohmann::json Seed003(Replication& x, std::string& out) {
+  const int walkers = x.o.walkers;
   nlohmann::json j = {
       {"title", "seed 003 section V: 30 m path, 0 / 2 / 5 obstacles"},
       {"seed_reports",
@@ -122,13 +177,10 @@ nlohmann::json Seed003(int walkers, Progress* p, std::string& out) {
   out += Printf("%-10s %-30s %-22s %-12s %-22s %s\n", "obstacles", "aid", "speed m/s [95% CI]",
                 "avoided", "collisions/walker", "reached goal / turned back");
   for (int n : {0, 2, 5}) {
-    const std::string file = "scenarios/seed003_path/obstacles_" + std::to_string(n) + ".yaml";
     std::vector<Arm> arms;
-    for (const auto& c :
-         {Condition{"white cane (vi_cane_only)", file, "vi_cane_only", false, true, ""},
-          Condition{"belt + cane (seed003_belt)", file, "trained_vi_user", true, true,
-                    "seed003_belt"}}) {
-      const Arm& a = arms.emplace_back(Run(c, walkers, p));
+    for (const char* kind : {"seed003_cane_", "seed003_belt_"}) {
+      const Arm& a = arms.emplace_back(Run(kind + std::to_string(n), x));
+      const Condition& c = a.c;
       const double av = AvoidanceRate(a);
       out += Printf("%-10d %-30s %-22s %-12s %-22s %s\n", n, c.label.c_str(),
                     MeanCiText(a.summary["walking_speed"], 2).c_str(),
@@ -162,7 +214,8 @@ nlohmann::json Seed003(int walkers, Progress* p, std::string& out) {
   return j;
 }
 
-nlohmann::json Seed004(int walkers, Progress* p, std::string& out) {
+nlohmann::json Seed004(Replication& x, std::string& out) {
+  const int walkers = x.o.walkers;
   nlohmann::json j = {{"title", "seed 004 Table II: hallway, smart walker vs walker and cane"},
                       {"seed_reports",
                        {{"smart_walker_empty", "2:47, 5 hits"},
@@ -173,7 +226,7 @@ nlohmann::json Seed004(int walkers, Progress* p, std::string& out) {
          std::to_string(walkers) + " per cell\n";
   out += Printf("%-34s %-20s %-10s %-22s %-10s %-14s %s\n", "aid", "environment", "avg time",
                 "time s [95% CI]", "avg hits", "seed 004", "reached goal / turned back");
-  const std::pair<const char*, const char*> envs[] = {{"empty", "Empty Hallway"},
+  const std::pair<std::string, const char*> envs[] = {{"empty", "Empty Hallway"},
                                                       {"obstacles", "Hallway w/ Obstacles"}};
   const std::map<std::string, std::string> seed = {{"1empty", "2:47, 5"},
                                                    {"1obstacles", "3:37, 2"},
@@ -182,15 +235,8 @@ nlohmann::json Seed004(int walkers, Progress* p, std::string& out) {
   std::vector<Arm> arms;  // device and environment in the printed order
   for (bool device : {true, false})
     for (const auto& [env, label] : envs) {
-      const std::string file = std::string("scenarios/seed004_table2/hallway_") + env + ".yaml";
-      // Seed 004's subjects pushed a rollator; the smart walker replaced the cane.
-      const Condition c{device ? "Smart Walker (seed004_walker)" : "Walker/Cane",
-                        file,
-                        "blindfolded_walker_user",
-                        device,
-                        !device,
-                        "seed004_walker"};
-      const Arm& a = arms.emplace_back(Run(c, walkers, p));
+      const Arm& a = arms.emplace_back(Run((device ? "seed004_smart_" : "seed004_cane_") + env, x));
+      const Condition& c = a.c;
       const double t = a.summary["time"]["mean"].get<double>();
       out += Printf("%-34s %-20s %-10s %-22s %-10s %-14s %s\n", c.label.c_str(), label,
                     MinSec(t).c_str(), MeanCiText(a.summary["time"], 0).c_str(),
@@ -214,12 +260,10 @@ nlohmann::json Seed004(int walkers, Progress* p, std::string& out) {
   return j;
 }
 
-nlohmann::json Seed002(int walkers, Progress* p, std::string& out) {
-  const std::string file = "scenarios/seed002_path/stairs_and_obstacles.yaml";
-  const Arm cane = Run({"cane", file, "blindfolded_sighted", false, true, ""}, walkers, p);
-  const Arm both = Run(
-      {"cane + system (seed002_voice)", file, "blindfolded_sighted", true, true, "seed002_voice"},
-      walkers, p);
+nlohmann::json Seed002(Replication& x, std::string& out) {
+  const int walkers = x.o.walkers;
+  const Arm cane = Run("seed002_cane", x);
+  const Arm both = Run("seed002_system", x);
   // The same walkers with both aids: the paired t test the seed used.
   const DifferenceTest diff =
       PairedT(MetricValues(cane, &TrialMetrics::time), MetricValues(both, &TrialMetrics::time));
@@ -280,12 +324,9 @@ std::vector<int> ObstacleInstanceIds(const Scenario& s, const Scene& scene) {
   return ids;
 }
 
-nlohmann::json Seed000(int walkers, Progress* p, std::string& out) {
-  const std::string file = "scenarios/seed000_avoidance/corridor.yaml";
-  // The seed's subjects: blindfolded, trained 30 min with the display, no cane mentioned.
-  const Arm a = Run({"tongue (seed000_tongue), no cane", file, "blindfolded_sighted", true, false,
-                     "seed000_tongue"},
-                    walkers, p);
+nlohmann::json Seed000(Replication& x, std::string& out) {
+  const int walkers = x.o.walkers;
+  const Arm a = Run("seed000_tongue", x);
   const Scenario& s = a.plan.scenario;
   const double line_x = s.walker.start[0];
   std::map<std::string, std::vector<int>> side;  // side -> obstacle indices
@@ -303,8 +344,7 @@ nlohmann::json Seed000(int walkers, Progress* p, std::string& out) {
       "\nSeed 000 section 4.6 (predicted, held out): blindfolded walkers with the tongue "
       "display, " +
       std::to_string(walkers) + " walkers, " + std::to_string(s.obstacles.size()) + " obstacles\n";
-  out += Printf("%-8s %-10s %-22s %-24s %s\n", "side", "met", "avoided [Wilson 95%]", "seed 000",
-                "inside the seed's range");
+  out += Printf("%-8s %-10s %-22s %s\n", "side", "met", "avoided [Wilson 95%]", "seed 000");
   for (const char* name : {"front", "left", "right"}) {
     int met = 0, avoided = 0;
     for (const auto& r : a.records) {
@@ -319,10 +359,10 @@ nlohmann::json Seed000(int walkers, Progress* p, std::string& out) {
     const ProportionInterval w = Wilson95(avoided, met);
     const bool lateral = std::string(name) != "front";
     // The seed's range for the sides; for the front it gives no number ("really high").
-    const bool inside = lateral && w.hi >= 0.45 && w.lo <= 0.62;
-    out += Printf("%-8s %-10d %-22s %-24s %s\n", name, met,
+    const bool inside = lateral && IntervalsMeet(w.lo, w.hi, 0.45, 0.62);
+    out += Printf("%-8s %-10d %-22s %s\n", name, met,
                   Printf("%.0f%% [%.0f, %.0f]", 100 * w.p, 100 * w.lo, 100 * w.hi).c_str(),
-                  lateral ? "45-62%" : "\"really high\"", lateral ? (inside ? "yes" : "no") : "-");
+                  lateral ? "45-62%" : "\"really high\"");
     j["sides"][name] = {{"obstacles_met", met}, {"avoided", ToJson(w)}};
     if (lateral) j["sides"][name]["interval_meets_seed_range"] = inside;
   }
@@ -346,6 +386,23 @@ void TrialReplicationOptions::Validate() const {
   for (const auto& o : only)
     if (std::find(ids.begin(), ids.end(), o) == ids.end())
       ThrowInputError("--only", 0, o, "allowed: " + JoinNames(ids));
+  CheckProfileValues(calibration, "--calibration");
+}
+
+std::vector<std::string> ReplicationArmIds() {
+  std::vector<std::string> ids;
+  for (const auto& c : Conditions()) ids.push_back(c.id);
+  return ids;
+}
+
+bool ReplicationArmWearsDevice(const std::string& id) {
+  return ConditionById(id).device;
+}
+
+nlohmann::json RunReplicationArm(const std::string& id, const TrialReplicationOptions& o,
+                                 Progress* progress) {
+  Replication x{o, progress};
+  return Run(id, x).summary;
 }
 
 int TrialReplicationOptions::TotalWalkers() const {
@@ -364,10 +421,23 @@ nlohmann::json ReplicateTrials(const TrialReplicationOptions& o, Progress* progr
   };
   std::string out;
   nlohmann::json j = {{"walkers_per_condition", o.walkers}};
-  if (on("seed003")) j["seed003"] = Seed003(o.walkers, progress, out);
-  if (on("seed004")) j["seed004"] = Seed004(o.walkers, progress, out);
-  if (on("seed002")) j["seed002"] = Seed002(o.walkers, progress, out);
-  if (on("seed000")) j["seed000"] = Seed000(o.walkers, progress, out);
+  if (!o.calibration.empty()) j["calibration"] = o.calibration;
+  Replication x{o, progress};
+  using Experiment = nlohmann::json (*)(Replication&, std::string&);
+  const std::pair<const char*, Experiment> experiments[] = {
+      {"seed003", Seed003}, {"seed004", Seed004}, {"seed002", Seed002}, {"seed000", Seed000}};
+  for (const auto& [id, run] : experiments) {
+    if (!on(id)) continue;
+    j[id] = run(x, out);
+    j["arms"] = x.arms;
+    // The seed's figures next to the predictions, with the set's role (fit or held out) and
+    // whether each figure falls inside the prediction's interval (sim/calibrate_figures.h).
+    for (const auto& set : FigureSets())
+      if (set.experiment == id) {
+        out += FiguresText(j, set.id);
+        j["figures"][set.id] = FiguresJson(j, set.id);
+      }
+  }
   if (text) *text = out;
   return j;
 }

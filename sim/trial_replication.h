@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "trials/free_parameters.h"
+
 namespace etasim {
 
 class Progress;
@@ -18,15 +20,28 @@ struct TrialReplicationOptions {
   int walkers = 10;  ///< per condition
   std::vector<std::string>
       only;               ///< experiment ids to run (ExperimentIds()); empty = all
+  /// Free parameter values laid over the profiles (`--calibration FILE`, sim/calibrate_file.h;
+  /// `etasim calibrate` while it fits); empty = the profiles' own values.
+  ProfileValues calibration;
   void Validate() const;  ///< InputError naming the bad value
   static std::vector<std::string> ExperimentIds();
   /// Walker trials the options will run (for a progress bar).
   int TotalWalkers() const;
 };
 
+/// The arms the experiments run ("seed003_cane_0", "seed004_smart_empty", ...): the keys of the
+/// JSON's "arms" (each arm's SummaryJson) and of the figures (sim/calibrate_figures.h).
+std::vector<std::string> ReplicationArmIds();
+bool ReplicationArmWearsDevice(const std::string& id);  ///< InputError for an unknown id
+/// Runs one arm as ReplicateTrials does (its walkers, options' walkers and calibration): its
+/// SummaryJson.
+nlohmann::json RunReplicationArm(const std::string& id, const TrialReplicationOptions& options,
+                                 Progress* progress);
+
 /// Runs the experiments; the JSON holds, per experiment, every condition's summary, the
 /// derived figures the seed reports (avoidance rate, time in m:ss, paired differences) and the
-/// seed's own numbers. `text` receives the tables as printed.
+/// seed's own numbers; "arms" every arm's summary by id; "figures" each figure set's paper
+/// figures against the predictions (FiguresJson). `text` receives the tables as printed.
 nlohmann::json ReplicateTrials(const TrialReplicationOptions& options, Progress* progress,
                                std::string* text);
 
