@@ -44,7 +44,8 @@ struct WalkerProfile {
   /** 1 = trained (seed 000: 30 min training), > 1 multiplies misreadings (novice). */
   double error_scale = 1.0;
   /** The walking-speed law (trials/speed_law.h): m/s^2 of a comfortable deceleration to a
-      stop, and m known clear ahead without any aid (a hand held out in front). */
+      stop, and m known clear ahead without any aid (a hand held out in front).
+      comfortable_decel is a free parameter (fitted: trials/free_parameters.h). */
   double comfortable_decel = 0.4;
   double unaided_clear = 0.5;
   /** Response rules. */
@@ -56,7 +57,8 @@ struct WalkerProfile {
       mean-reverting random walk of the lateral position error (m/sqrt(s), its stationary sd is
       veer * sqrt(veer_time / 2)). Blind and blindfolded walkers veer off a straight line
       (Guth & LaDuke 1994; Kallie, Schrater & Legge 2007); a wall felt with the cane or the
-      body resets the error. 0 = keeps the line (the default). */
+      body resets the error. 0 = keeps the line (the default). veer is a free parameter
+      (fitted: trials/free_parameters.h); every other key is sourced or an assumption. */
   double veer = 0.0;
   double veer_time = 10.0;  ///< s, the correlation time of that drift
   /** Perception under load and trust in the device: the profile's `perception_load:` and

@@ -192,7 +192,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadNumber{"reproduce detection --frames nan --json OUT",
                   "--frames: 'nan' is not a finite number"},
         BadNumber{"reproduce trials --walkers -inf --json OUT",
-                  "--walkers: '-inf' is not a finite number"}));
+                  "--walkers: '-inf' is not a finite number"},
+        BadNumber{"calibrate --walkers nan --out OUT", "--walkers: 'nan' is not a finite number"}));
 
 // Scenario files that YAML::Load read silently (a duplicate key, a start far outside any world)
 // stop the run with one line naming the file and line.
