@@ -11,6 +11,7 @@
 
 #include "scenes/input_error.h"
 #include "sim/cli/bench_command.h"
+#include "sim/cli/calibrate_command.h"
 #include "sim/cli/detect_command.h"
 #include "sim/cli/disparity_command.h"
 #include "sim/cli/encodings_command.h"
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
   etasim::AddSceneCommand(app);
   etasim::AddReproduceCommand(app);
   etasim::AddTrialCommand(app);
+  etasim::AddCalibrateCommand(app);
   etasim::AddEncodingsCommand(app);
   etasim::AddBenchCommand(app);
   etasim::AddSuiteCommand(app);

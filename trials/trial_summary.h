@@ -93,7 +93,7 @@ const std::vector<std::pair<const char*, const char*>>& CompletionRows();
 /// fraction and bounds rounded as results.json has them).
 std::string ProportionText(const ProportionInterval& p);
 /// The same of a summary's JSON "completion" object (documents that hold summaries as JSON,
-/// sim/encoding_comparison.cpp); `key` one of CompletionRows(), "-" where it is missing.
+/// sim/study/encoding_comparison.cpp); `key` one of CompletionRows(), "-" where it is missing.
 std::string ProportionText(const nlohmann::json& completion, const char* key);
 
 /// "p = 0.012", "p < 0.001", or "" when `p` (a DifferenceTest's JSON p) is null.
