@@ -11,13 +11,13 @@
 namespace etasim {
 namespace {
 
-constexpr double kAccel = 0.7;      // m/s^2 speeding up (a comfortable gait start)
-constexpr double kDecel = 2.0;      // m/s^2 stopping (a deliberate stop in ~2 steps)
-constexpr double kTurnRate = 1.2;   // rad/s
-constexpr double kSideSpeed = 0.35; // m/s sliding sideways round an obstacle (short side steps)
-constexpr double kLookAhead = 1.0;  // m: the walker steers towards its line this far ahead
+constexpr double kAccel = 0.7;       // m/s^2 speeding up (a comfortable gait start)
+constexpr double kDecel = 2.0;       // m/s^2 stopping (a deliberate stop in ~2 steps)
+constexpr double kTurnRate = 1.2;    // rad/s
+constexpr double kSideSpeed = 0.35;  // m/s sliding sideways round an obstacle (short side steps)
+constexpr double kLookAhead = 1.0;   // m: the walker steers towards its line this far ahead
 constexpr double kGoalRadius = 0.4;
-constexpr int kGiveUpScans = 3;        // explorations finding no way round before turning back
+constexpr int kGiveUpScans = 3;       // explorations finding no way round before turning back
 constexpr int kGiveUpBlindStops = 8;  // device-only stops without getting forward
 
 // Where an obstacle is, from a percept: its distance if told, else the middle of its level
@@ -25,17 +25,26 @@ constexpr int kGiveUpBlindStops = 8;  // device-only stops without getting forwa
 double DistanceOf(const Percept& p) {
   if (p.knows_distance && p.meaning.distance > 0) return p.meaning.distance;
   switch (p.meaning.level) {
-    case Warning::Level::kNear: return 0.8;
-    case Warning::Level::kMedium: return 1.5;
-    default: return 3.0;
+    case Warning::Level::kNear:
+      return 0.8;
+    case Warning::Level::kMedium:
+      return 1.5;
+    default:
+      return 3.0;
   }
 }
 
 }  // namespace
 
-WalkerAgent::WalkerAgent(const WalkerProfile& individual, const Scene& scene, const Eigen::Vector2d& start,
-                         const Eigen::Vector2d& goal, uint64_t seed, const BodyProbe* probe)
-    : w_(individual), scene_(scene), probe_(probe), p_(start), start_(start), goal_(goal),
+WalkerAgent::WalkerAgent(const WalkerProfile& individual, const Scene& scene,
+                         const Eigen::Vector2d& start, const Eigen::Vector2d& goal, uint64_t seed,
+                         const BodyProbe* probe)
+    : w_(individual),
+      scene_(scene),
+      probe_(probe),
+      p_(start),
+      start_(start),
+      goal_(goal),
       rng_(seed, HashString("walker"), 0) {
   const Eigen::Vector2d d = goal - start;
   heading_ = std::atan2(-d.x(), d.y());
@@ -50,7 +59,9 @@ Eigen::Isometry3d WalkerAgent::X_WB() const {
   return X;
 }
 
-double WalkerAgent::stride_hz() const { return v_ > 0.05 ? v_ / StrideLength(v_, w_.height) : 0.0; }
+double WalkerAgent::stride_hz() const {
+  return v_ > 0.05 ? v_ / StrideLength(v_, w_.height) : 0.0;
+}
 
 double WalkerAgent::HalfWidth() const {
   const double half_body = std::max(w_.body_radius, w_.frame_width / 2);  // a rollator is wider
@@ -59,11 +70,14 @@ double WalkerAgent::HalfWidth() const {
 
 int WalkerAgent::FreeSide() {
   if (avoid_side_ != 0) return avoid_side_;  // already going round on that side: keep it
-  if (scene_.corridor_width > 0 && std::abs(p_.x()) > 0.25 * HalfWidth()) return p_.x() > 0 ? -1 : 1;
+  // Where the walker believes to be: a veering walker without a cane at the wall does not know.
+  const double x = p_.x() + lat_err_;
+  if (scene_.corridor_width > 0 && std::abs(x) > 0.25 * HalfWidth()) return x > 0 ? -1 : 1;
   return rng_.Uniform(coins_++, 2) < 0.5 ? -1 : 1;  // nothing tells which side is free
 }
 
-void WalkerAgent::Avoid(int side, double obstacle_y, How how, double max_height, bool sidestep_now, bool moving) {
+void WalkerAgent::Avoid(int side, double obstacle_y, How how, double max_height, bool sidestep_now,
+                        bool moving) {
   // A new stop (not one while already standing, not for a person who will pass) counts
   // towards turning back unless the walker got forward since the first.
   const bool counts = sidestep_now && !busy_ && !moving;
@@ -80,23 +94,29 @@ void WalkerAgent::Avoid(int side, double obstacle_y, How how, double max_height,
     explored = true;
     // The device said "in front, near" but the cane finds the way clear: the thing is higher
     // than the cane reaches, so step aside anyway.
-    if (how == How::kVerify && opening && std::abs(*opening - p_.x()) < 0.05) opening.reset(), explored = false;
+    if (how == How::kVerify && opening && std::abs(*opening - p_.x()) < 0.05)
+      opening.reset(), explored = false;
   }
   if (explored && !opening) {
     if (counts) ++futile_scans_;  // no way round within reach
   } else if (opening) {
-    lateral_target_ = *opening;
+    // The gap is felt where it is, relative to the body: the walker steers by belief.
+    lateral_target_ = *opening + lat_err_;
     if (std::abs(*opening - p_.x()) > 0.05) avoid_side_ = *opening > p_.x() ? 1 : -1;
   } else {
     if (counts) ++blind_stops_;
     const bool continuing = avoid_side_ == side && p_.y() < avoid_until_y_;
-    const double base = continuing ? lateral_target_ : p_.x();
+    // A blind step of `sidestep` from where the walker believes to be: lateral_target_ is a
+    // believed position (Step steers and side-steps by belief), so a veered walker steps the
+    // full step instead of none.
+    const double base = continuing ? lateral_target_ : p_.x() + lat_err_;
     const double limit = HalfWidth() - 0.1;  // not brushing the wall
-    lateral_target_ = std::clamp(base + side * w_.sidestep * (continuing ? 0.5 : 1.0), -limit, limit);
+    lateral_target_ =
+        std::clamp(base + side * w_.sidestep * (continuing ? 0.5 : 1.0), -limit, limit);
     avoid_side_ = side;
   }
   avoid_until_y_ = std::max(avoid_until_y_, obstacle_y + 0.8);
-  sidestep_ = sidestep_ || (sidestep_now && std::abs(lateral_target_ - p_.x()) > 0.05);
+  sidestep_ = sidestep_ || (sidestep_now && std::abs(lateral_target_ - (p_.x() + lat_err_)) > 0.05);
   if (!turned_back_ && (futile_scans_ >= kGiveUpScans || blind_stops_ >= kGiveUpBlindStops)) {
     turned_back_ = true;
     turn_back_reason_ = TurnBackReason();
@@ -178,7 +198,10 @@ void WalkerAgent::Perceive(const Percept& pc) {
     case Warning::Class::kBlocked:
       if (d <= 1.5) {
         stop_for(w_.scan_time);
-        Avoid(away ? away : FreeSide(), obstacle_y, !device ? How::kExplore : w_.cane ? How::kVerify : How::kBlind,
+        Avoid(away ? away : FreeSide(), obstacle_y,
+              !device   ? How::kExplore
+              : w_.cane ? How::kVerify
+                        : How::kBlind,
               device ? w_.cane_height : 2.5, true, false);
       }
       return;
@@ -193,15 +216,18 @@ void WalkerAgent::Perceive(const Percept& pc) {
       return;
     case Percept::Source::kTouch:
       // A wall met while veering: now the walker knows where they are, and walks on along it.
-      if (pc.instance && pc.instance < scene_.instances.size() && scene_.instances[pc.instance].cls == SemanticClass::kWall) {
-        lat_err_ = 0;
+      if (pc.instance && pc.instance < scene_.instances.size() &&
+          scene_.instances[pc.instance].cls == SemanticClass::kWall) {
+        // The frame against the wall also lines the walker up with it.
+        lat_err_ = 0, heading_err_ = 0;
         stop_for(0.5);
         return;
       }
       // Bumped into it. A person moves on: step aside and let them pass; a thing: feel round it.
       stop_for(1.0);
       if (pc.instance) known_[pc.instance] = obstacle_y + 1.0;
-      Avoid(away ? away : FreeSide(), obstacle_y, m.cls == Warning::Class::kMoving ? How::kBlind : How::kExplore, 2.5, true,
+      Avoid(away ? away : FreeSide(), obstacle_y,
+            m.cls == Warning::Class::kMoving ? How::kBlind : How::kExplore, 2.5, true,
             m.cls == Warning::Class::kMoving);
       return;
     case Percept::Source::kCane:
@@ -212,8 +238,9 @@ void WalkerAgent::Perceive(const Percept& pc) {
       if (auto k = known_.find(pc.instance); k != known_.end() && p_.y() < k->second) return;
       if (pc.instance) known_[pc.instance] = obstacle_y + 1.0;
       stop_for(w_.scan_time);
-      Avoid(away ? away : FreeSide(), obstacle_y, m.cls == Warning::Class::kMoving ? How::kBlind : How::kExplore,
-            w_.cane_height, true, m.cls == Warning::Class::kMoving);
+      Avoid(away ? away : FreeSide(), obstacle_y,
+            m.cls == Warning::Class::kMoving ? How::kBlind : How::kExplore, w_.cane_height, true,
+            m.cls == Warning::Class::kMoving);
       return;
     case Percept::Source::kDevice:
       break;
@@ -225,11 +252,13 @@ void WalkerAgent::Perceive(const Percept& pc) {
   const int side = away ? away : FreeSide();
   // Already off the line on the side away from it: stay off until past it.
   if (away != 0 && away == avoid_side_) avoid_until_y_ = std::max(avoid_until_y_, obstacle_y + 0.8);
-  if (m.head_height || (front && (m.level == Warning::Level::kNear || (pc.knows_distance && d < 1.0)))) {
+  if (m.head_height ||
+      (front && (m.level == Warning::Level::kNear || (pc.knows_distance && d < 1.0)))) {
     if (t >= stop_until_) stop_for(w_.scan_time);
     // Trust the device, check with the cane where there is one.
-    Avoid(side, obstacle_y, w_.cane && m.cls != Warning::Class::kMoving ? How::kVerify : How::kBlind, w_.cane_height, true,
-          m.cls == Warning::Class::kMoving);
+    Avoid(side, obstacle_y,
+          w_.cane && m.cls != Warning::Class::kMoving ? How::kVerify : How::kBlind, w_.cane_height,
+          true, m.cls == Warning::Class::kMoving);
   } else if (m.level != Warning::Level::kFar || (pc.knows_distance && d < 2.0)) {
     if (front || m.cls == Warning::Class::kMoving)
       Avoid(side, obstacle_y, How::kBlind, 0, false, false);
@@ -254,19 +283,32 @@ void WalkerAgent::Step(double t, double dt, std::vector<TrialEvent>& events) {
   if (w_.veer > 0 && !w_.sighted) {
     // Veering: the believed lateral position drifts (Ornstein-Uhlenbeck) while walking; a side
     // wall within the cane's sweep (+-40 deg at cane_reach) shows where the walker is.
-    if (v_ > 0.05) lat_err_ += -lat_err_ / w_.veer_time * dt + w_.veer * std::sqrt(dt) * rng_.Gaussian(steps_, 3);
+    // The drift comes from an undetected error of the walking direction (Kallie, Schrater &
+    // Legge 2007: variable and consistent errors of step direction), itself a slow
+    // Ornstein-Uhlenbeck process: the path curves smoothly, as a pushed rollator does. (A
+    // random walk of the lateral position itself, the earlier model, turned the heading by
+    // 10-25 deg every few seconds: seed 004's walker Kinect then saw the hallway's walls cross
+    // its +-0.4 m pass-through ahead, true warnings of a heading the people did not have.)
+    if (v_ > 0.05) {
+      heading_err_ += -heading_err_ / w_.veer_time * dt + VeerHeadingSd(w_) *
+                                                              std::sqrt(2 * dt / w_.veer_time) *
+                                                              rng_.Gaussian(steps_, 3);
+      lat_err_ += v_ * std::sin(heading_err_) * dt;  // the walker does not feel the drift
+    }
     constexpr double kSweepHalfAngle = 0.7;  // rad
     if (w_.cane && scene_.corridor_width > 0 &&
         scene_.corridor_width / 2 - std::abs(p_.x()) < w_.cane_reach * std::sin(kSweepHalfAngle))
       lat_err_ = 0;
   }
-  if (avoid_side_ != 0 && p_.y() > avoid_until_y_) lateral_target_ = goal_.x(), avoid_side_ = 0, sidestep_ = false;
+  if (avoid_side_ != 0 && p_.y() > avoid_until_y_)
+    lateral_target_ = goal_.x(), avoid_side_ = 0, sidestep_ = false;
   double v_want = std::min(w_.preferred_speed, LawSpeed(t));
   if (stairs_known_) v_want = std::min(v_want, w_.stairs_speed);
   const bool stopping = t < stop_until_;
   if (stopping || sidestep_) v_want = 0;
   if (stopping) {
-    if (mode_ != Mode::kStopped && v_ > 0.05) events.push_back({t, TrialEvent::Type::kStop, p_.x(), p_.y(), 0, ""});
+    if (mode_ != Mode::kStopped && v_ > 0.05)
+      events.push_back({t, TrialEvent::Type::kStop, p_.x(), p_.y(), 0, ""});
     mode_ = Mode::kStopped;
   } else {
     mode_ = sidestep_ ? Mode::kSidestepping : Mode::kWalking;
@@ -285,7 +327,8 @@ void WalkerAgent::Step(double t, double dt, std::vector<TrialEvent>& events) {
     const Eigen::Vector2d aim(lateral_target_, p_.y() + kLookAhead);
     const Eigen::Vector2d to = aim - Eigen::Vector2d(p_.x() + lat_err_, p_.y());
     const double want = std::atan2(-to.x(), to.y());
-    double turn = std::remainder(want - heading_, 2 * std::numbers::pi);
+    // The walker believes to head heading_ - heading_err_ (veering).
+    double turn = std::remainder(want + heading_err_ - heading_, 2 * std::numbers::pi);
     if (!w_.sighted) turn += 0.02 * rng_.Gaussian(steps_, 1);
     heading_ += std::clamp(turn, -kTurnRate * dt, kTurnRate * dt);
     v_ += std::clamp(v_want - v_, -kDecel * dt, kAccel * dt);
@@ -312,4 +355,3 @@ void WalkerAgent::Step(double t, double dt, std::vector<TrialEvent>& events) {
 }
 
 }  // namespace etasim
-

@@ -30,8 +30,8 @@ class WalkerAgent {
   /// `individual` is the profile with this person's own speed and reaction time drawn.
   /// `probe` (may be null: no exploring) is how the person's cane, hands and eyes find a way
   /// round; it must outlive the agent.
-  WalkerAgent(const WalkerProfile& individual, const Scene& scene, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-              uint64_t seed, const BodyProbe* probe = nullptr);
+  WalkerAgent(const WalkerProfile& individual, const Scene& scene, const Eigen::Vector2d& start,
+              const Eigen::Vector2d& goal, uint64_t seed, const BodyProbe* probe = nullptr);
 
   /// The worn device warns of what lies within `range` m ahead of its sensor, `latency` s after
   /// it enters that range (frame, compute, code and reaction time): while it does not warn, the
@@ -85,7 +85,8 @@ class WalkerAgent {
   /// Moves the walking line round an obstacle ending at obstacle_y, preferring `side` (+1
   /// right); `sidestep_now`: slide sideways before walking on. A `moving` obstacle (a person)
   /// passes by itself: stopping for it never counts towards turning back.
-  void Avoid(int side, double obstacle_y, How how, double max_height, bool sidestep_now, bool moving);
+  void Avoid(int side, double obstacle_y, How how, double max_height, bool sidestep_now,
+             bool moving);
   /// Side to step to when the percept says "in front": away from the nearer wall, else a coin.
   int FreeSide();
   double HalfWidth() const;
@@ -108,16 +109,17 @@ class WalkerAgent {
   double warned_clear_y_ = 1e9;  ///< y up to which the last device warning leaves the way clear
   double warned_until_ = -1;     ///< s: that warning's hold on the walker (WalkerProfile::memory)
   double lateral_target_ = 0;
-  int avoid_side_ = 0;            ///< side of the current avoidance (0: none)
-  double avoid_until_y_ = -1e9;   ///< back to the walking line past this y
-  bool sidestep_ = false;         ///< slide sideways to lateral_target_ before walking on
-  double episode_y_ = -1e9;       ///< y where the current run of scans started
-  int futile_scans_ = 0;          ///< explorations that found no way round, since episode_y_
-  int blind_stops_ = 0;           ///< device-only stops since episode_y_
-  bool busy_ = false;             ///< the percept came while standing or stepping aside
+  int avoid_side_ = 0;                  ///< side of the current avoidance (0: none)
+  double avoid_until_y_ = -1e9;         ///< back to the walking line past this y
+  bool sidestep_ = false;               ///< slide sideways to lateral_target_ before walking on
+  double episode_y_ = -1e9;             ///< y where the current run of scans started
+  int futile_scans_ = 0;                ///< explorations that found no way round, since episode_y_
+  int blind_stops_ = 0;                 ///< device-only stops since episode_y_
+  bool busy_ = false;                   ///< the percept came while standing or stepping aside
   std::map<InstanceId, double> known_;  ///< explored things, and the y until which they are known
   bool stairs_known_ = false;
   double lat_err_ = 0;  ///< m: believed minus true lateral position (veering, WalkerProfile::veer)
+  double heading_err_ = 0;  ///< rad: true minus intended walking direction (veering)
   double stairs_known_until_y_ = -1e9;
   CounterRng rng_;
   uint64_t steps_ = 0, coins_ = 0;

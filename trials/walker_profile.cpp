@@ -16,9 +16,11 @@ namespace etasim {
 void WalkerProfile::Validate() const {
   std::ostringstream bad;
   auto need = [&](bool ok, const char* n, double v, const char* allowed) {
-    if (!ok) bad << (bad.tellp() > 0 ? "; " : "") << n << " = " << v << " (allowed " << allowed << ")";
+    if (!ok)
+      bad << (bad.tellp() > 0 ? "; " : "") << n << " = " << v << " (allowed " << allowed << ")";
   };
-  need(preferred_speed >= 0.1 && preferred_speed <= 2.5, "preferred_speed", preferred_speed, "0.1..2.5 m/s");
+  need(preferred_speed >= 0.1 && preferred_speed <= 2.5, "preferred_speed", preferred_speed,
+       "0.1..2.5 m/s");
   need(speed_sd >= 0 && speed_sd < preferred_speed, "speed_sd", speed_sd, "0..preferred_speed");
   need(body_radius >= 0.1 && body_radius <= 0.5, "body_radius", body_radius, "0.1..0.5 m");
   need(height >= 1.0 && height <= 2.2, "height", height, "1.0..2.2 m");
@@ -41,7 +43,8 @@ void WalkerProfile::Validate() const {
   need(unaided_clear >= 0 && unaided_clear <= 2, "unaided_clear", unaided_clear, "0..2 m");
   need(scan_time >= 0 && scan_time <= 30, "scan_time", scan_time, "0..30 s");
   need(sidestep >= 0 && sidestep <= 3, "sidestep", sidestep, "0..3 m");
-  need(stairs_speed > 0 && stairs_speed <= preferred_speed, "stairs_speed", stairs_speed, "0..preferred_speed");
+  need(stairs_speed > 0 && stairs_speed <= preferred_speed, "stairs_speed", stairs_speed,
+       "0..preferred_speed");
   need(memory > 0 && memory <= 30, "memory", memory, "0..30 s");
   need(veer >= 0 && veer <= 1, "veer", veer, "0..1 m/sqrt(s)");
   need(veer_time > 0 && veer_time <= 120, "veer_time", veer_time, "0..120 s");
@@ -109,6 +112,10 @@ WalkerProfile ReadProfile(YamlMap m, const std::string& path, const std::string&
 WalkerProfile ParseWalkerProfile(const std::string& text, const std::string& file) {
   return ReadProfile(YamlMap::LoadString(text, file), file,
                      std::filesystem::path(file).stem().string());
+}
+
+double VeerHeadingSd(const WalkerProfile& p) {
+  return p.veer / (std::max(p.preferred_speed, 0.1) * std::sqrt(2 * p.veer_time));
 }
 
 WalkerProfile LoadWalkerProfile(const std::string& name, const std::string& referring_file,

@@ -48,15 +48,18 @@ struct WalkerProfile {
   double comfortable_decel = 0.4;
   double unaided_clear = 0.5;
   /** Response rules. */
-  double scan_time = 1.5;        ///< s standing still after a near front warning or a cane contact
-  double sidestep = 0.6;         ///< m lateral step around an obstacle in front
-  double stairs_speed = 0.35;    ///< m/s on stairs after a stairs warning
-  double memory = 2.5;           ///< s a percept guides the walker without being refreshed
-  /** Veering without sight: where the walker believes to be drifts from where they are, as a
-      mean-reverting random walk of the lateral position error (m/sqrt(s), its stationary sd is
-      veer * sqrt(veer_time / 2)). Blind and blindfolded walkers veer off a straight line
-      (Guth & LaDuke 1994; Kallie, Schrater & Legge 2007); a wall felt with the cane or the
-      body resets the error. 0 = keeps the line (the default). */
+  double scan_time = 1.5;      ///< s standing still after a near front warning or a cane contact
+  double sidestep = 0.6;       ///< m lateral step around an obstacle in front
+  double stairs_speed = 0.35;  ///< m/s on stairs after a stairs warning
+  double memory = 2.5;         ///< s a percept guides the walker without being refreshed
+  /** Veering without sight: the walking direction carries an undetected error (Kallie,
+      Schrater & Legge 2007: errors of step direction, not of perception), a slow
+      Ornstein-Uhlenbeck process with correlation time veer_time; the walker, steering by belief,
+      drifts off the line as a smooth curve. `veer` is the drift's long-run size, m/sqrt(s):
+      the lateral error's sd after T s of walking at the preferred speed tends to
+      veer * sqrt(T - veer_time) (T >> veer_time); the heading error's sd is VeerHeadingSd().
+      Blind and blindfolded walkers veer off a straight line (Guth & LaDuke 1994); a wall felt
+      with the cane resets the lateral error, a bump into one both. 0 = keeps the line. */
   double veer = 0.0;
   double veer_time = 10.0;  ///< s, the correlation time of that drift
   /** Perception under load and trust in the device: the profile's `perception_load:` and
@@ -70,7 +73,13 @@ struct WalkerProfile {
 /// Loads assets/walkers/<name>.yaml, or a user's profile file (a name with '/' or ending in
 /// .yaml, resolved against `referring_file` as ResolveUserPath does); an unknown name is an
 /// InputError listing the profiles.
-WalkerProfile LoadWalkerProfile(const std::string& name, const std::string& referring_file = "", int line = 0);
+/// rad: the stationary sd of a veering walker's heading error, veer / (v sqrt(2 veer_time)) at
+/// the preferred speed v: an integrated Ornstein-Uhlenbeck heading of that sd has the long-run
+/// lateral diffusion `veer` (WalkerProfile::veer).
+double VeerHeadingSd(const WalkerProfile& p);
+
+WalkerProfile LoadWalkerProfile(const std::string& name, const std::string& referring_file = "",
+                                int line = 0);
 /// Parses profile text; `file` names it in messages (and its stem is the default name).
 WalkerProfile ParseWalkerProfile(const std::string& text, const std::string& file);
 /// Names of the shipped profiles.

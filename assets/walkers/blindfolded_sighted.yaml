@@ -27,7 +27,7 @@ comfortable_decel: 0.4   # fitted: seed 003 Table 4 (see vi_cane_only.yaml)
 unaided_clear: 0.5       # assumed (free)
 # Kallie, Schrater & Legge 2007 (blindfolded veer like blind); size fitted: seed 004 Table II
 # empty hallway, within Guth & LaDuke 1994 (see vi_cane_only.yaml).
-veer: 0.25
+veer: 0.15
 veer_time: 10.0
 # Untrained (trials/trust_model.h): the same start, held with less experience, so a few false
 # alarms cost more trust (assumed, not fitted). Load: the defaults (trials/perception_load.h).

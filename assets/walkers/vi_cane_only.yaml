@@ -28,9 +28,10 @@ memory: 2.5              # assumed (free): s a percept guides the walker
 # fast stops in 2-3 steps, ~1 m/s^2).
 comfortable_decel: 0.4
 unaided_clear: 0.5       # assumed (free): a hand held out in front; the cane outranks it
-# Veering: blind and blindfolded walkers veer alike (Kallie, Schrater & Legge 2007); untrained
-# blind pedestrians left a 2 m wide, 20 m long lane (Guth & LaDuke 1994; Guth's training study):
-# a lateral error of sd ~0.5-1 m over 20 m. fitted: seed 004 Table II empty-hallway hits, within
-# that range: sd 0.25 * sqrt(10 / 2) = 0.56 m once settled.
-veer: 0.25
+# Veering: blind and blindfolded walkers veer alike, from undetected errors of step direction
+# (Kallie, Schrater & Legge 2007); untrained blind pedestrians left a 2 m wide, 20 m long lane
+# (Guth & LaDuke 1994; Guth's training study): a lateral error of sd ~0.5-1 m over 20 m, i.e.
+# veer = sd / sqrt(T - veer_time) = 0.11-0.23 m/sqrt(s) at 0.7 m/s (trials/walker_profile.h).
+# fitted: seed 004 Table II empty-hallway hits, within that range (heading error sd 2.7 deg).
+veer: 0.15
 veer_time: 10.0          # s: correlation time of the drift (same fit)

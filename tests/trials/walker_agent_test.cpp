@@ -91,7 +91,7 @@ TEST(WalkerAgent, VeeringWalkersDriftOffTheLineAndACaneAtTheWallResetsIt) {
   WalkerProfile straight = steady;
   straight.veer = 0;
   const double drift = spread(steady, &reset), none = spread(straight, &reset);
-  // sd 0.25 sqrt(10 / 2) = 0.56 m once settled; after 20 s of walking well over 0.2 m.
+  // sd 0.15 sqrt(20 - 10 (1 - e^-2)) = 0.53 m after 20 s of walking: well over 0.2 m.
   EXPECT_GT(drift, 0.2);
   EXPECT_LT(none, 0.1) << "without veer the walker keeps its line";
   WalkerProfile with_cane = Steady("blindfolded_sighted");
@@ -332,9 +332,13 @@ TEST(BodyProbe, TheRollatorsFrameTouchingABoxIsAContactTheBodyAloneWouldNotMake)
   EXPECT_EQ(w.scene->instances.at(box).name.find("box"), 0u);
 }
 
-// Veering's size: the believed-minus-true lateral error is an Ornstein-Uhlenbeck drift whose
-// stationary sd is veer * sqrt(veer_time / 2) (0.56 m for the shipped profiles).
-TEST(WalkerAgent, VeerDriftHasTheProfilesStationarySize) {
+// Veering's size: the heading carries a slow Ornstein-Uhlenbeck error (trials/walker_profile.h),
+// so the lateral error's sd after T s tends to veer * sqrt(T - veer_time (1 - exp(-T / veer_time)))
+// at the preferred speed (0.15 * 7.07 = 1.06 m at 60 s for the shipped profiles), and the path
+// is smooth: the heading stays within a few degrees of the line. The earlier model, a random
+// walk of the lateral position itself, turned the heading by 10-25 deg every few seconds, so that
+// seed 004's walker Kinect saw the hallway's walls ahead of a straight-walking person.
+TEST(WalkerAgent, VeerDriftsSmoothlyWithTheProfilesSize) {
   World w(R"(
 name: long
 world: {corridor: {length: 80, width: 2.2}}
@@ -344,19 +348,25 @@ world: {corridor: {length: 80, width: 2.2}}
     WalkerProfile p = Steady(name);
     ASSERT_GT(p.veer, 0) << name << ": every profile without sight veers";
     p.cane = false;         // no shorelining resets: the drift alone
-    p.unaided_clear = 2.0;  // walk briskly on the empty corridor
-    double ss = 0;
-    int n = 0;
-    for (uint64_t seed = 1; seed <= 60; ++seed) {
+    p.unaided_clear = 3.0;  // walk at the preferred speed on the empty corridor
+    double ss = 0, hh = 0;
+    int n = 0, nh = 0;
+    constexpr double kT = 60, kDt = 0.05;
+    for (uint64_t seed = 1; seed <= 80; ++seed) {
       WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 79}, seed);
       std::vector<TrialEvent> ev;
-      for (int k = 0; k < 1200 && !a.done(); ++k) {
-        a.Step(k * 0.05, 0.05, ev);
-        if (k >= 600 && k % 100 == 0) ss += a.lateral_error() * a.lateral_error(), ++n;
+      for (int k = 0; k < int(kT / kDt) && !a.done(); ++k) {
+        a.Step(k * kDt, kDt, ev);
+        if (k >= 100 && k % 10 == 0) hh += a.heading() * a.heading(), ++nh;
       }
+      ss += a.lateral_error() * a.lateral_error(), ++n;
     }
-    const double sd = std::sqrt(ss / n), expected = p.veer * std::sqrt(p.veer_time / 2);
-    EXPECT_NEAR(sd, expected, 0.2 * expected) << name;
+    const double sd = std::sqrt(ss / n), tau = p.veer_time;
+    const double expected = p.veer * std::sqrt(kT - tau * (1 - std::exp(-kT / tau)));
+    EXPECT_NEAR(sd, expected, 0.3 * expected) << name;
+    const double heading_rms = std::sqrt(hh / nh);
+    EXPECT_LT(heading_rms, 2 * VeerHeadingSd(p)) << name;
+    EXPECT_LT(heading_rms, 0.1) << name << ": within 6 deg of the line";
   }
   EXPECT_EQ(LoadWalkerProfile("sighted").veer, 0.0) << "sight keeps the line";
 }
