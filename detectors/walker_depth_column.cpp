@@ -29,6 +29,9 @@ const OptionTable<WalkerDepthColumnOptions>& WalkerDepthColumnOptions::Table() {
                   "averaged depths beyond this are ignored")
           .Number("sensor_height", &O::sensor_height, "m", Range::Between(0.1, 2.5),
                   "sensor above the floor, for the depth of a drop (default: the mount's)")
+          .Choice<WalkerDistance>(
+              "distance", &O::distance, WalkerDistanceNames(),
+              "horizontal from the sensor, or camera_z: the averaged depth as seed 004 prints it")
           .Section<WarningOptions>("warning", &O::warning, WarningOptions::Table(),
                                    "quantisation of the warning")
           .Rule([](const O& o) {
@@ -117,7 +120,8 @@ Detections WalkerDepthColumn::Detect(const SensorFrame& f) {
       ob.box_min = ob.box_max = pts.front();
       for (const auto& p : pts)
         ob.box_min = ob.box_min.cwiseMin(p), ob.box_max = ob.box_max.cwiseMax(p);
-      ob.distance = horizontal(rows[best]);
+      ob.distance =
+          o.distance == WalkerDistance::kCameraZ ? rows[best].depth : horizontal(rows[best]);
       const Eigen::Vector3f g = point_G(rows[best]);
       ob.bearing = std::atan2(g.x(), g.z());
       ob.mask = mask;

@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "detectors/detector.h"
+#include "detectors/walker_distance.h"
 
 namespace etasim {
 
@@ -44,6 +45,9 @@ struct WalkerDepthColumnOptions {
   /** Height of the sensor above the floor, m: only for the depth of a drop; Make sets it from
       the mount. */
   double sensor_height = 0.8;
+  /** The obstacle's distance: horizontal from the sensor, or the seed's averaged depth value of
+      the row found (detectors/walker_distance.h). */
+  WalkerDistance distance = WalkerDistance::kHorizontal;
   WarningOptions warning;
 
   /// The user-facing schema (`device.detector_options`), declared once.

@@ -6,7 +6,9 @@
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "detectors/obstacle_fusion.h"
 #include "detectors/organized_cloud.h"
@@ -37,6 +39,9 @@ const OptionTable<WalkerPointcloudOptions>& WalkerPointcloudOptions::Table() {
                   "obstacle points: this high above the floor")
           .Integer("min_obstacle_voxels", &O::min_obstacle_voxels, "voxels", count,
                    "obstacles: at least this many voxels")
+          .Choice<WalkerDistance>(
+              "distance", &O::distance, WalkerDistanceNames(),
+              "horizontal from the sensor, or camera_z: the minimum z as seed 004 prints it")
           .Section<WarningOptions>("warning", &O::warning, WarningOptions::Table(),
                                    "quantisation of the warning")
           .Rule([](const O& o) {
@@ -129,8 +134,10 @@ Detections WalkerPointcloud::Detect(const SensorFrame& f) {
   // What stands above the floor: counted on the voxels (the seed's threshold), drawn and
   // measured on the pixels of the same pass-through (the mask the evaluation reads).
   int obstacle_voxels = 0;
+  float nearest_z = std::numeric_limits<float>::infinity();  // of the remaining voxels
   for (const auto& p : voxels->points)
-    obstacle_voxels += plane.head<3>().dot(p.getVector3fMap()) + plane[3] >= o.min_obstacle_height;
+    if (plane.head<3>().dot(p.getVector3fMap()) + plane[3] >= o.min_obstacle_height)
+      ++obstacle_voxels, nearest_z = std::min(nearest_z, p.z);
   if (obstacle_voxels >= o.min_obstacle_voxels) {
     cv::Mat mask = cv::Mat::zeros(H, W, CV_8U);
     std::vector<Eigen::Vector3f> pts;
@@ -146,6 +153,9 @@ Detections WalkerPointcloud::Detect(const SensorFrame& f) {
       }
     DetectedObstacle ob = MakeObstacle(pts, uf, mask, false);
     ob.points = obstacle_voxels;
+    // "We iterate through all points and identify the minimum z value" (seed 004 IV-C): the
+    // points left after the voxel grid and the floor's removal.
+    if (o.distance == WalkerDistance::kCameraZ) ob.distance = nearest_z;
     ob.bottom_height = BottomHeight(ob, plane[3], H);
     d.obstacles.push_back(std::move(ob));
   }

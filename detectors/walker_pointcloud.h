@@ -15,6 +15,7 @@
 #include <memory>
 
 #include "detectors/detector.h"
+#include "detectors/walker_distance.h"
 
 namespace etasim {
 
@@ -41,6 +42,9 @@ struct WalkerPointcloudOptions {
   /** At least this many obstacle voxels make an obstacle (seed 004: "if the number of
       remaining points are above a threshold value"; it gives no number). */
   int min_obstacle_voxels = 50;
+  /** The obstacle's distance: horizontal from the sensor, or the seed's minimum camera z
+      (detectors/walker_distance.h). */
+  WalkerDistance distance = WalkerDistance::kHorizontal;
   WarningOptions warning;
 
   /// The user-facing schema (`device.detector_options`), declared once.

@@ -30,9 +30,19 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kDetectors = {"plane_segmentation", "ransac_vlaminck"};
-// Seed 004 Table I also runs the seed's own two approaches (detectors/walker_*.h).
-const std::vector<std::string> kTable1Detectors = {"plane_segmentation", "ransac_vlaminck", "walker_depth_column",
-                                                   "walker_pointcloud"};
+// Seed 004 Table I also runs the seed's own two approaches (detectors/walker_*.h), once with
+// etasim's horizontal distance and once reporting what the seed printed: depth along the tilted
+// optical axis (detectors/walker_distance.h).
+struct Table1Column {
+  std::string label, detector, options;
+};
+const std::vector<Table1Column> kTable1Columns = {
+    {"plane_segmentation", "plane_segmentation", ""},
+    {"ransac_vlaminck", "ransac_vlaminck", ""},
+    {"walker_depth_column", "walker_depth_column", ""},
+    {"walker_pointcloud", "walker_pointcloud", ""},
+    {"depth_column camera_z", "walker_depth_column", "distance: camera_z\n"},
+    {"pointcloud camera_z", "walker_pointcloud", "distance: camera_z\n"}};
 
 void Reproduce(const ReproduceDetectionOptions& a) {
   std::optional<OutputFile> json;  // checked before the run, not after it
@@ -42,7 +52,7 @@ void Reproduce(const ReproduceDetectionOptions& a) {
   const auto set1 = ScenariosIn("scenarios/seed000_dataset1"), set2 = ScenariosIn("scenarios/seed000_dataset2");
   const auto situations = ScenariosIn("scenarios/seed004_table1");
   const size_t total = kDetectors.size() * (set1.size() + set2.size()) * size_t(a.frames) +
-                      kTable1Detectors.size() * situations.size() * size_t(a.situation_frames) +
+                      kTable1Columns.size() * situations.size() * size_t(a.situation_frames) +
                       Seed002Table6Frames(a) + Seed001StairFrames(a) + Seed003DecisionFrames(a);
   Progress progress("reproduce", total, a.quiet);
   nlohmann::json j = {{"etasim_version", kEtasimVersion}, {"frames_per_scenario", a.frames}};
@@ -67,9 +77,9 @@ void Reproduce(const ReproduceDetectionOptions& a) {
   for (const auto& file : situations) {
     Row row;
     row.name = fs::path(file).stem().string();
-    for (const auto& det : kTable1Detectors) {
+    for (const auto& [det, detector, options] : kTable1Columns) {
       std::vector<Detections> d;
-      const auto evals = RunSet({file}, det, a.situation_frames, false, progress, &d);
+      const auto evals = RunSet({file}, detector, a.situation_frames, false, progress, &d, options);
       std::vector<double> dist;
       std::map<Warning::Class, int> classes;
       for (const auto& x : d) {
@@ -113,14 +123,14 @@ void Reproduce(const ReproduceDetectionOptions& a) {
   std::printf("                Dataset2 Our 85.6 85.9 85.8 | 75 92.5 82.8;   [24] 94.9 80.3 87 | 81.8 80.1 81\n");
   std::printf("\nSeed 004 Table I (reproduced): walker-mounted Kinect, %d frames per situation\n", a.situation_frames);
   std::printf("%-18s", "Obstacle type");
-  for (const auto& det : kTable1Detectors) std::printf(" %-20s", det.c_str());
+  for (const auto& c : kTable1Columns) std::printf(" %-22s", c.label.c_str());
   std::printf(" %-8s %s\n", "Actual", "seed 004 (approach 1 / 2 / actual)");
   const std::map<std::string, std::string> seed = {{"none", "* / * / *"}, {"wall", "130 / 120 / 128 cm"},
                                                    {"drop", "+ / + / +"}, {"stairwell_bottom", "129 / 119 / 125 cm"},
                                                    {"item", "187 / 172 / 182 cm"}};
   for (const auto& r : rows) {
     std::printf("%-18s", r.name.c_str());
-    for (const auto& det : kTable1Detectors) std::printf(" %-20s", r.reported.at(det).c_str());
+    for (const auto& c : kTable1Columns) std::printf(" %-22s", r.reported.at(c.label).c_str());
     std::printf(" %-8s %s\n", r.actual.c_str(), seed.count(r.name) ? seed.at(r.name).c_str() : "");
     j["table1"][r.name] = {{"reported", r.reported}, {"actual", r.actual}};
     if (seed.count(r.name)) j["table1"][r.name]["seed004"] = seed.at(r.name);
@@ -128,7 +138,8 @@ void Reproduce(const ReproduceDetectionOptions& a) {
   // Like for like (detectors/README.md, seed 004 walker): the seed's figures are depth values
   // along its tilted optical axis, ours the horizontal distance from the sensor.
   std::printf("Seed 004's errors: approach 1 (walker_depth_column) +2..+5 cm, approach 2 (walker_pointcloud) -6..-10 cm;\n"
-              "its figures are depths along the tilted optical axis, ours horizontal distances from the sensor.\n");
+              "its figures are depths along the tilted optical axis (the camera_z columns), the others horizontal\n"
+              "distances from the sensor; Actual is the horizontal distance from the sensor.\n");
   std::fflush(stdout);
   // The tables that run every detector on its seed's own device.
   std::string text;

@@ -7,12 +7,14 @@
 #include <cstdarg>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "detectors/detector.h"
 #include "scenes/asset_paths.h"
 #include "scenes/device_preset.h"
 #include "scenes/scenario_loader.h"
+#include "scenes/yaml_reader.h"
 
 namespace etasim {
 
@@ -75,13 +77,17 @@ Scenario WornBy(Scenario s, const WornDetector& worn, double rate) {
 
 std::vector<FrameEvaluation> RunScenario(const Scenario& scenario, const std::string& detector,
                                          const FrameSourceOptions& o, Progress& progress,
-                                         const FrameVisitor& visit) {
+                                         const FrameVisitor& visit, const std::string& options) {
   const auto src = OpenScenarioSource(scenario, o);
   std::vector<FrameEvaluation> evals(src->size());
   tbb::enumerable_thread_specific<std::unique_ptr<Detector>> local;
   tbb::parallel_for(size_t(0), src->size(), [&](size_t k) {
     auto& d = local.local();
-    if (!d) d = MakeDetector(detector, nullptr, src->mounting(), scenario.file);
+    if (!d) {
+      std::optional<YamlMap> m;  // one per thread
+      if (!options.empty()) m = YamlMap::LoadString(options, "detector options");
+      d = MakeDetector(detector, m ? &*m : nullptr, src->mounting(), scenario.file);
+    }
     const SourceFrame f = src->Get(k);
     const Detections det = d->Detect(f.observed);
     evals[k] = Evaluate(det, *f.truth, *src->scene(), f.observed.intrinsics);
@@ -93,14 +99,15 @@ std::vector<FrameEvaluation> RunScenario(const Scenario& scenario, const std::st
 
 std::vector<FrameEvaluation> RunSet(const std::vector<std::string>& files,
                                     const std::string& detector, int frames, bool walk,
-                                    Progress& progress, std::vector<Detections>* detections) {
+                                    Progress& progress, std::vector<Detections>* detections,
+                                    const std::string& options) {
   std::vector<FrameEvaluation> out;
   for (const auto& file : files) {
     FrameSourceOptions o;
     o.frames = frames, o.walk = walk;
     std::vector<Detections> dets(static_cast<size_t>(frames));
     const auto evals = RunScenario(LoadScenario(file), detector, o, progress,
-                                   [&](const RunFrame& f) { dets[f.index] = f.detections; });
+                                   [&](const RunFrame& f) { dets[f.index] = f.detections; }, options);
     out.insert(out.end(), evals.begin(), evals.end());
     if (detections) detections->insert(detections->end(), dets.begin(), dets.end());
   }

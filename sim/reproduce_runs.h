@@ -59,16 +59,20 @@ struct RunFrame {
 using FrameVisitor = std::function<void(const RunFrame&)>;
 
 /// Every frame of `scenario` (source options `o`) through `detector`, evaluated (evaluation.h),
-/// in frame order; `visit` sees each frame with its detections.
+/// in frame order; `visit` sees each frame with its detections. `options`: the detector's
+/// options as YAML text (empty: its defaults).
 std::vector<FrameEvaluation> RunScenario(const Scenario& scenario, const std::string& detector,
                                          const FrameSourceOptions& o, Progress& progress,
-                                         const FrameVisitor& visit = {});
+                                         const FrameVisitor& visit = {},
+                                         const std::string& options = "");
 
-/// Every frame of every scenario file of `files` with its own device, evaluated for `detector`.
+/// Every frame of every scenario file of `files` with its own device, evaluated for `detector`
+/// (with `options`, YAML text, as RunScenario).
 std::vector<FrameEvaluation> RunSet(const std::vector<std::string>& files,
                                     const std::string& detector, int frames, bool walk,
                                     Progress& progress,
-                                    std::vector<Detections>* detections = nullptr);
+                                    std::vector<Detections>* detections = nullptr,
+                                    const std::string& options = "");
 
 EvaluationSummary Summarise(const std::vector<FrameEvaluation>& evals);
 

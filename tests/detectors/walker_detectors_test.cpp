@@ -3,8 +3,10 @@
 // the rollator's basket, 0.8 m up, looking 35 deg down, 0.5 m ahead of the body.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "detectors/evaluation.h"
 #include "detectors/walker_depth_column.h"
@@ -12,6 +14,8 @@
 #include "scenes/input_error.h"
 #include "scenes/scenario_loader.h"
 #include "scenes/yaml_reader.h"
+#include "sensors/body_mount.h"
+#include "sensors/kinect_options.h"
 #include "sim/frame_source.h"
 #include "test_support.h"
 
@@ -45,6 +49,13 @@ Seen DetectOn(const std::string& yaml, const std::string& detector) {
   return r;
 }
 
+// Test names of (detector, distance in m) parameters: "walker_pointcloud_2m".
+std::string DetectorAndMetres(
+    const ::testing::TestParamInfo<std::tuple<const char*, double>>& info) {
+  return std::string(std::get<0>(info.param)) + "_" + std::to_string(int(std::get<1>(info.param))) +
+         "m";
+}
+
 class WalkerBox : public ::testing::TestWithParam<std::tuple<const char*, double>> {};
 
 // The acceptance of issue 12: the distance to a box at 1, 2 and 3 m within 10 cm. The distance
@@ -67,10 +78,7 @@ TEST_P(WalkerBox, ReportsTheBoxFaceWithin10cm) {
 INSTANTIATE_TEST_SUITE_P(Seed004, WalkerBox,
                          ::testing::Combine(::testing::ValuesIn(kBoth),
                                             ::testing::Values(1.0, 2.0, 3.0)),
-                         [](const auto& info) {
-                           return std::string(std::get<0>(info.param)) + "_" +
-                                  std::to_string(int(std::get<1>(info.param))) + "m";
-                         });
+                         DetectorAndMetres);
 
 class WalkerEither : public ::testing::TestWithParam<const char*> {};
 
@@ -105,6 +113,105 @@ TEST(WalkerDepthColumn, WallAheadIsAnObstacleAtTheWall) {
       "walker_depth_column");
   EXPECT_EQ(r.d.warning.cls, Warning::Class::kStationary) << ToString(r.d.warning.cls);
   EXPECT_NEAR(r.d.warning.distance, 1.28, 0.10);
+}
+
+// Seed 004 Table I's distance errors, by their causes. The seed prints depth along the tilted
+// optical axis (detectors/walker_distance.h): on the carton's front face the nearest camera z is
+// its top edge, z = D cos(p) + (h_sensor - h_box) sin(p) for pitch p below the horizontal, so
+// `camera_z` reads short of the horizontal distance D, more the farther the box (both approaches
+// take the minimum beyond the floor: IV-B's "minimum distance value", IV-C's "minimum z value").
+// The horizontal distance differs from D only by the Kinect's noise: the point cloud's nearest
+// of many noisy points is short by a few sigma (Nguyen et al. 2012: 3-8 mm at 1-3 m), the
+// column's averaged row is not biased.
+class WalkerBias : public ::testing::TestWithParam<std::tuple<const char*, double>> {};
+
+TEST_P(WalkerBias, CameraZIsShortByTheTopEdgeGeometryHorizontalOnlyByNoise) {
+  const auto [detector, face] = GetParam();
+  const std::string box = "  obstacles:\n    - {kind: box, size: [0.5, 0.4, 0.5], at: [0.0, " +
+                          std::to_string(kSensorY + face + 0.2) + "]}\n";
+  const std::string yaml = WalkerScene(box);
+  const BodyMountOptions walker = BodyMountOptions::ForKind(BodyMountOptions::Kind::kWalker);
+  const double p = -walker.pitch;
+  // The face's nearest visible point: its top edge, or the top image row where the face
+  // reaches above it (depression p - atan(cy / fy) below the horizontal: 12.5 deg at 640x480).
+  const KinectOptions kinect;
+  const double top_row = p - std::atan(kinect.intrinsics.cy / kinect.intrinsics.fy);
+  const double predicted =
+      face * std::cos(p) + std::max(walker.height - 0.5, face * std::tan(top_row)) * std::sin(p);
+  // The Kinect's axial noise at the face (Nguyen et al. 2012, sensors/kinect_options.h).
+  const double sigma = kinect.nguyen_a + kinect.nguyen_b * std::pow(face - kinect.nguyen_c, 2);
+  double horizontal = 0, camera_z = 0;
+  const int kFrames = 3;
+  for (int k = 0; k < kFrames; ++k) {
+    FrameSourceOptions o;
+    o.frames = kFrames;
+    const auto src = OpenScenarioSource(ParseScenario(yaml, "walker.yaml"), o);
+    const SourceFrame f = src->Get(size_t(k));
+    YamlMap seed_mode = YamlMap::LoadString("distance: camera_z\n", "o.yaml");
+    const Detections h = MakeDetector(detector, nullptr, src->mounting())->Detect(f.observed);
+    const Detections z = MakeDetector(detector, &seed_mode, src->mounting())->Detect(f.observed);
+    ASSERT_EQ(h.warning.cls, Warning::Class::kStationary);
+    ASSERT_EQ(z.warning.cls, Warning::Class::kStationary);
+    horizontal += h.warning.distance / kFrames, camera_z += z.warning.distance / kFrames;
+  }
+  EXPECT_NEAR(camera_z, predicted, 0.01 + 3 * sigma) << "the nearest visible point's camera z";
+  EXPECT_LT(camera_z, face) << "short of the face, as seed 004's approach 2 (-6..-10 cm)";
+  if (std::string(detector) == "walker_pointcloud") {
+    EXPECT_LT(horizontal, face) << "the nearest noisy point is short";
+  }
+  EXPECT_NEAR(horizontal, face, 0.01 + 3 * sigma);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seed004, WalkerBias,
+                         ::testing::Combine(::testing::ValuesIn(kBoth),
+                                            ::testing::Values(1.0, 2.0, 3.0)),
+                         DetectorAndMetres);
+
+// Seed 004 Table II's empty hallway (assets/scenarios/seed004_table2/hallway_empty.yaml) seen by
+// the smart walker (walker mount, point cloud) walking along it: on the line, off it by 0.3 m,
+// or heading 3 deg off (the veering walker's typical heading error, trials/walker_profile.h),
+// the floor is removed and nothing is left: no warning. Heading 12 deg towards a wall, the wall
+// crosses the +-0.4 m pass-through ahead where the geometry says, and is warned of: the warnings
+// the walkers met in this hallway were of walls ahead of a swinging heading, not false alarms of
+// the floor, the frame or the mount.
+struct HallwayWalk {
+  double x, heading_deg;
+};
+
+std::vector<Detections> WalkTheHallway(const HallwayWalk& w, int frames) {
+  Scenario s = LoadScenario(std::string(ETASIM_SOURCE_DIR) +
+                            "/assets/scenarios/seed004_table2/hallway_empty.yaml");
+  const double th = w.heading_deg * std::numbers::pi / 180;
+  s.walker.start = {w.x, 0.5};
+  s.walker.goal = {w.x + 20 * std::sin(th), 0.5 + 20 * std::cos(th)};
+  FrameSourceOptions o;
+  o.frames = frames, o.walk = true;
+  const auto src = OpenScenarioSource(s, o);
+  auto det = MakeDetector("walker_pointcloud", nullptr, src->mounting());
+  std::vector<Detections> out;
+  for (int k = 0; k < frames; ++k) out.push_back(det->Detect(src->Get(size_t(k)).observed));
+  return out;
+}
+
+TEST(WalkerPointcloud, EmptyHallwayWalkedStraightOrVeeringGentlyGivesNoWarning) {
+  for (const HallwayWalk w : {HallwayWalk{0, 0}, {0.3, 0}, {-0.3, 0}, {0, 3}, {0.2, -3}}) {
+    int warned = 0;
+    for (const Detections& d : WalkTheHallway(w, 8)) {
+      EXPECT_TRUE(d.ground_found);
+      warned += d.warning.cls != Warning::Class::kNone;
+    }
+    EXPECT_EQ(warned, 0) << "x " << w.x << " m, heading " << w.heading_deg << " deg";
+  }
+}
+
+TEST(WalkerPointcloud, HeadingTowardsAWallWarnsWhereTheWallEntersThePassThrough) {
+  // The walker at x = 0 heading 12 deg right: the right wall (x = 0.9) is 0.4 m right of the
+  // camera axis at body distance (0.9 - 0.4 cos th) / sin th, the sensor 0.5 m ahead of the body.
+  const double th = 12 * std::numbers::pi / 180;
+  const double expected = (0.9 - 0.4 * std::cos(th)) / std::sin(th) - 0.5;
+  const auto d = WalkTheHallway({0, 12}, 1);
+  ASSERT_EQ(d[0].warning.cls, Warning::Class::kStationary);
+  EXPECT_NEAR(d[0].warning.distance, expected, 0.15);
 }
 
 TEST(WalkerOptions, ReadFromYamlWithOneLineErrors) {
