@@ -25,8 +25,8 @@ stairs_speed: 0.35       # assumed (free)
 memory: 2.5              # assumed (free)
 comfortable_decel: 0.4   # fitted: seed 003 Table 4 (see vi_cane_only.yaml)
 unaided_clear: 0.5       # assumed (free)
-# Kallie, Schrater & Legge 2007 (blindfolded veer like blind); size fitted: seed 004 Table II
-# empty hallway, within Guth & LaDuke 1994 (see vi_cane_only.yaml).
+# Kallie, Schrater & Legge 2007 (blindfolded veer like blind); size assumed: the middle of
+# Guth & LaDuke 1994's range (see vi_cane_only.yaml).
 veer: 0.15
 veer_time: 10.0
 # Untrained (trials/trust_model.h): the same start, held with less experience, so a few false

@@ -27,5 +27,5 @@ stairs_speed: 0.35       # assumed (free)
 memory: 2.5              # assumed (free)
 comfortable_decel: 0.4   # fitted: seed 003 Table 4 (see vi_cane_only.yaml)
 unaided_clear: 0.1       # assumed (free): the frame goes first; without an aid the user shuffles into what it meets
-veer: 0.15               # fitted: seed 004 Table II empty hallway, within Guth & LaDuke 1994 (see vi_cane_only.yaml)
+veer: 0.15               # assumed: middle of Guth & LaDuke 1994's range (see vi_cane_only.yaml)
 veer_time: 10.0

@@ -25,7 +25,7 @@ stairs_speed: 0.35       # assumed (free)
 memory: 2.5              # assumed (free)
 comfortable_decel: 0.4   # fitted: seed 003 Table 4 (see vi_cane_only.yaml)
 unaided_clear: 0.5       # assumed (free)
-veer: 0.15               # fitted: seed 004 Table II empty hallway, within Guth & LaDuke 1994 (see vi_cane_only.yaml)
+veer: 0.15               # assumed: middle of Guth & LaDuke 1994's range (see vi_cane_only.yaml)
 veer_time: 10.0
 # Perception under load (trials/perception_load.h). walking_rt: Bao et al. 2019 (PLoS One
 # e0219737), a secondary task adds > 130 ms to vibrotactile reaction times, walking without

@@ -32,6 +32,7 @@ unaided_clear: 0.5       # assumed (free): a hand held out in front; the cane ou
 # (Kallie, Schrater & Legge 2007); untrained blind pedestrians left a 2 m wide, 20 m long lane
 # (Guth & LaDuke 1994; Guth's training study): a lateral error of sd ~0.5-1 m over 20 m, i.e.
 # veer = sd / sqrt(T - veer_time) = 0.11-0.23 m/sqrt(s) at 0.7 m/s (trials/walker_profile.h).
-# fitted: seed 004 Table II empty-hallway hits, within that range (heading error sd 2.7 deg).
+# assumed: the middle of that range (heading error sd 2.7 deg); checked, not searched, on seed
+# 004 Table II's empty hallway (fit set): README, seed 004 Table II.
 veer: 0.15
 veer_time: 10.0          # s: correlation time of the drift (same fit)
