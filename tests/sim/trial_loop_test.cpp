@@ -119,8 +119,10 @@ TEST(TrialLoop, VeeringWalkersWithoutACaneMeetTheHallwayWallsAndWithOneDoNot) {
         }
     return hits;
   };
-  // blindfolded_sighted veers (0.56 m sd) in a 1.8 m hallway: some walkers reach a wall.
-  EXPECT_GE(wall_hits(false), 3);
+  // Unaided walkers veer (a heading error of ~2.7 deg sd, trials/walker_profile.h) in a 1.8 m
+  // hallway: some reach a wall (2 of 10 since veering became a smooth heading error; the lateral
+  // drift grows with the distance walked, and unaided walkers walk slowly).
+  EXPECT_GE(wall_hits(false), 2);
   // The cane finds the wall first (shorelining) and the walker corrects.
   EXPECT_EQ(wall_hits(true), 0);
 }
