@@ -25,8 +25,9 @@ const std::vector<FreeParameter>& FreeParameters() {
        0.5,
        "m/sqrt(s)",
        "seed004_table2",
-       "veering drift; range: a settled lateral sd veer * sqrt(veer_time / 2) of 0.11-1.1 m, "
-       "around Guth & LaDuke 1994's 0.5-1 m over 20 m",
+       "veering drift (trials/walker_profile.h): the lateral sd after T s of walking tends to "
+       "veer * sqrt(T - veer_time); range around Guth & LaDuke 1994's 0.5-1 m over 20 m, whose "
+       "middle the profiles' 0.15 is",
        {"blindfolded_sighted", "blindfolded_walker_user", "novice_vi_user", "trained_vi_user",
         "vi_cane_only"}},
   };

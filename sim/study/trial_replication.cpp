@@ -236,7 +236,7 @@ nlohmann::json Seed004(Replication& x, std::string& out) {
     for (const auto& [env, label] : envs) {
       const Arm& a = arms.emplace_back(Run((device ? "seed004_smart_" : "seed004_cane_") + env, x));
       const Condition& c = a.c;
-      const double t = a.summary["time"]["mean"].get<double>();
+      const double t = a.summary.time.mean;
       out += Printf("%-34s %-20s %-10s %-22s %-10s %-14s %s\n", c.label.c_str(), label,
                     MinSec(t).c_str(), MeanCiText(a.summary.time, 0).c_str(),
                     Fmt(a.summary.collisions.mean, 1).c_str(),
