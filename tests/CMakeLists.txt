@@ -66,3 +66,12 @@ foreach(suite stress-lighting stress-occlusion)
             "${PROJECT_SOURCE_DIR}/scenes/suites/${suite}.yaml")
   set_tests_properties(suite_${suite} PROPERTIES LABELS stress TIMEOUT 180)
 endforeach()
+
+# The `ci` suite itself (scenes/suites/ci.yaml: every device preset on its own scene, paired
+# with walking without it), whole, in the default run: the gate a change must pass (issue 14).
+# About 40 s wall at --jobs 2 on 2 idle cores.
+add_test(NAME suite_ci
+  COMMAND sh -c "rm -rf \"$1\" && exec \"$0\" suite \"$2\" --quiet --jobs 2 --out \"$1\""
+          "$<TARGET_FILE:etasim>" "${CMAKE_CURRENT_BINARY_DIR}/ci-suite"
+          "${PROJECT_SOURCE_DIR}/scenes/suites/ci.yaml")
+set_tests_properties(suite_ci PROPERTIES LABELS ci_suite TIMEOUT 600)

@@ -31,8 +31,10 @@ groups:
     expect:
       - detection.confusion.accuracy <= 0.7
   # Dim (indoor 0.12, no daylight): the Kinect's own IR still finds the descending flight on
-  # part of the frames (accuracy 0.68, distance error 0.12 m); passive stereo loses its edges,
-  # its warnings are off by 1.2 m (0.66 m in full sun).
+  # part of the frames (accuracy 0.67, distance error 0.08 m over 21 warnings); passive stereo
+  # loses its edges: no warning with a distance at all (7 in full sun, off by 0.99 m), its
+  # accuracy is its barrier-free frames (0.58). Re-measured after issue 13's veering model
+  # (the walks, and so the frames, changed).
   - name: dim-kinect
     scenarios: [assets/scenarios/stairs/dim.yaml]
     devices: [scenario, none]
@@ -45,7 +47,7 @@ groups:
     devices: [seed003_belt, none]
     baseline: none
     expect:
-      - detection.distance_error_m.mean >= 0.8
+      - detection.confusion.accuracy <= 0.7
   # Striped mats: no stairs, and the stair detector raises no stair on them (its false-alarm
   # rate 0); the mats are 5 mm "obstacles" to the truth that neither device reports.
   - name: stripes-kinect

@@ -21,9 +21,10 @@ groups:
       - detection.confusion.accuracy >= 0.5
       - collisions - baseline <= 0.5
   # Seed 003's belt on its own path: the path finder's decisions degrade with clutter
-  # (accuracy 1.00, 0.88, 0.77 with 0, 2, 5 obstacles) and collisions grow (0, 1.2, 2.0 per
-  # walker). With 5 obstacles its walkers hit more than with the cane alone (1.4), with 2 less
-  # (1.6): the paired intervals of 5 walkers hold 0 either way, so no paired bound here.
+  # (accuracy 1.00, 0.86, 0.65 with 0, 2, 5 obstacles) and collisions grow (0, 1.0, 2.0 per
+  # walker; re-measured after issue 13's veering model). With 5 obstacles its walkers hit more
+  # than with the cane alone (1.6), with 2 as many (1.0): the paired intervals of 5 walkers hold
+  # 0 either way, so no paired bound here.
   - name: clutter-0
     scenarios: [assets/scenarios/seed003_path/obstacles_0.yaml]
     devices: [seed003_belt, none]
@@ -43,6 +44,6 @@ groups:
     devices: [seed003_belt, none]
     baseline: none
     expect:
-      - detection.confusion.accuracy >= 0.65
+      - detection.confusion.accuracy >= 0.6
       - detection.confusion.accuracy <= 0.9
       - collisions.mean <= 4
