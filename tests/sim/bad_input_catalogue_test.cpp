@@ -121,7 +121,9 @@ std::map<std::string, std::string> Snapshot(const std::string& dir) {
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     const auto rel = fs::relative(e.path(), dir).string();
     std::string what = e.is_directory() ? "dir" : std::to_string(e.file_size());
-    what += " " + std::to_string(e.last_write_time().time_since_epoch().count());
+    // Two appends, not " " + string: GCC 12 -O2 warns (-Wrestrict, a false positive) on that.
+    what += ' ';
+    what += std::to_string(e.last_write_time().time_since_epoch().count());
     entries[rel] = what;
   }
   return entries;
