@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "scenes/input_error.h"
+#include "sensors/image_file.h"
 
 namespace etasim {
 namespace {
@@ -274,11 +275,8 @@ StereoCalibration CalibrateStereoFiles(const std::vector<std::string>& left,
   std::vector<cv::Mat> images[2];
   for (int k = 0; k < 2; ++k)
     for (const std::string& file : k == 0 ? left : right) {
-      cv::Mat img = cv::imread(file, cv::IMREAD_GRAYSCALE);
-      if (img.empty())
-        ThrowInputError(file, 0, "",
-                        std::filesystem::exists(file) ? "cannot decode the image" : "no such file");
-      images[k].push_back(std::move(img));
+      images[k].push_back(ReadImageFile(file, cv::IMREAD_GRAYSCALE,
+                                        k == 0 ? "a left calibration view" : "a right calibration view"));
     }
   return Calibrate(images[0], images[1], spec, names, report);
 }

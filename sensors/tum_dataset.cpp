@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "scenes/input_error.h"
-#include "sensors/png_check.h"
+#include "sensors/image_file.h"
 
 namespace etasim {
 namespace fs = std::filesystem;
@@ -123,24 +123,8 @@ std::string TypeText(int type) {
 // An image a frame lists, of exactly `type` and `size`; an InputError naming the file otherwise.
 cv::Mat ReadImage(const std::string& path, int flags, int type, const cv::Size& size,
                   const char* what) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    ThrowInputError(path, 0, "", std::string("no such file (the frame's ") + what + " image)");
-  // The bytes are checked before OpenCV sees them: its PNG decoder lets libpng print
-  // "libpng error: ..." to stderr for a corrupt file (sensors/png_check.h).
-  std::ifstream in(path, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string problem = HasPngSignature(bytes) ? PngProblem(bytes) : "";
-  const bool decodable =
-      in && problem.empty() && !bytes.empty() && bytes.size() < size_t(INT32_MAX);
   const cv::Mat img =
-      decodable ? cv::imdecode(
-                      cv::Mat(1, int(bytes.size()), CV_8U, const_cast<char*>(bytes.data())), flags)
-                : cv::Mat();
-  if (img.empty())
-    ThrowInputError(path, 0, "",
-                    std::string("not a readable image (the frame's ") + what + " image)" +
-                        (problem.empty() ? "" : ": " + problem));
+      ReadImageFile(path, flags, std::string("the frame's ") + what + " image");
   if (img.type() != type)
     ThrowInputError(
         path, 0, "",

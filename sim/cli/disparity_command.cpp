@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -17,6 +16,7 @@
 #include "detectors/stereo_matcher.h"
 #include "detectors/stereo_rectifier.h"
 #include "scenes/input_error.h"
+#include "sensors/image_file.h"
 #include "sim/cli/cli_checks.h"
 #include "sim/report/image_previews.h"
 #include "sim/output/output_dir.h"
@@ -34,23 +34,10 @@ struct DisparityArgs {
   bool quiet = false;
 };
 
-// An image the user named, as OpenCV reads it; one line naming the file when it cannot be read.
-// OpenCV's own warning on an unreadable file is silenced: the line below says it.
+// An image the user named, as OpenCV reads it; one line naming the file when it cannot be read
+// (sensors/image_file.h).
 cv::Mat ReadImage(const std::string& path, const char* what) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    ThrowInputError(path, 0, "", std::string("no such file (the ") + what + ")");
-  const auto level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-  cv::Mat img;
-  try {
-    img = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    img.release();  // a corrupt file some decoders throw on: reported below like any other
-  }
-  cv::utils::logging::setLogLevel(level);
-  if (img.empty())
-    ThrowInputError(path, 0, "", std::string("not a readable image (the ") + what + ")");
-  return img;
+  return ReadImageFile(path, cv::IMREAD_UNCHANGED, std::string("the ") + what);
 }
 
 // The 8-bit grey image of a grey, BGR or BGRA 8-bit file; others are refused (a 16-bit image
