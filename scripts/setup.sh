@@ -13,6 +13,7 @@ packages=(
   opencv-doc  # real chessboard stereo pairs for the calibration test (examples/data/left01.jpg)
   slurm-wlm munge  # the one-node Slurm cluster of the scale-out test (scripts/slurm-cluster.sh)
   clang-14 libclang-rt-14-dev  # libFuzzer targets of the loaders (scripts/fuzz.sh)
+  clang-format  # the style check of .ci/run (scripts/format-check.sh)
 )
 missing=()
 for p in "${packages[@]}"; do
