@@ -15,14 +15,14 @@
 namespace etasim {
 
 struct DetectedObstacle {
-  bool moving = false;                 ///< a person (player mask) or other moving thing
-  Eigen::Vector3f box_min{0, 0, 0};    ///< axis-aligned box in G, m
+  bool moving = false;               ///< a person (player mask) or other moving thing
+  Eigen::Vector3f box_min{0, 0, 0};  ///< axis-aligned box in G, m
   Eigen::Vector3f box_max{0, 0, 0};
-  double distance = 0.0;  ///< m, horizontal (x_G, z_G) distance of its nearest point
-  double bearing = 0.0;   ///< rad, atan2(x_G, z_G) of that point; + is to the right
-  cv::Rect rect;          ///< bounding rectangle in the image
-  cv::Mat mask;           ///< CV_8U, 255 on its pixels (full resolution)
-  int points = 0;         ///< at the detector's processing resolution
+  double distance = 0.0;       ///< m, horizontal (x_G, z_G) distance of its nearest point
+  double bearing = 0.0;        ///< rad, atan2(x_G, z_G) of that point; + is to the right
+  cv::Rect rect;               ///< bounding rectangle in the image
+  cv::Mat mask;                ///< CV_8U, 255 on its pixels (full resolution)
+  int points = 0;              ///< at the detector's processing resolution
   double bottom_height = 0.0;  ///< m above the floor of its lowest point
 };
 
@@ -65,6 +65,14 @@ struct Detections {
   double total_ms = 0.0;
 };
 
-enum PixelLabel : uint8_t { kLabelNone, kLabelGround, kLabelWall, kLabelPlane, kLabelObstacle, kLabelMoving, kLabelStairs };
+enum PixelLabel : uint8_t {
+  kLabelNone,
+  kLabelGround,
+  kLabelWall,
+  kLabelPlane,
+  kLabelObstacle,
+  kLabelMoving,
+  kLabelStairs
+};
 
 }  // namespace etasim

@@ -11,17 +11,24 @@ double Round(double v, double step = 1e-4) {
   const double inv = std::round(1.0 / step);
   return std::round(v * inv) / inv;
 }
-nlohmann::json Vec(const Eigen::Vector3f& v) { return {Round(v.x()), Round(v.y()), Round(v.z())}; }
+nlohmann::json Vec(const Eigen::Vector3f& v) {
+  return {Round(v.x()), Round(v.y()), Round(v.z())};
+}
 
 }  // namespace
 
 std::string_view ToString(DetectedPlane::Kind k) {
   switch (k) {
-    case DetectedPlane::Kind::kGround: return "ground";
-    case DetectedPlane::Kind::kWall: return "wall";
-    case DetectedPlane::Kind::kCeiling: return "ceiling";
-    case DetectedPlane::Kind::kHorizontal: return "horizontal";
-    case DetectedPlane::Kind::kOther: return "other";
+    case DetectedPlane::Kind::kGround:
+      return "ground";
+    case DetectedPlane::Kind::kWall:
+      return "wall";
+    case DetectedPlane::Kind::kCeiling:
+      return "ceiling";
+    case DetectedPlane::Kind::kHorizontal:
+      return "horizontal";
+    case DetectedPlane::Kind::kOther:
+      return "other";
   }
   return "other";
 }
@@ -54,12 +61,17 @@ nlohmann::json DetectionsToJson(const Detections& d) {
                               {"bottom_height_m", Round(o.bottom_height)}});
   j["planes"] = nlohmann::json::array();
   for (const auto& p : d.planes)
-    j["planes"].push_back({{"kind", ToString(p.kind)}, {"normal_G", Vec(p.normal_G)}, {"height_m", Round(p.height)},
+    j["planes"].push_back({{"kind", ToString(p.kind)},
+                           {"normal_G", Vec(p.normal_G)},
+                           {"height_m", Round(p.height)},
                            {"inliers", p.inliers}});
   if (d.stairs)
-    j["stairs"] = {{"up", d.stairs->up}, {"distance_m", Round(d.stairs->distance)}, {"steps", d.stairs->steps},
+    j["stairs"] = {{"up", d.stairs->up},
+                   {"distance_m", Round(d.stairs->distance)},
+                   {"steps", d.stairs->steps},
                    {"rise_m", Round(d.stairs->rise)}};
-  if (d.drop) j["drop"] = {{"distance_m", Round(d.drop->distance)}, {"depth_m", Round(d.drop->depth)}};
+  if (d.drop)
+    j["drop"] = {{"distance_m", Round(d.drop->distance)}, {"depth_m", Round(d.drop->depth)}};
   if (d.blocked_at) j["blocked_at_m"] = Round(*d.blocked_at);
   nlohmann::json t = nlohmann::json::object();
   for (const auto& [name, ms] : d.timings_ms) t[name] = Round(ms, 1e-3);

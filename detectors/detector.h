@@ -52,7 +52,8 @@ const DetectorEntry* FindDetector(const std::string& name);
 const std::vector<std::string>& DetectorNames();
 /// Builds detector `name` with options from `options` (may be null: all defaults). Unknown
 /// names, bad options and a sensor without the channels it needs are InputErrors (one line).
-std::unique_ptr<Detector> MakeDetector(const std::string& name, YamlMap* options, const DeviceMounting& mounting,
-                                       const std::string& file = "", int line = 0);
+std::unique_ptr<Detector> MakeDetector(const std::string& name, YamlMap* options,
+                                       const DeviceMounting& mounting, const std::string& file = "",
+                                       int line = 0);
 
 }  // namespace etasim

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
-#include <opencv2/imgproc.hpp>
 #include <numeric>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -21,7 +21,8 @@ struct InstanceStats {
   int obstacle_pixels = 0;  ///< in-range pixels of an obstacle class
   int min_u = std::numeric_limits<int>::max(), min_v = std::numeric_limits<int>::max();
   int max_u = -1, max_v = -1;
-  double min_distance2 = kInf;  ///< squared, over in-range pixels (one root per instance, not per pixel)
+  double min_distance2 =
+      kInf;  ///< squared, over in-range pixels (one root per instance, not per pixel)
   double min_distance() const { return std::sqrt(min_distance2); }
   std::array<int, kSemanticClassCount> class_pixels{};
 };
@@ -53,7 +54,8 @@ struct ViewFrame {
   explicit ViewFrame(const GroundTruth& gt) {
     c_W = gt.X_WC.translation();
     Eigen::Vector2d f = gt.X_WC.linear().col(2).head<2>();  // optical axis made horizontal
-    if (f.norm() < 1e-3) f = gt.X_WB.linear().col(1).head<2>();  // looking straight down: body forward
+    if (f.norm() < 1e-3)
+      f = gt.X_WB.linear().col(1).head<2>();  // looking straight down: body forward
     if (f.norm() < 1e-9) f = Eigen::Vector2d(0, 1);
     forward = f.normalized();
     right = Eigen::Vector2d(forward.y(), -forward.x());  // forward x up
@@ -65,10 +67,14 @@ struct ViewFrame {
 
 std::string_view ToString(Situation s) {
   switch (s) {
-    case Situation::kObstacle: return "obstacle";
-    case Situation::kUpstairs: return "upstairs";
-    case Situation::kDownstairs: return "downstairs";
-    case Situation::kBarrierFree: return "barrier_free";
+    case Situation::kObstacle:
+      return "obstacle";
+    case Situation::kUpstairs:
+      return "upstairs";
+    case Situation::kDownstairs:
+      return "downstairs";
+    case Situation::kBarrierFree:
+      return "barrier_free";
   }
   return "barrier_free";
 }
@@ -77,11 +83,15 @@ Situation SituationOf(Warning::Class c) {
   switch (c) {
     case Warning::Class::kStationary:
     case Warning::Class::kMoving:
-    case Warning::Class::kBlocked: return Situation::kObstacle;
-    case Warning::Class::kStairsUp: return Situation::kUpstairs;
+    case Warning::Class::kBlocked:
+      return Situation::kObstacle;
+    case Warning::Class::kStairsUp:
+      return Situation::kUpstairs;
     case Warning::Class::kStairsDown:
-    case Warning::Class::kDrop: return Situation::kDownstairs;
-    case Warning::Class::kNone: return Situation::kBarrierFree;
+    case Warning::Class::kDrop:
+      return Situation::kDownstairs;
+    case Warning::Class::kNone:
+      return Situation::kBarrierFree;
   }
   return Situation::kBarrierFree;
 }
@@ -89,19 +99,24 @@ Situation SituationOf(Warning::Class c) {
 void EvaluationOptions::Validate() const {
   std::ostringstream bad;
   auto need = [&](bool ok, const char* name, double v, const char* allowed) {
-    if (!ok) bad << (bad.tellp() > 0 ? "; " : "") << name << " = " << v << " (allowed " << allowed << ")";
+    if (!ok)
+      bad << (bad.tellp() > 0 ? "; " : "") << name << " = " << v << " (allowed " << allowed << ")";
   };
   need(std::isfinite(min_range) && min_range > 0, "min_range", min_range, "> 0");
   need(std::isfinite(max_range) && max_range > min_range, "max_range", max_range, "> min_range");
   need(min_object_pixels >= 1, "min_object_pixels", min_object_pixels, ">= 1");
-  need(std::isfinite(iou_threshold) && iou_threshold >= 0 && iou_threshold < 1, "iou_threshold", iou_threshold,
-       "0 <= x < 1");
-  need(std::isfinite(situation_distance) && situation_distance > 0, "situation_distance", situation_distance, "> 0");
-  need(std::isfinite(stairs_tolerance) && stairs_tolerance > 0, "stairs_tolerance", stairs_tolerance, "> 0");
-  need(std::isfinite(wall_facing_angle) && wall_facing_angle > 0 && wall_facing_angle < std::numbers::pi / 2,
+  need(std::isfinite(iou_threshold) && iou_threshold >= 0 && iou_threshold < 1, "iou_threshold",
+       iou_threshold, "0 <= x < 1");
+  need(std::isfinite(situation_distance) && situation_distance > 0, "situation_distance",
+       situation_distance, "> 0");
+  need(std::isfinite(stairs_tolerance) && stairs_tolerance > 0, "stairs_tolerance",
+       stairs_tolerance, "> 0");
+  need(std::isfinite(wall_facing_angle) && wall_facing_angle > 0 &&
+           wall_facing_angle < std::numbers::pi / 2,
        "wall_facing_angle", wall_facing_angle, "0 < x < pi/2 rad");
   need(min_situation_pixels >= 1, "min_situation_pixels", min_situation_pixels, ">= 1");
-  need(std::isfinite(distance_tolerance) && distance_tolerance > 0, "distance_tolerance", distance_tolerance, "> 0");
+  need(std::isfinite(distance_tolerance) && distance_tolerance > 0, "distance_tolerance",
+       distance_tolerance, "> 0");
   try {
     warning.Validate();
   } catch (const std::invalid_argument& e) {
@@ -116,25 +131,29 @@ FrameEvaluation Evaluate(const Detections& det, const GroundTruth& gt, const Sce
   const int w = gt.depth.cols, h = gt.depth.rows;
   if (gt.depth.type() != CV_32F || gt.instance.type() != CV_16U || gt.cls.type() != CV_8U ||
       gt.instance.size() != gt.depth.size() || gt.cls.size() != gt.depth.size())
-    throw std::invalid_argument("ground truth: depth (CV_32F), instance (CV_16U) and cls (CV_8U) must be of one size");
+    throw std::invalid_argument(
+        "ground truth: depth (CV_32F), instance (CV_16U) and cls (CV_8U) must be of one size");
   const bool have_normals = !gt.normal.empty();
   if (have_normals && (gt.normal.type() != CV_32FC3 || gt.normal.size() != gt.depth.size()))
     throw std::invalid_argument("ground truth: normal must be CV_32FC3 of the depth's size");
   if (K.width != w || K.height != h)
-    throw std::invalid_argument("intrinsics " + std::to_string(K.width) + "x" + std::to_string(K.height) +
-                                " do not match the ground truth " + std::to_string(w) + "x" + std::to_string(h));
+    throw std::invalid_argument("intrinsics " + std::to_string(K.width) + "x" +
+                                std::to_string(K.height) + " do not match the ground truth " +
+                                std::to_string(w) + "x" + std::to_string(h));
   for (size_t i = 0; i < det.obstacles.size(); ++i) {
     const cv::Mat& m = det.obstacles[i].mask;
     if (!m.empty() && (m.type() != CV_8U || m.cols != w || m.rows != h))
-      throw std::invalid_argument("detections: obstacles[" + std::to_string(i) + "].mask must be CV_8U " +
-                                  std::to_string(w) + "x" + std::to_string(h));
+      throw std::invalid_argument("detections: obstacles[" + std::to_string(i) +
+                                  "].mask must be CV_8U " + std::to_string(w) + "x" +
+                                  std::to_string(h));
   }
 
   // Detected obstacle pixels.
   cv::Mat detected(h, w, CV_8U, cv::Scalar(0));
   if (!det.labels.empty()) {
     if (det.labels.type() != CV_8U || det.labels.cols != w || det.labels.rows != h)
-      throw std::invalid_argument("detections: labels must be CV_8U " + std::to_string(w) + "x" + std::to_string(h));
+      throw std::invalid_argument("detections: labels must be CV_8U " + std::to_string(w) + "x" +
+                                  std::to_string(h));
     for (int v = 0; v < h; ++v) {
       const uint8_t* l = det.labels.ptr<uint8_t>(v);
       uint8_t* d = detected.ptr<uint8_t>(v);
@@ -178,7 +197,8 @@ FrameEvaluation Evaluate(const Detections& det, const GroundTruth& gt, const Sce
     for (int u = 0; u < w; ++u) {
       const double z = zr[u];
       if (!(z >= opt.min_range && z <= opt.max_range)) continue;  // NaN fails too
-      const auto cls = cr[u] < kSemanticClassCount ? static_cast<SemanticClass>(cr[u]) : SemanticClass::kNone;
+      const auto cls =
+          cr[u] < kSemanticClassCount ? static_cast<SemanticClass>(cr[u]) : SemanticClass::kNone;
       const bool obstacle = IsObstacle(cls);
       const bool hit = dr[u] != 0;
       fe.pixel_tp += hit && obstacle;
@@ -232,7 +252,8 @@ FrameEvaluation Evaluate(const Detections& det, const GroundTruth& gt, const Sce
   }
 
   auto instance_class = [&](InstanceId id, const InstanceStats& s) {
-    if (id < scene.instances.size() && scene.instances[id].cls != SemanticClass::kNone) return scene.instances[id].cls;
+    if (id < scene.instances.size() && scene.instances[id].cls != SemanticClass::kNone)
+      return scene.instances[id].cls;
     const auto it = std::max_element(s.class_pixels.begin(), s.class_pixels.end());
     return static_cast<SemanticClass>(it - s.class_pixels.begin());
   };
@@ -260,14 +281,17 @@ FrameEvaluation Evaluate(const Detections& det, const GroundTruth& gt, const Sce
   // Greedy one-to-one matching of detected and true rectangles by decreasing IoU.
   std::vector<cv::Rect> rects;
   for (const DetectedObstacle& o : det.obstacles)
-    rects.push_back(o.rect.area() > 0 ? o.rect : o.mask.empty() ? cv::Rect() : cv::boundingRect(o.mask));
+    rects.push_back(o.rect.area() > 0 ? o.rect
+                    : o.mask.empty()  ? cv::Rect()
+                                      : cv::boundingRect(o.mask));
   std::vector<ObjectMatch> pairs;
   for (int i = 0; i < int(rects.size()); ++i)
     for (int j = 0; j < int(fe.objects.size()); ++j) {
       const double iou = IoU(rects[i], fe.objects[j].rect);
       if (iou > opt.iou_threshold) pairs.push_back({i, j, iou});
     }
-  std::stable_sort(pairs.begin(), pairs.end(), [](const ObjectMatch& a, const ObjectMatch& b) { return a.iou > b.iou; });
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const ObjectMatch& a, const ObjectMatch& b) { return a.iou > b.iou; });
   std::vector<bool> det_used(rects.size(), false), truth_used(fe.objects.size(), false);
   for (const ObjectMatch& m : pairs) {
     if (det_used[m.detected] || truth_used[m.truth]) continue;
@@ -287,8 +311,9 @@ FrameEvaluation Evaluate(const Detections& det, const GroundTruth& gt, const Sce
     double truth = kInf;
     if (warn.cls == Warning::Class::kStationary || warn.cls == Warning::Class::kMoving) {
       const bool want_moving = warn.cls == Warning::Class::kMoving;
-      const bool any_flag = std::any_of(det.obstacles.begin(), det.obstacles.end(),
-                                        [&](const DetectedObstacle& o) { return o.moving == want_moving; });
+      const bool any_flag =
+          std::any_of(det.obstacles.begin(), det.obstacles.end(),
+                      [&](const DetectedObstacle& o) { return o.moving == want_moving; });
       int best = -1;
       for (int i = 0; i < int(det.obstacles.size()); ++i) {
         if (any_flag && det.obstacles[i].moving != want_moving) continue;
@@ -318,7 +343,8 @@ FrameEvaluation Evaluate(const Detections& det, const GroundTruth& gt, const Sce
         const auto it = stats.find(winner);
         if (winner != 0 && it != stats.end()) {
           const SemanticClass c = instance_class(winner, it->second);
-          if (c != SemanticClass::kFloor && c != SemanticClass::kCeiling && c != SemanticClass::kNone) {
+          if (c != SemanticClass::kFloor && c != SemanticClass::kCeiling &&
+              c != SemanticClass::kNone) {
             truth = it->second.min_distance();
             dc.instance = winner;
             dc.truth_class = c;
@@ -372,18 +398,22 @@ FrameEvaluation Evaluate(const Detections& det, const GroundTruth& gt, const Sce
   return fe;
 }
 
-EvaluationAccumulator::EvaluationAccumulator(EvaluationOptions options) : options_(std::move(options)) {
+EvaluationAccumulator::EvaluationAccumulator(EvaluationOptions options)
+    : options_(std::move(options)) {
   options_.Validate();
 }
 
 FrameEvaluation EvaluationAccumulator::Add(const Detections& detections, const GroundTruth& truth,
-                                           const Scene& scene, const PinholeIntrinsics& intrinsics) {
+                                           const Scene& scene,
+                                           const PinholeIntrinsics& intrinsics) {
   FrameEvaluation fe = Evaluate(detections, truth, scene, intrinsics, options_);
   frames_.push_back(fe);
   return fe;
 }
 
-void EvaluationAccumulator::Add(const FrameEvaluation& frame) { frames_.push_back(frame); }
+void EvaluationAccumulator::Add(const FrameEvaluation& frame) {
+  frames_.push_back(frame);
+}
 
 EvaluationSummary EvaluationAccumulator::Summary() const {
   EvaluationSummary s;
@@ -403,7 +433,8 @@ EvaluationSummary EvaluationAccumulator::Summary() const {
     ++s.confusion[static_cast<size_t>(f.truth)][static_cast<size_t>(f.predicted)];
     latency.push_back(f.total_ms);
     for (const auto& [name, ms] : f.timings_ms) {
-      auto it = std::find_if(stages.begin(), stages.end(), [&](const auto& e) { return e.first == name; });
+      auto it = std::find_if(stages.begin(), stages.end(),
+                             [&](const auto& e) { return e.first == name; });
       if (it == stages.end()) it = stages.insert(stages.end(), {name, {0.0, 0}});
       it->second.first += ms;
       ++it->second.second;
@@ -414,8 +445,9 @@ EvaluationSummary EvaluationAccumulator::Summary() const {
   s.distance_p95 = Percentile(errors, 0.95);
   s.distance_max = errors.empty() ? 0.0 : *std::max_element(errors.begin(), errors.end());
   // A hair of slack so that an error of exactly the tolerance (1.92 - 1.82) counts as within.
-  const auto within = std::count_if(errors.begin(), errors.end(),
-                                    [&](double e) { return e <= options_.distance_tolerance + 1e-9; });
+  const auto within = std::count_if(errors.begin(), errors.end(), [&](double e) {
+    return e <= options_.distance_tolerance + 1e-9;
+  });
   s.distance_within = errors.empty() ? 0.0 : double(within) / double(errors.size());
   int64_t trace = 0, total = 0;
   for (int r = 0; r < kSituationCount; ++r) {
@@ -438,8 +470,12 @@ EvaluationSummary EvaluationAccumulator::Summary() const {
 
 nlohmann::json EvaluationSummary::ToJson() const {
   auto pr = [](const PrecisionRecall& p) {
-    return nlohmann::json{{"precision", p.precision()}, {"recall", p.recall()}, {"f", p.f()},
-                          {"tp", p.tp},                 {"fp", p.fp},         {"fn", p.fn}};
+    return nlohmann::json{{"precision", p.precision()},
+                          {"recall", p.recall()},
+                          {"f", p.f()},
+                          {"tp", p.tp},
+                          {"fp", p.fp},
+                          {"fn", p.fn}};
   };
   nlohmann::json labels = nlohmann::json::array(), matrix = nlohmann::json::array(),
                  rates = nlohmann::json::array();
@@ -476,7 +512,8 @@ nlohmann::json EvaluationSummary::ToJson() const {
 }
 
 std::string EvaluationSummary::FormatTable() const {
-  static constexpr const char* kNames[kSituationCount] = {"Obstacle", "Upstairs", "Downstairs", "Barrier free"};
+  static constexpr const char* kNames[kSituationCount] = {"Obstacle", "Upstairs", "Downstairs",
+                                                          "Barrier free"};
   std::string out;
   char buf[256];
   std::snprintf(buf, sizeof buf, "%-30s%s\n", "Confusion matrix", "Actual output");
@@ -502,7 +539,8 @@ std::string EvaluationSummary::FormatTable() const {
     out += buf;
   }
   const std::string ratio = std::to_string(trace) + "/" + std::to_string(total);
-  std::snprintf(buf, sizeof buf, "%-30s%-52s  %15.2f%%\n", "Accuracy rate", ratio.c_str(), 100.0 * accuracy);
+  std::snprintf(buf, sizeof buf, "%-30s%-52s  %15.2f%%\n", "Accuracy rate", ratio.c_str(),
+                100.0 * accuracy);
   out += buf;
   return out;
 }

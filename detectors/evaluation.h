@@ -23,11 +23,12 @@
 //  - Situation truth: downstairs (upstairs) if the scene's floor profile drops (rises) by more
 //    than stairs_tolerance within situation_distance along the view direction from the walker,
 //    whether or not the sensor sees it; otherwise, from in-range pixels ahead in the front
-//    sector within situation_distance (horizontal): downstairs if at least min_situation_pixels stairs pixels lie more than
-//    stairs_tolerance below the walker's floor (z of X_WB's translation); else upstairs if as many
-//    lie more than stairs_tolerance above it; else obstacle if as many pixels are obstacle pixels
-//    or wall pixels whose normal faces the user (angle between the horizontal inverse view
-//    direction and the normal <= wall_facing_angle); else barrier free.
+//    sector within situation_distance (horizontal): downstairs if at least min_situation_pixels
+//    stairs pixels lie more than stairs_tolerance below the walker's floor (z of X_WB's
+//    translation); else upstairs if as many lie more than stairs_tolerance above it; else obstacle
+//    if as many pixels are obstacle pixels or wall pixels whose normal faces the user (angle
+//    between the horizontal inverse view direction and the normal <= wall_facing_angle); else
+//    barrier free.
 //  - Situation prediction, from the Warning: stationary / moving / blocked -> obstacle,
 //    stairs_up -> upstairs, stairs_down / drop -> downstairs, none -> barrier free; a warning
 //    farther than situation_distance, or to the left or right, counts as barrier free.
@@ -116,9 +117,9 @@ struct ObjectMatch {
 /// The reported distance of the warning against the truth.
 struct DistanceCheck {
   Warning::Class cls = Warning::Class::kNone;
-  double reported = 0;  ///< warning.distance, m
-  double truth = 0;     ///< m
-  double error = 0;     ///< reported - truth, m
+  double reported = 0;      ///< warning.distance, m
+  double truth = 0;         ///< m
+  double error = 0;         ///< reported - truth, m
   InstanceId instance = 0;  ///< the warned thing (0 for blocked / stairs / drop)
   SemanticClass truth_class = SemanticClass::kNone;
 };
@@ -146,7 +147,8 @@ struct FrameEvaluation {
 /// is the detected pixels) or the size of the ground truth, as must the obstacle masks.
 /// Throws std::invalid_argument on mismatched sizes or bad options.
 FrameEvaluation Evaluate(const Detections& detections, const GroundTruth& truth, const Scene& scene,
-                         const PinholeIntrinsics& intrinsics, const EvaluationOptions& options = {});
+                         const PinholeIntrinsics& intrinsics,
+                         const EvaluationOptions& options = {});
 
 /// Precision, recall and F of seed 000 eq. 1-3, as fractions; 0/0 is 0.
 struct PrecisionRecall {
@@ -172,7 +174,7 @@ struct EvaluationSummary {
   /// confusion[truth][predicted], rows and columns in Situation order.
   std::array<std::array<int64_t, kSituationCount>, kSituationCount> confusion{};
   std::array<double, kSituationCount> recognition_rate{};  ///< diagonal / row sum (0 if empty)
-  double accuracy = 0;                                      ///< trace / total
+  double accuracy = 0;                                     ///< trace / total
   /// False alarms (seed 004 section V: false positives slowed its users): of the frames whose
   /// truth is barrier free (nothing ahead within situation_distance), those in which the
   /// detector warned of an obstacle or stairs ahead. The confusion matrix's barrier-free row
@@ -201,7 +203,7 @@ class EvaluationAccumulator {
   const EvaluationOptions& options() const { return options_; }
   /// Evaluates a frame, adds it and returns it.
   FrameEvaluation Add(const Detections& detections, const GroundTruth& truth, const Scene& scene,
-                             const PinholeIntrinsics& intrinsics);
+                      const PinholeIntrinsics& intrinsics);
   void Add(const FrameEvaluation& frame);
   int frames() const { return int(frames_.size()); }
   EvaluationSummary Summary() const;

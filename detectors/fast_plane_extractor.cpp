@@ -17,28 +17,31 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
 
 /// The depth-jump test of PCL's integral-image normals (max_depth_change_factor), so both
 /// paths cut surfaces at the same jumps: |z_a - z_b| > 2 * factor * (|z| + 1).
-inline float JumpThreshold(float factor2, float z) { return factor2 * (std::fabs(z) + 1.0f); }
+inline float JumpThreshold(float factor2, float z) {
+  return factor2 * (std::fabs(z) + 1.0f);
+}
 
 }  // namespace
 
 void FastPlaneOptions::Validate() const {
   std::ostringstream bad;
   auto need = [&](bool ok, const char* name, double v, const char* allowed) {
-    if (!ok) bad << (bad.tellp() > 0 ? "; " : "") << name << " = " << v << " (allowed " << allowed << ")";
+    if (!ok)
+      bad << (bad.tellp() > 0 ? "; " : "") << name << " = " << v << " (allowed " << allowed << ")";
   };
   need(cell_size >= 2 && cell_size <= 256, "cell_size", cell_size, "2..256 px");
-  need(std::isfinite(min_valid_fraction) && min_valid_fraction > 0 && min_valid_fraction <= 1, "min_valid_fraction",
-       min_valid_fraction, "(0, 1]");
+  need(std::isfinite(min_valid_fraction) && min_valid_fraction > 0 && min_valid_fraction <= 1,
+       "min_valid_fraction", min_valid_fraction, "(0, 1]");
   need(std::isfinite(noise_factor) && noise_factor > 0, "noise_factor", noise_factor, "> 0");
   need(std::isfinite(sigma_a) && sigma_a > 0, "sigma_a", sigma_a, "> 0 m");
   need(std::isfinite(sigma_b) && sigma_b >= 0, "sigma_b", sigma_b, ">= 0 m^-1");
   need(std::isfinite(sigma_c) && sigma_c >= 0, "sigma_c", sigma_c, ">= 0 m");
-  need(std::isfinite(normal_noise_factor) && normal_noise_factor >= 0, "normal_noise_factor", normal_noise_factor,
-       ">= 0");
-  need(std::isfinite(redundant_fraction) && redundant_fraction > 0 && redundant_fraction <= 1, "redundant_fraction",
-       redundant_fraction, "(0, 1]");
-  need(std::isfinite(refine_noise_factor) && refine_noise_factor >= 0, "refine_noise_factor", refine_noise_factor,
-       ">= 0");
+  need(std::isfinite(normal_noise_factor) && normal_noise_factor >= 0, "normal_noise_factor",
+       normal_noise_factor, ">= 0");
+  need(std::isfinite(redundant_fraction) && redundant_fraction > 0 && redundant_fraction <= 1,
+       "redundant_fraction", redundant_fraction, "(0, 1]");
+  need(std::isfinite(refine_noise_factor) && refine_noise_factor >= 0, "refine_noise_factor",
+       refine_noise_factor, ">= 0");
   if (bad.tellp() > 0) throw std::invalid_argument("FastPlaneOptions: " + bad.str());
 }
 
@@ -98,9 +101,11 @@ double FastPlaneExtractor::Sigma(double z) const {
 }
 
 PlaneExtraction FastPlaneExtractor::Extract(const pcl::PointCloud<pcl::PointXYZ>& cloud) {
-  if (cloud.height < 2 || cloud.width < 2 || cloud.points.size() != size_t(cloud.width) * cloud.height)
-    throw std::invalid_argument("FastPlaneExtractor: needs an organized cloud (got " + std::to_string(cloud.width) +
-                                " x " + std::to_string(cloud.height) + ")");
+  if (cloud.height < 2 || cloud.width < 2 ||
+      cloud.points.size() != size_t(cloud.width) * cloud.height)
+    throw std::invalid_argument("FastPlaneExtractor: needs an organized cloud (got " +
+                                std::to_string(cloud.width) + " x " + std::to_string(cloud.height) +
+                                ")");
   PlaneExtraction out;
   const int W = int(cloud.width), H = int(cloud.height), cs = fast_.cell_size;
   const int gw = (W + cs - 1) / cs, gh = (H + cs - 1) / cs, ncells = gw * gh;
@@ -149,7 +154,8 @@ PlaneExtraction FastPlaneExtractor::Extract(const pcl::PointCloud<pcl::PointXYZ>
   for (int cr = 0; cr < gh; ++cr)
     for (int cu = 0; cu < gw; ++cu) {
       const int c = cr * gw + cu;
-      const int pixels = (std::min(W, cu * cs + cs) - cu * cs) * (std::min(H, cr * cs + cs) - cr * cs);
+      const int pixels =
+          (std::min(W, cu * cs + cs) - cu * cs) * (std::min(H, cr * cs + cs) - cr * cs);
       const Moments& m = cell_moments_[size_t(c)];
       const double need = std::max(3.0, std::ceil(fast_.min_valid_fraction * pixels));
       if (m.n < need) {
@@ -167,8 +173,9 @@ PlaneExtraction FastPlaneExtractor::Extract(const pcl::PointCloud<pcl::PointXYZ>
       // The cell normal's own uncertainty, sqrt(MSE / (n * in-plane variance)), widens the
       // angle it may differ from a region's by, up to 3 x angular_threshold.
       const double sigma_angle = std::sqrt(f.mse / (m.n * f.spread));
-      cell_cos_[size_t(c)] = std::cos(std::clamp(fast_.normal_noise_factor * sigma_angle, options_.angular_threshold,
-                                                 3 * options_.angular_threshold));
+      cell_cos_[size_t(c)] =
+          std::cos(std::clamp(fast_.normal_noise_factor * sigma_angle, options_.angular_threshold,
+                              3 * options_.angular_threshold));
       order_.push_back(c);
     }
   out.timings_ms.emplace_back("cells", MsSince(t0));
@@ -202,7 +209,8 @@ PlaneExtraction FastPlaneExtractor::Extract(const pcl::PointCloud<pcl::PointXYZ>
       for (int nb : nbs) {
         if (nb < 0 || !cell_planar_[size_t(nb)] || cell_region_[size_t(nb)] >= 0) continue;
         const Fit& f = cell_fit_[size_t(nb)];
-        if (f.normal.dot(region.fit.normal) < cell_cos_[size_t(nb)]) continue;  // both face the origin
+        if (f.normal.dot(region.fit.normal) < cell_cos_[size_t(nb)])
+          continue;  // both face the origin
         if (std::fabs(region.fit.normal.dot(f.centroid) + region.fit.d) > dist_thr) continue;
         cell_region_[size_t(nb)] = r;
         region.moments.Add(cell_moments_[size_t(nb)]);
@@ -230,12 +238,14 @@ PlaneExtraction FastPlaneExtractor::Extract(const pcl::PointCloud<pcl::PointXYZ>
         // The same plane: normals and offsets agree, or (far and noisy fragments, whose own
         // normal is uncertain) the smaller region's points lie on the larger one's plane within
         // the sensor's noise.
-        const bool agree = a.fit.normal.dot(b.fit.normal) >= cos_thr && std::fabs(a.fit.d - b.fit.d) <= dist_thr;
+        const bool agree =
+            a.fit.normal.dot(b.fit.normal) >= cos_thr && std::fabs(a.fit.d - b.fit.d) <= dist_thr;
         const Region& big = a.moments.n >= b.moments.n ? a : b;
         const Region& small = &big == &a ? b : a;
-        const bool on_plane = big.fit.normal.dot(small.fit.normal) >= std::cos(3 * options_.angular_threshold) &&
-                              std::sqrt(MeanSquaredDistance(small.moments, big.fit)) <=
-                                  std::max(dist_thr, fast_.noise_factor * Sigma(small.fit.centroid.z()));
+        const bool on_plane =
+            big.fit.normal.dot(small.fit.normal) >= std::cos(3 * options_.angular_threshold) &&
+            std::sqrt(MeanSquaredDistance(small.moments, big.fit)) <=
+                std::max(dist_thr, fast_.noise_factor * Sigma(small.fit.centroid.z()));
         if (!agree && !on_plane) continue;
         a.moments.Add(b.moments);
         a.fit = FitPlane(a.moments);
@@ -275,15 +285,16 @@ PlaneExtraction FastPlaneExtractor::Extract(const pcl::PointCloud<pcl::PointXYZ>
   const int np = int(planes.size());
   std::vector<Eigen::Vector4f> plane_f(static_cast<size_t>(np));
   for (int k = 0; k < np; ++k)
-    plane_f[size_t(k)] = Eigen::Vector4f(float(planes[size_t(k)].normal.x()), float(planes[size_t(k)].normal.y()),
-                                         float(planes[size_t(k)].normal.z()), float(planes[size_t(k)].d));
+    plane_f[size_t(k)] =
+        Eigen::Vector4f(float(planes[size_t(k)].normal.x()), float(planes[size_t(k)].normal.y()),
+                        float(planes[size_t(k)].normal.z()), float(planes[size_t(k)].d));
   std::vector<Moments> pm(static_cast<size_t>(np));
   auto add_point = [](Moments& m, const pcl::PointXYZ& p, double w) {
     const double x = p.x, y = p.y, z = p.z;
     m.n += w;
     m.sx += w * x, m.sy += w * y, m.sz += w * z;
-    m.sxx += w * x * x, m.sxy += w * x * y, m.sxz += w * x * z, m.syy += w * y * y, m.syz += w * y * z,
-        m.szz += w * z * z;
+    m.sxx += w * x * x, m.sxy += w * x * y, m.sxz += w * x * z, m.syy += w * y * y,
+        m.syz += w * y * z, m.szz += w * z * z;
   };
   const float dthr = float(dist_thr);
   const float sa = float(fast_.sigma_a), sb = float(fast_.sigma_b), sc = float(fast_.sigma_c),
@@ -339,7 +350,8 @@ PlaneExtraction FastPlaneExtractor::Extract(const pcl::PointCloud<pcl::PointXYZ>
       }
       edge_cells_.push_back(c);
       for (int a = 0; a < nc; ++a)
-        for (int b = 0; b < nc; ++b) adjacent[size_t(cand[a]) * size_t(np) + size_t(cand[b])] = a != b;
+        for (int b = 0; b < nc; ++b)
+          adjacent[size_t(cand[a]) * size_t(np) + size_t(cand[b])] = a != b;
       for (int v = v0; v < v1; ++v)
         for (int u = u0; u < u1; ++u) {
           const int i = v * W + u;
@@ -362,7 +374,8 @@ PlaneExtraction FastPlaneExtractor::Extract(const pcl::PointCloud<pcl::PointXYZ>
     // tilted strip of noisy cells along it; nor does one that kept fewer than min_inliers pixels
     // against its neighbours. Dissolve them; their pixels go to the nearest neighbour. The
     // fraction is estimated on every other row and column.
-    std::vector<std::vector<int>> larger(static_cast<size_t>(np)), neighbours(static_cast<size_t>(np));
+    std::vector<std::vector<int>> larger(static_cast<size_t>(np)),
+        neighbours(static_cast<size_t>(np));
     for (int a = 0; a < np; ++a)
       for (int b = 0; b < np; ++b)
         if (adjacent[size_t(a) * size_t(np) + size_t(b)]) {
@@ -386,7 +399,8 @@ PlaneExtraction FastPlaneExtractor::Extract(const pcl::PointCloud<pcl::PointXYZ>
     std::vector<uint8_t> dissolved(static_cast<size_t>(np), 0);
     bool any = false;
     for (int r = 0; r < np; ++r)
-      if ((own[size_t(r)] > 0 && explained[size_t(r)] >= fast_.redundant_fraction * own[size_t(r)]) ||
+      if ((own[size_t(r)] > 0 &&
+           explained[size_t(r)] >= fast_.redundant_fraction * own[size_t(r)]) ||
           (pm[size_t(r)].n < options_.min_inliers && !neighbours[size_t(r)].empty())) {
         dissolved[size_t(r)] = 1, any = true;
         pm[size_t(r)] = Moments{};
@@ -446,11 +460,13 @@ PlaneExtraction FastPlaneExtractor::Extract(const pcl::PointCloud<pcl::PointXYZ>
       const float zi = pts[i].z;
       const float jt = JumpThreshold(jump2, zi);
       const int v = i / W, u = i - v * W;
-      const int nbs[4] = {u > 0 ? i - 1 : -1, u + 1 < W ? i + 1 : -1, v > 0 ? i - W : -1, v + 1 < H ? i + W : -1};
+      const int nbs[4] = {u > 0 ? i - 1 : -1, u + 1 < W ? i + 1 : -1, v > 0 ? i - W : -1,
+                          v + 1 < H ? i + W : -1};
       for (int j : nbs) {
         if (j < 0 || labels[j] >= 0) continue;
         const pcl::PointXYZ& q = pts[j];
-        if (!std::isfinite(q.z) || std::fabs(q.z - zi) > jt || distance(pl, q) > threshold(q.z)) continue;
+        if (!std::isfinite(q.z) || std::fabs(q.z - zi) > jt || distance(pl, q) > threshold(q.z))
+          continue;
         labels[j] = r;
         add_point(pm[size_t(r)], q, 1.0);
         pixel_queue_.push_back(j);
@@ -464,8 +480,8 @@ PlaneExtraction FastPlaneExtractor::Extract(const pcl::PointCloud<pcl::PointXYZ>
     if (pm[size_t(k)].n < options_.min_inliers) continue;
     const Fit f = FitPlane(pm[size_t(k)]);
     PlaneRegion region;
-    region.coefficients =
-        OrientTowardsOrigin(Eigen::Vector4f(float(f.normal.x()), float(f.normal.y()), float(f.normal.z()), float(f.d)));
+    region.coefficients = OrientTowardsOrigin(
+        Eigen::Vector4f(float(f.normal.x()), float(f.normal.y()), float(f.normal.z()), float(f.d)));
     region.centroid = f.centroid.cast<float>();
     region.inliers = int(std::lround(pm[size_t(k)].n));
     final_index[size_t(k)] = int(out.planes.size());

@@ -2,13 +2,12 @@
 
 #include <cmath>
 #include <limits>
-
 #include <opencv2/imgproc.hpp>
 
 namespace etasim {
 
-DetectedObstacle MakeObstacle(const std::vector<Eigen::Vector3f>& points_C, const UserFrame& frame, const cv::Mat& mask,
-                              bool moving) {
+DetectedObstacle MakeObstacle(const std::vector<Eigen::Vector3f>& points_C, const UserFrame& frame,
+                              const cv::Mat& mask, bool moving) {
   DetectedObstacle o;
   o.moving = moving;
   o.points = int(points_C.size());
@@ -46,19 +45,24 @@ Warning FuseWarning(const Detections& d, const WarningOptions& opt) {
   };
   std::vector<Candidate> c;
   for (const auto& o : d.obstacles)
-    c.push_back({o.distance, o.moving ? 2 : 3, o.moving ? Warning::Class::kMoving : Warning::Class::kStationary,
-                 opt.DirectionOf(o.box_min.x(), o.box_max.x()), o.bottom_height >= opt.head_height_min});
+    c.push_back({o.distance, o.moving ? 2 : 3,
+                 o.moving ? Warning::Class::kMoving : Warning::Class::kStationary,
+                 opt.DirectionOf(o.box_min.x(), o.box_max.x()),
+                 o.bottom_height >= opt.head_height_min});
   if (d.drop) c.push_back({d.drop->distance, 0, Warning::Class::kDrop, Warning::Direction::kFront});
   if (d.stairs)
-    c.push_back({d.stairs->distance, d.stairs->up ? 4 : 1, d.stairs->up ? Warning::Class::kStairsUp : Warning::Class::kStairsDown,
+    c.push_back({d.stairs->distance, d.stairs->up ? 4 : 1,
+                 d.stairs->up ? Warning::Class::kStairsUp : Warning::Class::kStairsDown,
                  Warning::Direction::kFront});
-  if (d.blocked_at) c.push_back({*d.blocked_at, 5, Warning::Class::kBlocked, Warning::Direction::kFront});
+  if (d.blocked_at)
+    c.push_back({*d.blocked_at, 5, Warning::Class::kBlocked, Warning::Direction::kFront});
   Warning w;
   const Candidate* best = nullptr;
   constexpr double kTie = 0.05;  // m: closer than this counts as the same distance
   for (const auto& k : c) {
     if (k.distance > opt.far_max) continue;
-    if (!best || k.distance < best->distance - kTie || (std::abs(k.distance - best->distance) <= kTie && k.priority < best->priority))
+    if (!best || k.distance < best->distance - kTie ||
+        (std::abs(k.distance - best->distance) <= kTie && k.priority < best->priority))
       best = &k;
   }
   if (!best) return w;

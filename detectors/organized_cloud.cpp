@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <limits>
-#include <vector>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "scenes/isa_dispatch.h"
 
@@ -59,10 +59,10 @@ ETASIM_DISPATCH_BODY void FillIsolatedHolesBody(cv::Mat& depth) {
     above.swap(current);
   }
 }
-ETASIM_DISPATCH(void, FillIsolatedHoles, (cv::Mat& depth), (depth), FillIsolatedHolesBody)
+ETASIM_DISPATCH(void, FillIsolatedHoles, (cv::Mat & depth), (depth), FillIsolatedHolesBody)
 
-
-ETASIM_DISPATCH_BODY void ToOrganizedCloudBody(const cv::Mat& depth, const PinholeIntrinsics& K, pcl::PointCloud<pcl::PointXYZ>& cloud) {
+ETASIM_DISPATCH_BODY void ToOrganizedCloudBody(const cv::Mat& depth, const PinholeIntrinsics& K,
+                                               pcl::PointCloud<pcl::PointXYZ>& cloud) {
   if (cloud.width != unsigned(depth.cols) || cloud.height != unsigned(depth.rows))
     cloud = pcl::PointCloud<pcl::PointXYZ>(depth.cols, depth.rows);
   cloud.is_dense = false;
@@ -85,10 +85,13 @@ ETASIM_DISPATCH_BODY void ToOrganizedCloudBody(const cv::Mat& depth, const Pinho
     }
   }
 }
-ETASIM_DISPATCH(void, ToOrganizedCloud, (const cv::Mat& depth, const PinholeIntrinsics& K, pcl::PointCloud<pcl::PointXYZ>& cloud), (depth, K, cloud), ToOrganizedCloudBody)
+ETASIM_DISPATCH(void, ToOrganizedCloud,
+                (const cv::Mat& depth, const PinholeIntrinsics& K,
+                 pcl::PointCloud<pcl::PointXYZ>& cloud),
+                (depth, K, cloud), ToOrganizedCloudBody)
 
-
-pcl::PointCloud<pcl::PointXYZ>::Ptr ToOrganizedCloud(const cv::Mat& depth, const PinholeIntrinsics& K) {
+pcl::PointCloud<pcl::PointXYZ>::Ptr ToOrganizedCloud(const cv::Mat& depth,
+                                                     const PinholeIntrinsics& K) {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(depth.cols, depth.rows);
   ToOrganizedCloud(depth, K, *cloud);
   return cloud;
@@ -96,7 +99,8 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr ToOrganizedCloud(const cv::Mat& depth, const
 
 cv::Mat UpsampleNearest(const cv::Mat& small, int factor) {
   cv::Mat out;
-  cv::resize(small, out, cv::Size(small.cols * factor, small.rows * factor), 0, 0, cv::INTER_NEAREST);
+  cv::resize(small, out, cv::Size(small.cols * factor, small.rows * factor), 0, 0,
+             cv::INTER_NEAREST);
   return out;
 }
 

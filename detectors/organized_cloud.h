@@ -22,9 +22,11 @@ void FillIsolatedHoles(cv::Mat& depth);
 
 /// Organized cloud in the camera frame (x right, y down, z forward), NaN in x, y and z where
 /// there is no depth, is_dense = false.
-pcl::PointCloud<pcl::PointXYZ>::Ptr ToOrganizedCloud(const cv::Mat& depth, const PinholeIntrinsics& K);
+pcl::PointCloud<pcl::PointXYZ>::Ptr ToOrganizedCloud(const cv::Mat& depth,
+                                                     const PinholeIntrinsics& K);
 /// The same into `cloud`, reusing its points when it already has the depth's size.
-void ToOrganizedCloud(const cv::Mat& depth, const PinholeIntrinsics& K, pcl::PointCloud<pcl::PointXYZ>& cloud);
+void ToOrganizedCloud(const cv::Mat& depth, const PinholeIntrinsics& K,
+                      pcl::PointCloud<pcl::PointXYZ>& cloud);
 
 /// Nearest-neighbour upsampling of a label or mask image back to full resolution.
 cv::Mat UpsampleNearest(const cv::Mat& small, int factor);

@@ -20,16 +20,19 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
 void PlaneExtractionOptions::Validate() const {
   std::ostringstream bad;
   auto need = [&](bool ok, const char* name, double v, const char* allowed) {
-    if (!ok) bad << (bad.tellp() > 0 ? "; " : "") << name << " = " << v << " (allowed " << allowed << ")";
+    if (!ok)
+      bad << (bad.tellp() > 0 ? "; " : "") << name << " = " << v << " (allowed " << allowed << ")";
   };
   need(min_inliers >= 3, "min_inliers", min_inliers, ">= 3");
-  need(std::isfinite(angular_threshold) && angular_threshold > 0 && angular_threshold < 1.5, "angular_threshold",
-       angular_threshold, "0..1.5 rad");
-  need(std::isfinite(distance_threshold) && distance_threshold > 0 && distance_threshold < 1, "distance_threshold",
-       distance_threshold, "0..1 m");
+  need(std::isfinite(angular_threshold) && angular_threshold > 0 && angular_threshold < 1.5,
+       "angular_threshold", angular_threshold, "0..1.5 rad");
+  need(std::isfinite(distance_threshold) && distance_threshold > 0 && distance_threshold < 1,
+       "distance_threshold", distance_threshold, "0..1 m");
   need(std::isfinite(max_curvature) && max_curvature > 0, "max_curvature", max_curvature, "> 0");
-  need(std::isfinite(normal_smoothing) && normal_smoothing >= 1, "normal_smoothing", normal_smoothing, ">= 1");
-  need(std::isfinite(max_depth_change) && max_depth_change > 0, "max_depth_change", max_depth_change, "> 0");
+  need(std::isfinite(normal_smoothing) && normal_smoothing >= 1, "normal_smoothing",
+       normal_smoothing, ">= 1");
+  need(std::isfinite(max_depth_change) && max_depth_change > 0, "max_depth_change",
+       max_depth_change, "> 0");
   if (bad.tellp() > 0) throw std::invalid_argument(bad.str());
 }
 
@@ -40,7 +43,9 @@ Eigen::Vector4f OrientTowardsOrigin(Eigen::Vector4f p) {
   return p;
 }
 
-PclPlaneExtractor::PclPlaneExtractor(PlaneExtractionOptions options) : options_(options) { options_.Validate(); }
+PclPlaneExtractor::PclPlaneExtractor(PlaneExtractionOptions options) : options_(options) {
+  options_.Validate();
+}
 
 PlaneExtraction PclPlaneExtractor::Extract(const pcl::PointCloud<pcl::PointXYZ>& cloud_in) {
   PlaneExtraction out;
@@ -65,7 +70,9 @@ PlaneExtraction PclPlaneExtractor::Extract(const pcl::PointCloud<pcl::PointXYZ>&
   mps.setInputNormals(normals);
   mps.setInputCloud(cloud);
   // Eigen-aligned vector: destroying a plain std::vector<PlanarRegion> crashes with Debian's PCL.
-  std::vector<pcl::PlanarRegion<pcl::PointXYZ>, Eigen::aligned_allocator<pcl::PlanarRegion<pcl::PointXYZ>>> regions;
+  std::vector<pcl::PlanarRegion<pcl::PointXYZ>,
+              Eigen::aligned_allocator<pcl::PlanarRegion<pcl::PointXYZ>>>
+      regions;
   std::vector<pcl::ModelCoefficients> coefficients;
   std::vector<pcl::PointIndices> inliers, label_indices, boundary_indices;
   pcl::PointCloud<pcl::Label>::Ptr labels(new pcl::PointCloud<pcl::Label>);

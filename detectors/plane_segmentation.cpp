@@ -21,7 +21,9 @@ namespace etasim {
 namespace {
 
 // 3 sigma of the Kinect's axial noise at depth z (Nguyen et al. 2012), m.
-inline float NoiseBand(float z) { return 3.0f * (0.0012f + 0.0019f * (z - 0.4f) * (z - 0.4f)); }
+inline float NoiseBand(float z) {
+  return 3.0f * (0.0012f + 0.0019f * (z - 0.4f) * (z - 0.4f));
+}
 
 struct Level {
   int plane;
@@ -39,40 +41,72 @@ const OptionTable<PlaneSegmentationOptions>& PlaneSegmentationOptions::Table() {
       OptionTable<P>()
           .Choice<Planes>("planes", &P::planes, {{"fast", Planes::kFast}, {"pcl", Planes::kPcl}},
                           "plane path: etasim's cell extractor or PCL's OMPS (the seed's)")
-          .Integer("downsample", &P::downsample, "px", Range::Between(1, 8), "block size of the downsampling")
-          .Integer("min_plane_inliers", [](P& o) -> int& { return o.extraction.min_inliers; }, "points",
-                   Range::Between(3, 1e7), "smallest plane, in points of the downsampled cloud")
-          .Angle("angular_threshold_deg", [](P& o) -> double& { return o.extraction.angular_threshold; }, angle,
-                 "largest angle between normals of one plane")
-          .Number("distance_threshold", [](P& o) -> double& { return o.extraction.distance_threshold; }, "m",
-                  {0, 0.5, true}, "largest point-to-plane distance of plane members")
-          .Angle("ground_angle_deg", &P::ground_angle, angle, "ground: normal within this angle of gravity")
-          .Integer("ground_min_points", &P::ground_min_points, "points", count, "ground: at least this many points")
-          .Number("ground_height_min", &P::ground_height_min, "m", height, "ground: at least this far below the sensor")
-          .Number("ground_height_max", &P::ground_height_max, "m", height, "ground: at most this far below the sensor")
-          .Angle("wall_angle_deg", &P::wall_angle, angle, "walls: normal within this angle of horizontal")
-          .Integer("wall_min_points", &P::wall_min_points, "points", count, "walls: at least this many points")
-          .Number("wall_min_extent", &P::wall_min_extent, "m", Range::Between(0, 10), "walls: vertical extent")
-          .Number("wall_min_width", &P::wall_min_width, "m", Range::Between(0, 50), "walls: horizontal extent")
-          .Number("refine_distance", &P::refine_distance, "m", Range::Between(0, 0.5), "points this close join the ground")
+          .Integer("downsample", &P::downsample, "px", Range::Between(1, 8),
+                   "block size of the downsampling")
+          .Integer(
+              "min_plane_inliers", [](P& o) -> int& { return o.extraction.min_inliers; }, "points",
+              Range::Between(3, 1e7), "smallest plane, in points of the downsampled cloud")
+          .Angle(
+              "angular_threshold_deg",
+              [](P& o) -> double& { return o.extraction.angular_threshold; }, angle,
+              "largest angle between normals of one plane")
+          .Number(
+              "distance_threshold", [](P& o) -> double& { return o.extraction.distance_threshold; },
+              "m", {0, 0.5, true}, "largest point-to-plane distance of plane members")
+          .Angle("ground_angle_deg", &P::ground_angle, angle,
+                 "ground: normal within this angle of gravity")
+          .Integer("ground_min_points", &P::ground_min_points, "points", count,
+                   "ground: at least this many points")
+          .Number("ground_height_min", &P::ground_height_min, "m", height,
+                  "ground: at least this far below the sensor")
+          .Number("ground_height_max", &P::ground_height_max, "m", height,
+                  "ground: at most this far below the sensor")
+          .Angle("wall_angle_deg", &P::wall_angle, angle,
+                 "walls: normal within this angle of horizontal")
+          .Integer("wall_min_points", &P::wall_min_points, "points", count,
+                   "walls: at least this many points")
+          .Number("wall_min_extent", &P::wall_min_extent, "m", Range::Between(0, 10),
+                  "walls: vertical extent")
+          .Number("wall_min_width", &P::wall_min_width, "m", Range::Between(0, 50),
+                  "walls: horizontal extent")
+          .Number("refine_distance", &P::refine_distance, "m", Range::Between(0, 0.5),
+                  "points this close join the ground")
           .Number("wall_refine_distance", &P::wall_refine_distance, "m", Range::Between(0, 0.5),
                   "points this close join a wall")
           .Number("drop_hole_fraction", &P::drop_hole_fraction, "", {0, 1, true},
                   "share of the expected floor that must be missing for a drop")
-          .Number("cluster_distance", &P::cluster_distance, "m", {0, 1, true}, "clustering: neighbour distance")
-          .Integer("min_obstacle_points", &P::min_obstacle_points, "points", count, "obstacles: at least this many points")
-          .Number("min_obstacle_height", &P::min_obstacle_height, "m", Range::Between(0, 2), "obstacle points: lowest height")
+          .Number("cluster_distance", &P::cluster_distance, "m", {0, 1, true},
+                  "clustering: neighbour distance")
+          .Integer("min_obstacle_points", &P::min_obstacle_points, "points", count,
+                   "obstacles: at least this many points")
+          .Number("min_obstacle_height", &P::min_obstacle_height, "m", Range::Between(0, 2),
+                  "obstacle points: lowest height")
           .Number("max_obstacle_height", &P::max_obstacle_height, "m", Range::Between(0.1, 10),
                   "obstacle points: highest height")
           .Number("step_min_rise", &P::step_min_rise, "m", rise, "stairs: smallest rise")
-          .Number("step_max_rise", &P::step_max_rise, "m", rise, "stairs: largest rise (beyond: a drop)")
-          .Number("drop_min_depth", &P::drop_min_depth, "m", height, "drop: planes this far below the ground")
+          .Number("step_max_rise", &P::step_max_rise, "m", rise,
+                  "stairs: largest rise (beyond: a drop)")
+          .Number("drop_min_depth", &P::drop_min_depth, "m", height,
+                  "drop: planes this far below the ground")
           .Bool("use_player_mask", &P::use_player_mask, "people from the Kinect SDK's player mask")
-          .Number("assumed_sensor_height", &P::assumed_sensor_height, "m", height, "sensor height when no ground is seen")
-          .Section<WarningOptions>("warning", &P::warning, WarningOptions::Table(), "quantisation of the warning")
-          .Rule([](const P& o) { return Need(o.ground_height_max > o.ground_height_min, "ground_height_max", o.ground_height_max, "> ground_height_min = " + FormatValue(o.ground_height_min)); })
-          .Rule([](const P& o) { return Need(o.max_obstacle_height > o.min_obstacle_height, "max_obstacle_height", o.max_obstacle_height, "> min_obstacle_height = " + FormatValue(o.min_obstacle_height)); })
-          .Rule([](const P& o) { return Need(o.step_max_rise > o.step_min_rise, "step_max_rise", o.step_max_rise, "> step_min_rise = " + FormatValue(o.step_min_rise)); });
+          .Number("assumed_sensor_height", &P::assumed_sensor_height, "m", height,
+                  "sensor height when no ground is seen")
+          .Section<WarningOptions>("warning", &P::warning, WarningOptions::Table(),
+                                   "quantisation of the warning")
+          .Rule([](const P& o) {
+            return Need(o.ground_height_max > o.ground_height_min, "ground_height_max",
+                        o.ground_height_max,
+                        "> ground_height_min = " + FormatValue(o.ground_height_min));
+          })
+          .Rule([](const P& o) {
+            return Need(o.max_obstacle_height > o.min_obstacle_height, "max_obstacle_height",
+                        o.max_obstacle_height,
+                        "> min_obstacle_height = " + FormatValue(o.min_obstacle_height));
+          })
+          .Rule([](const P& o) {
+            return Need(o.step_max_rise > o.step_min_rise, "step_max_rise", o.step_max_rise,
+                        "> step_min_rise = " + FormatValue(o.step_min_rise));
+          });
   return t;
 }
 
@@ -91,7 +125,8 @@ std::unique_ptr<Detector> PlaneSegmentation::Make(YamlMap* m, const DeviceMounti
   return std::make_unique<PlaneSegmentation>(o);
 }
 
-PlaneSegmentation::PlaneSegmentation(PlaneSegmentationOptions options) : options_(std::move(options)) {
+PlaneSegmentation::PlaneSegmentation(PlaneSegmentationOptions options)
+    : options_(std::move(options)) {
   options_.Validate();
   if (options_.planes == PlaneSegmentationOptions::Planes::kPcl)
     extractor_ = std::make_unique<PclPlaneExtractor>(options_.extraction);
@@ -136,10 +171,14 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
   const double cos_ground = std::cos(o.ground_angle), sin_wall = std::sin(o.wall_angle);
   std::vector<DetectedPlane> planes(ex.planes.size());
   std::vector<std::vector<int>> members(ex.planes.size());
-  for (size_t k = 0; k < members.size(); ++k) members[k].reserve(size_t(std::max(0, ex.planes[k].inliers)));
+  for (size_t k = 0; k < members.size(); ++k)
+    members[k].reserve(size_t(std::max(0, ex.planes[k].inliers)));
   for (int i = 0; i < N; ++i)
     if (const int l = ex.labels.ptr<int>()[i]; l >= 0) members[size_t(l)].push_back(i);
-  auto point = [&](int i) { const auto& p = cloud->points[size_t(i)]; return Eigen::Vector3f(p.x, p.y, p.z); };
+  auto point = [&](int i) {
+    const auto& p = cloud->points[size_t(i)];
+    return Eigen::Vector3f(p.x, p.y, p.z);
+  };
   int ground = -1;
   // The floor's height before the planes are classified: the largest horizontal plane in the
   // ground band, else the mount height.
@@ -148,7 +187,8 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
     int best = 0;
     for (const auto& r : ex.planes) {
       const double c = r.coefficients.head<3>().dot(uf.up_C), h = r.coefficients[3] * c;
-      if (c > cos_ground && h >= o.ground_height_min && h <= o.ground_height_max && r.inliers > best)
+      if (c > cos_ground && h >= o.ground_height_min && h <= o.ground_height_max &&
+          r.inliers > best)
         best = r.inliers, ground_height_hint = h;
     }
   }
@@ -163,7 +203,8 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
     p.height = r.coefficients[3] * cos_up;  // the sensor is d from the plane along n
     if (cos_up > cos_ground) {
       p.kind = Kind::kHorizontal;
-      if (p.height >= o.ground_height_min && p.height <= o.ground_height_max && r.inliers >= o.ground_min_points * scale &&
+      if (p.height >= o.ground_height_min && p.height <= o.ground_height_max &&
+          r.inliers >= o.ground_min_points * scale &&
           (ground < 0 || r.inliers > planes[size_t(ground)].inliers))
         ground = int(i);
     } else if (cos_up < -cos_ground) {
@@ -178,7 +219,8 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
       for (int k : members[i]) {
         const Eigen::Vector3f x = point(k);
         const float h = uf.Up(x), a = along.dot(x);
-        lo = std::min(lo, h), hi = std::max(hi, h), left = std::min(left, a), right = std::max(right, a);
+        lo = std::min(lo, h), hi = std::max(hi, h), left = std::min(left, a),
+        right = std::max(right, a);
         cut_by_top |= k < 2 * W;
       }
       // A plane cut by the top of the image must come down to the floor to count as tall: the
@@ -190,7 +232,8 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
   }
   if (ground >= 0) planes[size_t(ground)].kind = Kind::kGround;
   d.ground_found = ground >= 0;
-  const double ground_height = ground >= 0 ? planes[size_t(ground)].height : o.assumed_sensor_height;
+  const double ground_height =
+      ground >= 0 ? planes[size_t(ground)].height : o.assumed_sensor_height;
   timer.Lap("classify");
 
   // 4. Refinement: points near the ground or a wall plane join it (seed 000 section 3.2.3).
@@ -200,9 +243,10 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
     if (!std::isfinite(cloud->points[size_t(i)].z)) continue;
     const int l = ex.labels.ptr<int>()[i];
     plane_of[size_t(i)] = l;
-    label[size_t(i)] = l < 0 ? kLabelObstacle : planes[size_t(l)].kind == Kind::kGround ? kLabelGround
-                                              : planes[size_t(l)].kind == Kind::kWall   ? kLabelWall
-                                                                                        : kLabelPlane;
+    label[size_t(i)] = l < 0                                     ? kLabelObstacle
+                       : planes[size_t(l)].kind == Kind::kGround ? kLabelGround
+                       : planes[size_t(l)].kind == Kind::kWall   ? kLabelWall
+                                                                 : kLabelPlane;
   }
   std::vector<int> wall_planes;
   for (size_t i = 0; i < planes.size(); ++i)
@@ -211,7 +255,8 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
     if (label[size_t(i)] != kLabelObstacle && label[size_t(i)] != kLabelPlane) continue;
     const Eigen::Vector3f x = point(i);
     const float band = std::max(float(o.refine_distance), NoiseBand(x.z()));
-    if (ground >= 0 && std::abs(planes[size_t(ground)].coefficients_C.head<3>().dot(x) + planes[size_t(ground)].coefficients_C[3]) < band) {
+    if (ground >= 0 && std::abs(planes[size_t(ground)].coefficients_C.head<3>().dot(x) +
+                                planes[size_t(ground)].coefficients_C[3]) < band) {
       label[size_t(i)] = kLabelGround, plane_of[size_t(i)] = ground;
       continue;
     }
@@ -233,9 +278,11 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
       for (int u = 0; u < W; ++u) {
         int id = 0;
         for (int dv = 0; dv < ds && !id; ++dv)
-          for (int du = 0; du < ds && !id; ++du) id = f.player.at<uint8_t>(v * ds + dv, u * ds + du);
+          for (int du = 0; du < ds && !id; ++du)
+            id = f.player.at<uint8_t>(v * ds + dv, u * ds + du);
         const int i = v * W + u;
-        if (id && std::isfinite(cloud->points[size_t(i)].z)) people[id].push_back(i), label[size_t(i)] = kLabelMoving;
+        if (id && std::isfinite(cloud->points[size_t(i)].z))
+          people[id].push_back(i), label[size_t(i)] = kLabelMoving;
       }
   }
   timer.Lap("people");
@@ -249,11 +296,15 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
     if (planes[i].inliers < 0.25 * o.min_obstacle_points * scale) continue;
     if (!ahead(uf.ToG(ex.planes[i].centroid))) continue;
     const double offset = planes[i].height - ground_height;
-    if (offset >= std::min(o.step_min_rise, o.drop_min_depth)) below.push_back({int(i), offset});
-    else if (-offset >= o.step_min_rise && -offset <= 1.5) above.push_back({int(i), offset});
+    if (offset >= std::min(o.step_min_rise, o.drop_min_depth))
+      below.push_back({int(i), offset});
+    else if (-offset >= o.step_min_rise && -offset <= 1.5)
+      above.push_back({int(i), offset});
   }
   auto stair_like = [&](std::vector<Level> levels) {  // consistent rises from the ground on
-    std::sort(levels.begin(), levels.end(), [](const Level& a, const Level& b) { return std::abs(a.offset) < std::abs(b.offset); });
+    std::sort(levels.begin(), levels.end(), [](const Level& a, const Level& b) {
+      return std::abs(a.offset) < std::abs(b.offset);
+    });
     std::vector<double> rises;
     double previous = 0;
     for (const auto& l : levels) {
@@ -317,20 +368,23 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
     int beyond = 0, floor = 0;
     const double far = std::min(o.warning.far_max, 3.8);
     if (edge > 0.3 && edge < far - 0.5) {
-      std::vector<float> xs(static_cast<size_t>(W)), ys(static_cast<size_t>(H));  // the rays' parts, once per column and row
+      std::vector<float> xs(static_cast<size_t>(W)),
+          ys(static_cast<size_t>(H));  // the rays' parts, once per column and row
       for (int u = 0; u < W; ++u) xs[size_t(u)] = float((u - K.cx) / K.fx);
       for (int v = 0; v < H; ++v) ys[size_t(v)] = float((v - K.cy) / K.fy);
       for (int v = 0; v < H; ++v)
         for (int u = 0; u < W; ++u) {
           const Eigen::Vector3f ray(xs[size_t(u)], ys[size_t(v)], 1.0f);
           const float denom = gc.head<3>().dot(ray);
-          if (denom >= 0) continue;  // this pixel's ray never meets the floor
+          if (denom >= 0) continue;        // this pixel's ray never meets the floor
           const float t = -gc[3] / denom;  // the floor's depth along this pixel's ray
           const Eigen::Vector3f g = uf.ToG(ray * t);
           if (std::abs(g.x()) > fhw || g.z() < edge + 0.2 || g.z() > far) continue;
           const float z = cloud->points[size_t(v) * W + u].z;
-          if (!std::isfinite(z) || z > t * 1.03f + 0.05f) ++beyond;  // nothing, or below the floor
-          else if (std::abs(z - t) <= std::max(0.05f, 0.03f * t)) ++floor;
+          if (!std::isfinite(z) || z > t * 1.03f + 0.05f)
+            ++beyond;  // nothing, or below the floor
+          else if (std::abs(z - t) <= std::max(0.05f, 0.03f * t))
+            ++floor;
         }
     }
     if (beyond + floor > 50 && beyond >= o.drop_hole_fraction * (beyond + floor))
@@ -379,7 +433,9 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (int i = 0; i < N; ++i) {
     bool keep = label[size_t(i)] == kLabelObstacle || label[size_t(i)] == kLabelPlane;
-    if (keep && plane_of[size_t(i)] >= 0 && planes[size_t(plane_of[size_t(i)])].kind == Kind::kCeiling) keep = false;
+    if (keep && plane_of[size_t(i)] >= 0 &&
+        planes[size_t(plane_of[size_t(i)])].kind == Kind::kCeiling)
+      keep = false;
     if (keep) {
       const double h = ground_height + uf.Up(point(i));
       keep = h >= o.min_obstacle_height && h <= o.max_obstacle_height;
@@ -433,7 +489,8 @@ Detections PlaneSegmentation::Detect(const SensorFrame& f) {
       const Eigen::Vector3f g = uf.ToG(point(k));
       if (std::abs(g.x()) <= fhw) nearest = std::min(nearest, double(std::hypot(g.x(), g.z())));
     }
-    if (nearest <= o.warning.blocked_distance && (!d.blocked_at || nearest < *d.blocked_at)) d.blocked_at = nearest;
+    if (nearest <= o.warning.blocked_distance && (!d.blocked_at || nearest < *d.blocked_at))
+      d.blocked_at = nearest;
   }
   d.planes = std::move(planes);
   d.warning = FuseWarning(d, o.warning);

@@ -275,8 +275,9 @@ StereoCalibration CalibrateStereoFiles(const std::vector<std::string>& left,
   std::vector<cv::Mat> images[2];
   for (int k = 0; k < 2; ++k)
     for (const std::string& file : k == 0 ? left : right) {
-      images[k].push_back(ReadImageFile(file, cv::IMREAD_GRAYSCALE,
-                                        k == 0 ? "a left calibration view" : "a right calibration view"));
+      images[k].push_back(
+          ReadImageFile(file, cv::IMREAD_GRAYSCALE,
+                        k == 0 ? "a left calibration view" : "a right calibration view"));
     }
   return Calibrate(images[0], images[1], spec, names, report);
 }

@@ -1,8 +1,5 @@
 #include "detectors/stereo_path_finder.h"
 
-#include "detectors/seed003_matcher.h"
-#include "detectors/stereo_matcher.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,7 +7,9 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "detectors/seed003_matcher.h"
 #include "detectors/stage_timer.h"
+#include "detectors/stereo_matcher.h"
 #include "detectors/stereo_rectifier.h"
 #include "scenes/input_error.h"
 
@@ -29,7 +28,8 @@ double DistanceOf(int mode, double focal_baseline, const StereoPathFinderOptions
   return d > 0 ? focal_baseline / d : std::numeric_limits<double>::infinity();
 }
 
-std::vector<std::pair<std::string, std::string>> NamedChoices(const std::vector<std::string>& names) {
+std::vector<std::pair<std::string, std::string>> NamedChoices(
+    const std::vector<std::string>& names) {
   std::vector<std::pair<std::string, std::string>> c;
   for (const auto& n : names) c.emplace_back(n, n);
   return c;

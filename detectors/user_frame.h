@@ -17,7 +17,9 @@ struct UserFrame {
   /// From an accelerometer reading in the camera frame (gravity minus acceleration, m/s^2).
   /// A reading too small to carry a direction gives the level-camera frame.
   static UserFrame FromAccelerometer(const Eigen::Vector3d& accel_C);
-  Eigen::Vector3f ToG(const Eigen::Vector3f& p_C) const { return Rotate3(R_GC, p_C); }  // per point: inline
+  Eigen::Vector3f ToG(const Eigen::Vector3f& p_C) const {
+    return Rotate3(R_GC, p_C);
+  }  // per point: inline
   /// Height of a camera-frame point above the sensor (+ up), m.
   float Up(const Eigen::Vector3f& p_C) const { return up_C.dot(p_C); }
 };

@@ -11,7 +11,9 @@ std::string AssetDir() {
   return ETASIM_ASSET_DIR;
 }
 
-std::string AssetPath(const std::string& relative) { return (fs::path(AssetDir()) / relative).string(); }
+std::string AssetPath(const std::string& relative) {
+  return (fs::path(AssetDir()) / relative).string();
+}
 
 std::string ResolveUserPath(const std::string& path, const std::string& referring_file) {
   const fs::path p(path);

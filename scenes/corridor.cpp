@@ -60,7 +60,8 @@ void BuildSide(const CorridorSpec& c, CorridorSpec::Side side, float x, const Fl
     }
   }
   scene.AddMesh(std::move(wall), wall_id, SemanticClass::kWall, ids.walls);
-  if (!glass.Empty()) scene.AddMesh(std::move(glass), glass_id, SemanticClass::kWindow, ids.windows);
+  if (!glass.Empty())
+    scene.AddMesh(std::move(glass), glass_id, SemanticClass::kWindow, ids.windows);
 }
 
 // Thin box between two points (a rail), square section `t`.
@@ -92,7 +93,8 @@ void BuildStairs(const Scenario& s, const Scene& scene_in, const Ids& ids, Scene
     // Treads k = 1..N-1 as solid blocks down to below the lowest level; nosings overhang the
     // riser the walker meets (towards -y going up, towards +y of the upper tread going down).
     for (int k = 0; k < st.steps; ++k) {
-      const float z = level0 + sign * static_cast<float>(k) * rise;  // k = 0: the upper/lower floor edge
+      const float z =
+          level0 + sign * static_cast<float>(k) * rise;  // k = 0: the upper/lower floor edge
       const float y0 = at + static_cast<float>(k - 1) * run;
       const float y1 = y0 + run;
       if (k >= 1) m.Append(MakeBox({-hw, y0, bottom}, {hw, y1, z}));
@@ -105,7 +107,8 @@ void BuildStairs(const Scenario& s, const Scene& scene_in, const Ids& ids, Scene
     if (up) {
       const float z_top = level0 + static_cast<float>(st.steps) * rise;
       const float y_top = at + static_cast<float>(st.steps - 1) * run;
-      if (nose > 0) m.Append(MakeBox({-hw, y_top - nose, z_top - kNoseThickness}, {hw, y_top, z_top}));
+      if (nose > 0)
+        m.Append(MakeBox({-hw, y_top - nose, z_top - kNoseThickness}, {hw, y_top, z_top}));
       // Riser face of the last step up to the upper floor.
       m.Append(MakeBox({-hw, y_top - 0.001f, bottom}, {hw, y_top, z_top}));
     }
@@ -117,7 +120,8 @@ void BuildStairs(const Scenario& s, const Scene& scene_in, const Ids& ids, Scene
       const InstanceId rid = scene.AddInstance(SemanticClass::kHandrail, "handrail_" + index);
       TriangleMesh rail;
       const float extent = static_cast<float>(st.steps - 1) * run;
-      const float z_start = level0 + 0.9f, z_end = level0 + sign * static_cast<float>(st.steps) * rise + 0.9f;
+      const float z_start = level0 + 0.9f,
+                  z_end = level0 + sign * static_cast<float>(st.steps) * rise + 0.9f;
       for (float x : {-hw + 0.05f, hw - 0.05f}) {
         const Vector3f a(x, at - 0.3f, z_start), b(x, at, z_start);
         const Vector3f cpt(x, at + extent, z_end), d(x, at + extent + 0.3f, z_end);
@@ -151,7 +155,8 @@ void BuildCorridor(const Scenario& s, Scene& scene) {
   TriangleMesh f;
   for (const auto& strip : floor.strips())
     if (!strip.stair_tread && strip.y1 > strip.y0)
-      f.Append(MakeQuad({-hw, float(strip.y0), float(strip.z)}, {2 * hw, 0, 0}, {0, float(strip.y1 - strip.y0), 0}));
+      f.Append(MakeQuad({-hw, float(strip.y0), float(strip.z)}, {2 * hw, 0, 0},
+                        {0, float(strip.y1 - strip.y0), 0}));
   scene.AddMesh(std::move(f), floor_id, SemanticClass::kFloor, ids.floor);
 
   if (c.ceiling) {
@@ -177,7 +182,8 @@ void BuildCorridor(const Scenario& s, Scene& scene) {
       const float y0 = float(strips[run_start].y0), y1 = float(strips[i - 1].y1);
       m.Append(MakeQuad({-hw, y0, float(zc[run_start])}, {2 * hw, 0, 0}, {0, y1 - y0, 0}));
       if (i < strips.size()) {
-        const float lo = float(std::min(zc[i], zc[run_start])), hi = float(std::max(zc[i], zc[run_start]));
+        const float lo = float(std::min(zc[i], zc[run_start])),
+                    hi = float(std::max(zc[i], zc[run_start]));
         m.Append(MakeQuad({-hw, y1, lo}, {2 * hw, 0, 0}, {0, 0, hi - lo}));
       }
       run_start = i;
@@ -187,23 +193,27 @@ void BuildCorridor(const Scenario& s, Scene& scene) {
 
   const InstanceId left = scene.AddInstance(SemanticClass::kWall, "wall_left");
   const InstanceId left_glass = c.left_side == CorridorSpec::Side::kWindows
-                                    ? scene.AddInstance(SemanticClass::kWindow, "windows_left") : 0;
+                                    ? scene.AddInstance(SemanticClass::kWindow, "windows_left")
+                                    : 0;
   const ClutterLayout clutter = PlanClutter(s, floor);
   BuildSide(c, c.left_side, -hw, floor, z_lo, z_hi, ids, left, left_glass, DoorsOnSide(clutter, -1),
             scene);
   const InstanceId right = scene.AddInstance(SemanticClass::kWall, "wall_right");
   const InstanceId right_glass = c.right_side == CorridorSpec::Side::kWindows
-                                     ? scene.AddInstance(SemanticClass::kWindow, "windows_right") : 0;
+                                     ? scene.AddInstance(SemanticClass::kWindow, "windows_right")
+                                     : 0;
   BuildSide(c, c.right_side, hw, floor, z_lo, z_hi, ids, right, right_glass,
             DoorsOnSide(clutter, 1), scene);
 
   if (c.start == CorridorSpec::End::kWall) {
     const InstanceId id = scene.AddInstance(SemanticClass::kWall, "wall_start");
-    scene.AddMesh(MakeQuad({-hw, 0, z_lo}, {2 * hw, 0, 0}, {0, 0, z_hi - z_lo}), id, SemanticClass::kWall, ids.walls);
+    scene.AddMesh(MakeQuad({-hw, 0, z_lo}, {2 * hw, 0, 0}, {0, 0, z_hi - z_lo}), id,
+                  SemanticClass::kWall, ids.walls);
   }
   if (c.end == CorridorSpec::End::kWall) {
     const InstanceId id = scene.AddInstance(SemanticClass::kWall, "wall_end");
-    scene.AddMesh(MakeQuad({-hw, len, z_lo}, {2 * hw, 0, 0}, {0, 0, z_hi - z_lo}), id, SemanticClass::kWall, ids.walls);
+    scene.AddMesh(MakeQuad({-hw, len, z_lo}, {2 * hw, 0, 0}, {0, 0, z_hi - z_lo}), id,
+                  SemanticClass::kWall, ids.walls);
   }
   BuildStairs(s, scene, ids, scene);
   AddClutter(s, clutter, scene);

@@ -17,8 +17,10 @@ FloorProfile FloorProfile::Build(double length, const std::vector<StairsSpec>& s
     const double extent = (s.steps - 1) * s.run;
     if (s.at < y + 0.3)
       ThrowInputError(file, s.line, s.key + ".at",
-                      "flight at y = " + FormatValue(s.at) + " overlaps the previous flight or the "
-                      "corridor start (allowed >= " + FormatValue(y + 0.3) + ")");
+                      "flight at y = " + FormatValue(s.at) +
+                          " overlaps the previous flight or the "
+                          "corridor start (allowed >= " +
+                          FormatValue(y + 0.3) + ")");
     if (s.at + extent > length - 0.3)
       ThrowInputError(file, s.line, s.key + ".at",
                       "flight from y = " + FormatValue(s.at) + " to " + FormatValue(s.at + extent) +

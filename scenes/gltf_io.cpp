@@ -21,21 +21,29 @@ namespace etasim {
 namespace {
 
 // glTF y-up to world z-up and back (a rotation of +90 deg about x).
-Eigen::Vector3f GltfToWorld(const glm::vec3& p) { return {p.x, -p.z, p.y}; }
-std::array<float, 3> WorldToGltf(const Eigen::Vector3f& p) { return {p.x(), p.z(), -p.y()}; }
+Eigen::Vector3f GltfToWorld(const glm::vec3& p) {
+  return {p.x, -p.z, p.y};
+}
+std::array<float, 3> WorldToGltf(const Eigen::Vector3f& p) {
+  return {p.x(), p.z(), -p.y()};
+}
 
 glm::mat4 LocalMatrix(const tinygltf::Node& n) {
   if (n.matrix.size() == 16) {
     glm::mat4 m;
-    for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = static_cast<float>(n.matrix[i]);  // column-major
+    for (int i = 0; i < 16; ++i)
+      glm::value_ptr(m)[i] = static_cast<float>(n.matrix[i]);  // column-major
     return m;
   }
   glm::mat4 m(1.0f);
   if (n.translation.size() == 3)
-    m = glm::translate(m, glm::vec3(float(n.translation[0]), float(n.translation[1]), float(n.translation[2])));
+    m = glm::translate(
+        m, glm::vec3(float(n.translation[0]), float(n.translation[1]), float(n.translation[2])));
   if (n.rotation.size() == 4)  // glTF quaternions are (x, y, z, w); glm::quat takes (w, x, y, z).
-    m *= glm::mat4_cast(glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2])));
-  if (n.scale.size() == 3) m = glm::scale(m, glm::vec3(float(n.scale[0]), float(n.scale[1]), float(n.scale[2])));
+    m *= glm::mat4_cast(glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]),
+                                  float(n.rotation[2])));
+  if (n.scale.size() == 3)
+    m = glm::scale(m, glm::vec3(float(n.scale[0]), float(n.scale[1]), float(n.scale[2])));
   return m;
 }
 
@@ -580,7 +588,8 @@ void ExportGltf(const Scene& scene, double t, const std::string& path) {
   for (const auto& mat : scene.materials.all()) {
     tinygltf::Material m;
     m.name = mat.name;
-    m.pbrMetallicRoughness.baseColorFactor = {mat.albedo[0], mat.albedo[1], mat.albedo[2], 1.0 - 0.8 * mat.transparency};
+    m.pbrMetallicRoughness.baseColorFactor = {mat.albedo[0], mat.albedo[1], mat.albedo[2],
+                                              1.0 - 0.8 * mat.transparency};
     m.pbrMetallicRoughness.metallicFactor = 0.0;
     m.pbrMetallicRoughness.roughnessFactor = 1.0 - 0.8 * mat.glossiness;
     if (mat.transparency > 0) m.alphaMode = "BLEND";
@@ -588,9 +597,12 @@ void ExportGltf(const Scene& scene, double t, const std::string& path) {
     model.materials.push_back(m);
   }
 
-  auto add_mesh = [&](const TriangleMesh& mesh, MaterialId material, InstanceId instance, SemanticClass cls) {
+  auto add_mesh = [&](const TriangleMesh& mesh, MaterialId material, InstanceId instance,
+                      SemanticClass cls) {
     if (mesh.Empty()) return;
-    auto align = [&] { while (data.size() % 4) data.push_back(0); };
+    auto align = [&] {
+      while (data.size() % 4) data.push_back(0);
+    };
     align();
     const size_t pos_offset = data.size();
     std::array<float, 3> lo = {1e30f, 1e30f, 1e30f}, hi = {-1e30f, -1e30f, -1e30f};

@@ -14,7 +14,7 @@ namespace etasim {
 
 /// One mesh primitive of a glTF file, in world axes, with its labels.
 struct ImportedMesh {
-  std::string name;      ///< node name (or "node_<i>").
+  std::string name;  ///< node name (or "node_<i>").
   TriangleMesh mesh;
   SemanticClass cls;     ///< from the nearest `extras.class` up the node tree, else the default.
   std::string material;  ///< `extras.material`, else the glTF material's name, else the default.

@@ -57,8 +57,7 @@ IsaPath CpuIsa() {
       return IsaPath::kAvx512;
     // x86-64-v3: AVX2 with FMA, BMI1/2, F16C, LZCNT, MOVBE (GCC's target clones need all).
     if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
-        __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2") &&
-        HasF16c())
+        __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2") && HasF16c())
       return IsaPath::kAvx2;
     return IsaPath::kSse2;
   }();
@@ -75,7 +74,8 @@ IsaPath ParseIsa(std::string_view value, IsaPath cpu, std::string_view source) {
   if (value == "sse2") return IsaPath::kSse2;
   // Appended, not `"'" + std::string(value)`: GCC 12 warns falsely (-Wrestrict) on that form.
   std::string message = "'";
-  message.append(value).append("' is not an ISA path (allowed: native, avx512, avx2, baseline = avx2, sse2)");
+  message.append(value).append(
+      "' is not an ISA path (allowed: native, avx512, avx2, baseline = avx2, sse2)");
   ThrowInputError(source, 0, "", message);
 }
 

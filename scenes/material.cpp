@@ -9,9 +9,10 @@ namespace {
 
 Texture ReadTexture(YamlMap m) {
   Texture t;
-  const std::string p = m.Choice("pattern", "none", {"none", "checker", "stripes", "noise", "tiles", "wood"});
+  const std::string p =
+      m.Choice("pattern", "none", {"none", "checker", "stripes", "noise", "tiles", "wood"});
   using P = Texture::Pattern;
-  t.pattern = p == "checker" ? P::kChecker
+  t.pattern = p == "checker"   ? P::kChecker
               : p == "stripes" ? P::kStripes
               : p == "noise"   ? P::kNoise
               : p == "tiles"   ? P::kTiles

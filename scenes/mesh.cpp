@@ -37,7 +37,8 @@ bool TriangleMesh::IndicesInRange() const {
 TriangleMesh MakeBox(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
   TriangleMesh m;
   for (int i = 0; i < 8; ++i)
-    m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+    m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(),
+                            i & 4 ? hi.z() : lo.z());
   // Faces as quads (a, b, c, d) counter-clockwise from outside.
   const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                            {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
@@ -48,7 +49,8 @@ TriangleMesh MakeBox(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
   return m;
 }
 
-TriangleMesh MakeQuad(const Eigen::Vector3f& corner, const Eigen::Vector3f& u, const Eigen::Vector3f& v) {
+TriangleMesh MakeQuad(const Eigen::Vector3f& corner, const Eigen::Vector3f& u,
+                      const Eigen::Vector3f& v) {
   TriangleMesh m;
   m.vertices = {corner, corner + u, corner + u + v, corner + v};
   m.triangles = {{0, 1, 2}, {0, 2, 3}};
@@ -85,8 +87,8 @@ TriangleMesh MakeEllipsoid(const Eigen::Vector3f& s, int rings, int segments) {
     const float phi = -pi / 2 + pi * static_cast<float>(r) / static_cast<float>(rings);
     for (int k = 0; k < segments; ++k) {
       const float th = 2 * pi * static_cast<float>(k) / static_cast<float>(segments);
-      m.vertices.emplace_back(s.x() * std::cos(phi) * std::cos(th), s.y() * std::cos(phi) * std::sin(th),
-                              s.z() * std::sin(phi));
+      m.vertices.emplace_back(s.x() * std::cos(phi) * std::cos(th),
+                              s.y() * std::cos(phi) * std::sin(th), s.z() * std::sin(phi));
     }
   }
   const int top = static_cast<int>(m.vertices.size());
@@ -98,7 +100,8 @@ TriangleMesh MakeEllipsoid(const Eigen::Vector3f& s, int rings, int segments) {
       m.triangles.emplace_back(idx(r, k), idx(r, k + 1), idx(r + 1, k + 1));
       m.triangles.emplace_back(idx(r, k), idx(r + 1, k + 1), idx(r + 1, k));
     }
-  for (int k = 0; k < segments; ++k) m.triangles.emplace_back(top, idx(rings - 1, k), idx(rings - 1, k + 1));
+  for (int k = 0; k < segments; ++k)
+    m.triangles.emplace_back(top, idx(rings - 1, k), idx(rings - 1, k + 1));
   return m;
 }
 

@@ -11,10 +11,26 @@ using Eigen::Vector3f;
 constexpr float kPi = std::numbers::pi_v<float>;
 
 // Part order; PartPoses fills poses in the same order.
-enum Part { kPelvisTorso, kHead, kUpperArmL, kForearmL, kUpperArmR, kForearmR, kThighL, kShinL, kThighR, kShinR, kPartCount };
+enum Part {
+  kPelvisTorso,
+  kHead,
+  kUpperArmL,
+  kForearmL,
+  kUpperArmR,
+  kForearmR,
+  kThighL,
+  kShinL,
+  kThighR,
+  kShinR,
+  kPartCount
+};
 
-Eigen::Isometry3f T(float x, float y, float z) { return Eigen::Isometry3f(Eigen::Translation3f(x, y, z)); }
-Eigen::Isometry3f Rx(float a) { return Eigen::Isometry3f(Eigen::AngleAxisf(a, Vector3f::UnitX())); }
+Eigen::Isometry3f T(float x, float y, float z) {
+  return Eigen::Isometry3f(Eigen::Translation3f(x, y, z));
+}
+Eigen::Isometry3f Rx(float a) {
+  return Eigen::Isometry3f(Eigen::AngleAxisf(a, Vector3f::UnitX()));
+}
 
 }  // namespace
 
@@ -27,7 +43,8 @@ Person::Person(InstanceId id, const PersonSpec& spec, const FloorProfile& floor,
     : Actor(id, SemanticClass::kPerson), spec_(spec), floor_(floor) {
   cumulative_.push_back(0.0);
   for (size_t i = 1; i < spec_.path.size(); ++i) {
-    const double dx = spec_.path[i][0] - spec_.path[i - 1][0], dy = spec_.path[i][1] - spec_.path[i - 1][1];
+    const double dx = spec_.path[i][0] - spec_.path[i - 1][0],
+                 dy = spec_.path[i][1] - spec_.path[i - 1][1];
     cumulative_.push_back(cumulative_.back() + std::hypot(dx, dy));
   }
   total_length_ = cumulative_.back();
@@ -35,7 +52,9 @@ Person::Person(InstanceId id, const PersonSpec& spec, const FloorProfile& floor,
   stride_ = StrideLength(spec_.speed, spec_.height);
 
   const float s = static_cast<float>(k);
-  auto add = [&](const char* name, TriangleMesh m, MaterialId mat) { parts_.push_back({name, std::move(m), mat}); };
+  auto add = [&](const char* name, TriangleMesh m, MaterialId mat) {
+    parts_.push_back({name, std::move(m), mat});
+  };
   // Torso: elliptic section from the hips (0.93 H/1.75) to the shoulders, frame at the hip centre.
   TriangleMesh torso = MakeCylinder(1.0f, 1.0f, 16).Scale({0.17f * s, 0.11f * s, 0.54f * s});
   torso.Transform(T(0, 0, -0.02f * s));
@@ -45,13 +64,15 @@ Person::Person(InstanceId id, const PersonSpec& spec, const FloorProfile& floor,
   for (int side = 0; side < 2; ++side) {
     add(side ? "upper_arm_r" : "upper_arm_l", MakeLimb(0.045f * s, 0.30f * s), shirt);
     TriangleMesh fore = MakeLimb(0.038f * s, 0.26f * s);
-    fore.Append(MakeEllipsoid({0.035f * s, 0.02f * s, 0.06f * s}, 5, 8).Transform(T(0, 0, -0.31f * s)));  // hand
+    fore.Append(MakeEllipsoid({0.035f * s, 0.02f * s, 0.06f * s}, 5, 8)
+                    .Transform(T(0, 0, -0.31f * s)));  // hand
     add(side ? "forearm_r" : "forearm_l", std::move(fore), skin);
   }
   for (int side = 0; side < 2; ++side) {
     add(side ? "thigh_r" : "thigh_l", MakeLimb(0.075f * s, 0.43f * s), trousers);
     TriangleMesh shin = MakeLimb(0.055f * s, 0.43f * s);
-    shin.Append(MakeBox({-0.045f * s, -0.06f * s, -0.50f * s}, {0.045f * s, 0.20f * s, -0.44f * s}));  // foot
+    shin.Append(MakeBox({-0.045f * s, -0.06f * s, -0.50f * s},
+                        {0.045f * s, 0.20f * s, -0.44f * s}));  // foot
     add(side ? "shin_r" : "shin_l", std::move(shin), trousers);
   }
 }
@@ -96,9 +117,11 @@ Footprint Person::FootprintAt(double t) const {
 
 void Person::PartPoses(double t, std::vector<Eigen::Isometry3f>& X_WP) const {
   const Eigen::Vector3d p = PlanarStateAt(t);
-  const bool walking = t > spec_.start && spec_.speed > 0 && (spec_.loop || DistanceAt(t) < total_length_);
+  const bool walking =
+      t > spec_.start && spec_.speed > 0 && (spec_.loop || DistanceAt(t) < total_length_);
   const float s = static_cast<float>(spec_.height / 1.75);
-  const float phase = walking ? float(2 * std::numbers::pi * std::fmod(DistanceAt(t), stride_) / stride_) : 0.0f;
+  const float phase =
+      walking ? float(2 * std::numbers::pi * std::fmod(DistanceAt(t), stride_) / stride_) : 0.0f;
   const float amp = walking ? 1.0f : 0.0f;
   // Sagittal joint angles of a normal gait cycle (Winter 2009): hip +/-25 deg, knee flexion up to
   // ~60 deg in swing, arms swing opposite the legs by +/-20 deg, pelvis rises twice a cycle.
@@ -109,7 +132,8 @@ void Person::PartPoses(double t, std::vector<Eigen::Isometry3f>& X_WP) const {
   const float bounce = amp * 0.02f * s * std::cos(2 * phase);
 
   const float hip_z = 0.93f * s + bounce;
-  const Eigen::Isometry3f X_WB = PlanarPose(float(p.x()), float(p.y()), float(floor_.HeightAt(p.y())), float(p.z()));
+  const Eigen::Isometry3f X_WB =
+      PlanarPose(float(p.x()), float(p.y()), float(floor_.HeightAt(p.y())), float(p.z()));
   X_WP.resize(kPartCount);
   const Eigen::Isometry3f X_WH = X_WB * T(0, 0, hip_z);  // hip centre
   X_WP[kPelvisTorso] = X_WH;

@@ -29,10 +29,10 @@ class Person final : public Actor {
 
  private:
   PersonSpec spec_;
-  FloorProfile floor_;  ///< a copy: the scene that built the person may move
+  FloorProfile floor_;              ///< a copy: the scene that built the person may move
   std::vector<double> cumulative_;  ///< path length at each vertex.
   double total_length_ = 0.0;
-  double stride_ = 1.4;             ///< m per gait cycle.
+  double stride_ = 1.4;  ///< m per gait cycle.
 };
 
 }  // namespace etasim

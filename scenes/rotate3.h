@@ -9,7 +9,8 @@
 namespace etasim {
 
 inline Eigen::Vector3f Rotate3(const Eigen::Matrix3f& R, const Eigen::Vector3f& v) {
-  return {R(0, 0) * v.x() + (R(0, 1) * v.y() + R(0, 2) * v.z()), R(1, 0) * v.x() + (R(1, 1) * v.y() + R(1, 2) * v.z()),
+  return {R(0, 0) * v.x() + (R(0, 1) * v.y() + R(0, 2) * v.z()),
+          R(1, 0) * v.x() + (R(1, 1) * v.y() + R(1, 2) * v.z()),
           R(2, 0) * v.x() + (R(2, 1) * v.y() + R(2, 2) * v.z())};
 }
 

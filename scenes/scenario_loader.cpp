@@ -31,11 +31,14 @@ const Range kTime = Range::Between(0, 1e6);            // s, as the CLI's --star
 
 CorridorSpec::Side ReadSide(YamlMap& m, const char* key) {
   const std::string v = m.Choice(key, "wall", {"wall", "windows", "open"});
-  return v == "windows" ? CorridorSpec::Side::kWindows : v == "open" ? CorridorSpec::Side::kOpen : CorridorSpec::Side::kWall;
+  return v == "windows" ? CorridorSpec::Side::kWindows
+         : v == "open"  ? CorridorSpec::Side::kOpen
+                        : CorridorSpec::Side::kWall;
 }
 
 CorridorSpec::End ReadEnd(YamlMap& m, const char* key) {
-  return m.Choice(key, "wall", {"wall", "open"}) == "open" ? CorridorSpec::End::kOpen : CorridorSpec::End::kWall;
+  return m.Choice(key, "wall", {"wall", "open"}) == "open" ? CorridorSpec::End::kOpen
+                                                           : CorridorSpec::End::kWall;
 }
 
 CorridorSpec ReadCorridor(YamlMap m) {
@@ -49,7 +52,8 @@ CorridorSpec ReadCorridor(YamlMap m) {
   c.end = ReadEnd(m, "end");
   c.ceiling = m.Bool("ceiling", c.ceiling);
   c.window_sill = m.Number("window_sill", c.window_sill, Range::Between(0, c.height));
-  c.window_top = m.Number("window_top", c.window_top, Range::Between(c.window_sill + 0.1, c.height));
+  c.window_top =
+      m.Number("window_top", c.window_top, Range::Between(c.window_sill + 0.1, c.height));
   c.window_spacing = m.Number("window_spacing", c.window_spacing, Range::Between(0.3, 50));
   c.window_width = m.Number("window_width", std::min(c.window_width, c.window_spacing),
                             Range::Between(0.1, c.window_spacing));
@@ -73,8 +77,9 @@ StairsSpec ReadStairs(YamlMap m) {
   StairsSpec s;
   s.line = m.line();
   s.at = m.RequiredNumber("at", Range::Between(0, 500));  // fits the longest corridor
-  s.direction = m.Choice("direction", "down", {"up", "down"}) == "up" ? StairsSpec::Direction::kUp
-                                                                      : StairsSpec::Direction::kDown;
+  s.direction = m.Choice("direction", "down", {"up", "down"}) == "up"
+                    ? StairsSpec::Direction::kUp
+                    : StairsSpec::Direction::kDown;
   s.steps = m.Integer("steps", s.steps, Range::Between(1, 60));
   s.rise = m.Number("rise", s.rise, {0.0, 1.5, true});
   s.run = m.Number("run", s.run, Range::Between(0.15, 1.0));
@@ -89,17 +94,21 @@ ObstacleSpec ReadObstacle(YamlMap m) {
   ObstacleSpec o;
   o.line = m.line();
   if (m.Has("mesh") == m.Has("kind"))
-    m.Fail("", "needs exactly one of 'kind' (" + BuiltinObstacleKindNames() + ") or 'mesh' (a .glb/.gltf file)");
+    m.Fail("", "needs exactly one of 'kind' (" + BuiltinObstacleKindNames() +
+                   ") or 'mesh' (a .glb/.gltf file)");
   const ObstacleKind* kind = nullptr;
   if (m.Has("kind")) {
     o.kind = m.RequiredString("kind");
     kind = FindObstacleKind(o.kind);
-    if (!kind) m.Fail("kind", "'" + o.kind + "' is not a built-in kind (allowed: " + BuiltinObstacleKindNames() + ")");
+    if (!kind)
+      m.Fail("kind", "'" + o.kind +
+                         "' is not a built-in kind (allowed: " + BuiltinObstacleKindNames() + ")");
   } else {
     const std::string raw = m.RequiredString("mesh");
     o.mesh = ResolveUserPath(raw, m.file());
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(o.mesh, ec)) m.Fail("mesh", "'" + raw + "': no such file");
+    if (!std::filesystem::is_regular_file(o.mesh, ec))
+      m.Fail("mesh", "'" + raw + "': no such file");
     o.scale = m.Number("scale", 1.0, kMeshScale);
   }
   o.at = m.RequiredVector<2>("at", kPosition);
@@ -113,7 +122,8 @@ ObstacleSpec ReadObstacle(YamlMap m) {
   if (kind && kind->cls == SemanticClass::kDoor) {
     o.open = m.Number("open_deg", 90.0, Range::Between(-180, 180)) * kDeg;
     o.swing_period = m.Number("swing_period", 0.0, Range::Between(0, 3600));
-    if (o.swing_period > 0 && o.swing_period < 1.0) m.Fail("swing_period", "below 1 s (allowed 0 = static, or >= 1)");
+    if (o.swing_period > 0 && o.swing_period < 1.0)
+      m.Fail("swing_period", "below 1 s (allowed 0 = static, or >= 1)");
   }
   m.Finish();
   return o;
@@ -160,8 +170,10 @@ DeviceSpec ReadDevice(YamlMap m) {
   d.sensor.model = s.String("model", d.sensor.model);  // checked by the sensor registry
   d.sensor.mount = s.Choice("mount", "belt", {"belt", "chest", "head", "walker"});
   if (s.Has("height")) d.sensor.height = s.RequiredNumber("height", Range::Between(0.1, 2.5));
-  if (s.Has("pitch_deg")) d.sensor.pitch = s.RequiredNumber("pitch_deg", Range::Between(-90, 90)) * kDeg;
-  d.sensor.rate = s.Number("rate", d.sensor.rate, Range::Between(0.1, 30));  // Kinect v1 streams at <= 30 Hz
+  if (s.Has("pitch_deg"))
+    d.sensor.pitch = s.RequiredNumber("pitch_deg", Range::Between(-90, 90)) * kDeg;
+  d.sensor.rate =
+      s.Number("rate", d.sensor.rate, Range::Between(0.1, 30));  // Kinect v1 streams at <= 30 Hz
   d.sensor.node = s.node();
   d.sensor.line = s.line();  // the model's own keys are checked when the device is built
   d.detector = m.String("detector", d.detector);
@@ -186,8 +198,9 @@ WalkerSpec ReadWalker(YamlMap m, const Scenario& s) {
     const double hw = s.corridor->width / 2;
     for (auto [key, p] : {std::pair{"start", w.start}, std::pair{"goal", w.goal}})
       if (std::abs(p[0]) > hw || p[1] < 0 || p[1] > len)
-        m.Fail(key, "[" + FormatValue(p[0]) + ", " + FormatValue(p[1]) + "] is outside the corridor (allowed |x| <= " +
-                        FormatValue(hw) + ", 0 <= y <= " + FormatValue(len) + ")");
+        m.Fail(key, "[" + FormatValue(p[0]) + ", " + FormatValue(p[1]) +
+                        "] is outside the corridor (allowed |x| <= " + FormatValue(hw) +
+                        ", 0 <= y <= " + FormatValue(len) + ")");
   }
   if (std::hypot(w.goal[0] - w.start[0], w.goal[1] - w.start[1]) < 0.5)
     m.Fail("goal", "is less than 0.5 m from the start");
@@ -200,14 +213,16 @@ WalkerSpec ReadWalker(YamlMap m, const Scenario& s) {
 std::vector<YamlMap> ListOfAtMost(YamlMap& m, const std::string& key, size_t max) {
   std::vector<YamlMap> list = m.MapList(key);
   if (list.size() > max)
-    m.Fail(key, std::to_string(list.size()) + " entries (allowed: at most " + std::to_string(max) +
-                    ")");
+    m.Fail(key,
+           std::to_string(list.size()) + " entries (allowed: at most " + std::to_string(max) + ")");
   return list;
 }
 
 }  // namespace
 
-DeviceSpec ReadDeviceSpec(YamlMap m) { return ReadDevice(std::move(m)); }
+DeviceSpec ReadDeviceSpec(YamlMap m) {
+  return ReadDevice(std::move(m));
+}
 
 Scenario ParseScenario(const std::string& text, const std::string& name) {
   YamlMap root = YamlMap::LoadString(text, name);
@@ -225,14 +240,16 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
     const std::string raw = world.RequiredString("gltf");
     s.world_gltf = ResolveUserPath(raw, name);
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(s.world_gltf, ec)) world.Fail("gltf", "'" + raw + "': no such file");
+    if (!std::filesystem::is_regular_file(s.world_gltf, ec))
+      world.Fail("gltf", "'" + raw + "': no such file");
   }
   if (!s.corridor && s.world_gltf.empty() && !world.Has("obstacles"))
     s.corridor = CorridorSpec{};  // a scenario without a world gets the default corridor
   s.materials = ReadMaterials(world.Map("materials"));
   for (auto& m : world.MapList("stairs")) s.stairs.push_back(ReadStairs(m));
   if (!s.stairs.empty() && !s.corridor) world.Fail("stairs", "stairs need a corridor");
-  if (s.corridor) (void)FloorProfile::Build(s.corridor->length, s.stairs, name);  // flights fit, no overlap
+  if (s.corridor)
+    (void)FloorProfile::Build(s.corridor->length, s.stairs, name);  // flights fit, no overlap
   for (auto& m : ListOfAtMost(world, "obstacles", kMaxObstacles))
     s.obstacles.push_back(ReadObstacle(m));
   for (auto& m : ListOfAtMost(world, "people", kMaxPeople)) s.people.push_back(ReadPerson(m));
@@ -259,7 +276,8 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
 
 Scenario LoadScenario(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) ThrowInputError(path, 0, "", "no such scenario file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    ThrowInputError(path, 0, "", "no such scenario file");
   std::ifstream in(path, std::ios::binary);
   if (!in) ThrowInputError(path, 0, "", "cannot be read");
   std::stringstream text;

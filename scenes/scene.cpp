@@ -44,7 +44,8 @@ void AddObstacle(const Scenario& s, size_t index, Scene& scene) {
   const double floor_z = scene.floor.HeightAt(o.at[1]);
   const std::string where = "world.obstacles[" + std::to_string(index) + "]";
   if (!o.mesh.empty()) {
-    if (!o.material.empty()) scene.materials.Require(o.material, s.file, o.line, where + ".material");
+    if (!o.material.empty())
+      scene.materials.Require(o.material, s.file, o.line, where + ".material");
     const std::string material = o.material.empty() ? "plastic_grey" : o.material;
     std::vector<ImportedMesh> meshes;
     try {
@@ -54,12 +55,15 @@ void AddObstacle(const Scenario& s, size_t index, Scene& scene) {
       ThrowInputError(s.file, o.line, where + ".mesh", e.what());
     }
     const SemanticClass cls = meshes.front().cls;
-    const InstanceId id = scene.AddInstance(cls, std::string(ClassName(cls)) + "_" + std::to_string(index));
-    const Eigen::Isometry3f X = PlanarPose(float(o.at[0]), float(o.at[1]), float(floor_z + o.bottom.value_or(0.0)), float(o.yaw));
+    const InstanceId id =
+        scene.AddInstance(cls, std::string(ClassName(cls)) + "_" + std::to_string(index));
+    const Eigen::Isometry3f X = PlanarPose(float(o.at[0]), float(o.at[1]),
+                                           float(floor_z + o.bottom.value_or(0.0)), float(o.yaw));
     for (auto& im : meshes) {
       im.mesh.Scale(Eigen::Vector3f::Constant(float(o.scale))).Transform(X);
-      const MaterialId mat = scene.materials.Require(o.material.empty() ? im.material : o.material, o.mesh, 0,
-                                                     "nodes[" + std::to_string(im.line_node) + "].extras.material");
+      const MaterialId mat =
+          scene.materials.Require(o.material.empty() ? im.material : o.material, o.mesh, 0,
+                                  "nodes[" + std::to_string(im.line_node) + "].extras.material");
       scene.AddMesh(std::move(im.mesh), id, im.cls == SemanticClass::kObstacle ? cls : im.cls, mat);
     }
     return;
@@ -71,16 +75,21 @@ void AddObstacle(const Scenario& s, size_t index, Scene& scene) {
   const std::string material = o.material.empty() ? std::string(kind.material) : o.material;
   auto pieces = BuildObstacleGeometry(kind, size, bottom, ceiling, material);
   const bool swinging = kind.cls == SemanticClass::kDoor && o.swing_period > 0;
-  const InstanceId id = scene.AddInstance(kind.cls, std::string(kind.name) + "_" + std::to_string(index), swinging);
-  const Eigen::Isometry3f X = PlanarPose(float(o.at[0]), float(o.at[1]), float(floor_z), float(o.yaw));
+  const InstanceId id =
+      scene.AddInstance(kind.cls, std::string(kind.name) + "_" + std::to_string(index), swinging);
+  const Eigen::Isometry3f X =
+      PlanarPose(float(o.at[0]), float(o.at[1]), float(floor_z), float(o.yaw));
   for (auto& piece : pieces) {
-    const MaterialId mat = scene.materials.Require(piece.material, s.file, o.line, where + ".material");
+    const MaterialId mat =
+        scene.materials.Require(piece.material, s.file, o.line, where + ".material");
     if (swinging) {
-      scene.actors.push_back(std::make_unique<SwingingDoor>(id, std::move(piece.mesh), mat, X, o.open, o.swing_period, size[0]));
+      scene.actors.push_back(std::make_unique<SwingingDoor>(id, std::move(piece.mesh), mat, X,
+                                                            o.open, o.swing_period, size[0]));
       continue;
     }
     if (kind.cls == SemanticClass::kDoor)
-      piece.mesh.Transform(Eigen::Isometry3f(Eigen::AngleAxisf(float(o.open), Eigen::Vector3f::UnitZ())));
+      piece.mesh.Transform(
+          Eigen::Isometry3f(Eigen::AngleAxisf(float(o.open), Eigen::Vector3f::UnitZ())));
     piece.mesh.Transform(X);
     scene.AddMesh(std::move(piece.mesh), id, kind.cls, mat);
   }
@@ -115,8 +124,9 @@ Scene BuildScene(const Scenario& s) {
                           std::to_string(kMaxWorldMeshes) + ")");
     for (auto& im : meshes) {
       const InstanceId id = scene.AddInstance(im.cls, im.name);
-      const MaterialId mat = scene.materials.Require(im.material, s.world_gltf, 0,
-                                                     "nodes[" + std::to_string(im.line_node) + "].extras.material");
+      const MaterialId mat =
+          scene.materials.Require(im.material, s.world_gltf, 0,
+                                  "nodes[" + std::to_string(im.line_node) + "].extras.material");
       scene.AddMesh(std::move(im.mesh), id, im.cls, mat);
     }
   }
@@ -126,18 +136,22 @@ Scene BuildScene(const Scenario& s) {
   const MaterialId skin = scene.materials.Require("skin", s.file, 0, "people");
   const MaterialId trousers = scene.materials.Require("denim", s.file, 0, "people");
   for (size_t i = 0; i < s.people.size(); ++i) {
-    const InstanceId id = scene.AddInstance(SemanticClass::kPerson, "person_" + std::to_string(i), true);
+    const InstanceId id =
+        scene.AddInstance(SemanticClass::kPerson, "person_" + std::to_string(i), true);
     const MaterialId shirt = scene.materials.Require(kShirts[i % 4], s.file, 0, "people");
-    scene.actors.push_back(std::make_unique<Person>(id, s.people[i], scene.floor, skin, shirt, trousers));
+    scene.actors.push_back(
+        std::make_unique<Person>(id, s.people[i], scene.floor, skin, shirt, trousers));
   }
 
   const auto& sun = s.lighting.sun;
   scene.sun.irradiance = sun.irradiance;
-  scene.sun.to_sun = Eigen::Vector3d(std::sin(sun.azimuth) * std::cos(sun.elevation),
-                                     std::cos(sun.azimuth) * std::cos(sun.elevation), std::sin(sun.elevation));
+  scene.sun.to_sun =
+      Eigen::Vector3d(std::sin(sun.azimuth) * std::cos(sun.elevation),
+                      std::cos(sun.azimuth) * std::cos(sun.elevation), std::sin(sun.elevation));
   scene.indoor_light = s.lighting.indoor;
   if (scene.static_meshes.empty() && scene.actors.empty())
-    ThrowInputError(s.file, 0, "world", "the scene is empty (give a corridor, a gltf world or obstacles)");
+    ThrowInputError(s.file, 0, "world",
+                    "the scene is empty (give a corridor, a gltf world or obstacles)");
   return scene;
 }
 

@@ -80,8 +80,8 @@ struct Scene {
   MaterialLibrary materials;
   SunLight sun;
   double indoor_light = 0.6;
-  FloorProfile floor;       ///< walking surface along y (flat 0 when there is no corridor).
-  double corridor_width = 0.0;   ///< 0 when there is no corridor.
+  FloorProfile floor;           ///< walking surface along y (flat 0 when there is no corridor).
+  double corridor_width = 0.0;  ///< 0 when there is no corridor.
   double corridor_length = 0.0;
 
   /// Registers a new instance and returns its id.

@@ -49,7 +49,8 @@ std::optional<SemanticClass> ClassFromName(std::string_view name) {
 std::string_view AllClassNames() {
   static const std::string names = [] {
     std::string s;
-    for (size_t i = 1; i < kClasses.size(); ++i) s += (s.empty() ? "" : ", ") + std::string(kClasses[i].name);
+    for (size_t i = 1; i < kClasses.size(); ++i)
+      s += (s.empty() ? "" : ", ") + std::string(kClasses[i].name);
     return s;
   }();
   return names;

@@ -42,7 +42,9 @@ std::string_view AllClassNames();
 /// Structure of the building (floor, walls, ceiling, windows, stairs, handrails): not obstacles.
 bool IsStructure(SemanticClass c);
 /// Things a walker can bump into that are not structure: every obstacle kind and people.
-inline bool IsObstacle(SemanticClass c) { return c != SemanticClass::kNone && !IsStructure(c); }
+inline bool IsObstacle(SemanticClass c) {
+  return c != SemanticClass::kNone && !IsStructure(c);
+}
 
 /// Display colour (RGB) for label previews; fixed so images stay comparable across runs.
 std::array<uint8_t, 3> ClassColor(SemanticClass c);

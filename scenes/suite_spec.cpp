@@ -170,7 +170,8 @@ SuiteSpec ParseSuite(const std::string& text, const std::string& file) {
       if (!std::filesystem::is_regular_file(resolved, ec))
         ThrowInputError(file, line, g.path() + ".scenarios",
                         "no such scenario file '" + name + "'");
-      // Absolute: shards started from other folders write the same manifest (sim/study/suite_runner.h).
+      // Absolute: shards started from other folders write the same manifest
+      // (sim/study/suite_runner.h).
       scenarios.push_back(std::filesystem::weakly_canonical(resolved, ec).string());
     }
     std::vector<std::string> devices;

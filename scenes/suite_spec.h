@@ -4,8 +4,8 @@
 // replicates, each case `walkers` trials, and every case is checked against the group's
 // `expect:` lines. Read strictly (scenes/yaml_reader.h): unknown keys, wrong types and malformed
 // thresholds are one-line InputErrors naming file:line and key. Which figures exist is known
-// only above this layer (trials/trial_summary.h, detectors/evaluation.h): sim/study/suite_runner.cpp
-// checks the names before any trial runs.
+// only above this layer (trials/trial_summary.h, detectors/evaluation.h):
+// sim/study/suite_runner.cpp checks the names before any trial runs.
 //
 //   name: ci                       # default: the file's stem
 //   description: ...

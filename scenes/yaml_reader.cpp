@@ -108,7 +108,6 @@ class StrictStructure : public YAML::EventHandler {
   std::vector<Frame> frames_;
 };
 
-
 YamlMap FromRoot(const YAML::Node& root, const std::string& name) {
   if (root.IsNull()) ThrowInputError(name, 1, "", "empty document (expected a YAML mapping)");
   if (!root.IsMap())

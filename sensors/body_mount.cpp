@@ -38,10 +38,13 @@ BodyMountOptions::Kind BodyMountOptions::KindFromName(const std::string& name) {
 
 void BodyMountOptions::Validate() const {
   auto check = [](bool ok, const char* name, double v, const char* allowed) {
-    if (!ok) throw std::invalid_argument(std::string(name) + " = " + std::to_string(v) + " (allowed " + allowed + ")");
+    if (!ok)
+      throw std::invalid_argument(std::string(name) + " = " + std::to_string(v) + " (allowed " +
+                                  allowed + ")");
   };
   check(std::isfinite(height) && height >= 0.1 && height <= 2.5, "height", height, "0.1..2.5 m");
-  check(std::isfinite(pitch) && std::abs(pitch) <= std::numbers::pi / 2, "pitch", pitch, "-pi/2..pi/2 rad");
+  check(std::isfinite(pitch) && std::abs(pitch) <= std::numbers::pi / 2, "pitch", pitch,
+        "-pi/2..pi/2 rad");
   check(std::isfinite(forward) && std::abs(forward) <= 1.0, "forward", forward, "-1..1 m");
   check(bounce >= 0 && bounce <= 0.2, "bounce", bounce, "0..0.2 m");
   check(sway >= 0 && sway <= 0.2, "sway", sway, "0..0.2 m");
@@ -56,7 +59,8 @@ Eigen::Isometry3d MountPose(const BodyMountOptions& m) {
   R_BC0.col(1) = -Eigen::Vector3d::UnitZ();
   R_BC0.col(2) = Eigen::Vector3d::UnitY();
   // Rotation by +pitch about camera x turns z_C towards -y_C (up): negative pitch looks down.
-  const Eigen::Matrix3d R_pitch = Eigen::AngleAxisd(m.pitch, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d R_pitch =
+      Eigen::AngleAxisd(m.pitch, Eigen::Vector3d::UnitX()).toRotationMatrix();
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = R_BC0 * R_pitch;
   X.translation() = Eigen::Vector3d(0, m.forward, m.height);
@@ -76,12 +80,14 @@ MountedCamera MountCamera(const BodyMountOptions& m, const Eigen::Isometry3d& X_
   shaken.pitch += pitch;
   Eigen::Isometry3d X_BC = MountPose(shaken);
   X_BC.translation() += Eigen::Vector3d(x, 0, z);
-  X_BC.linear() = Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitY()).toRotationMatrix() * X_BC.linear();
+  X_BC.linear() =
+      Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitY()).toRotationMatrix() * X_BC.linear();
   MountedCamera out;
   out.X_WC = X_WB * X_BC;
   const double w = 2 * std::numbers::pi * stride_hz;  // rad/s of the phase
   // Second derivatives of the offsets above, in the body frame, rotated to world.
-  const Eigen::Vector3d acc_B(-a * m.sway * w * w * std::sin(phase), 0, -a * m.bounce * 4 * w * w * std::cos(2 * phase));
+  const Eigen::Vector3d acc_B(-a * m.sway * w * w * std::sin(phase), 0,
+                              -a * m.bounce * 4 * w * w * std::cos(2 * phase));
   out.accel_W = X_WB.linear() * acc_B;
   return out;
 }

@@ -20,8 +20,8 @@ struct BodyMountOptions {
   // Gait-induced motion (peak amplitudes). Vertical bounce of the trunk is ~2-5 cm per step
   // (Winter 2009; Zijlstra & Hof 1997 for the pelvis); the head is stabilised in pitch but
   // sways more laterally; a wheeled walker barely moves.
-  double bounce = 0.02;   ///< m, vertical, at twice the stride frequency.
-  double sway = 0.015;    ///< m, lateral, at the stride frequency.
+  double bounce = 0.02;         ///< m, vertical, at twice the stride frequency.
+  double sway = 0.015;          ///< m, lateral, at the stride frequency.
   double pitch_wobble = 0.026;  ///< rad, at twice the stride frequency.
   double roll_wobble = 0.026;   ///< rad, at the stride frequency.
 
@@ -40,8 +40,8 @@ struct MountedCamera {
   Eigen::Vector3d accel_W;  ///< linear acceleration of the camera in the world, m/s^2.
 };
 
-MountedCamera MountCamera(const BodyMountOptions& mount, const Eigen::Isometry3d& X_WB, double phase,
-                          double stride_hz);
+MountedCamera MountCamera(const BodyMountOptions& mount, const Eigen::Isometry3d& X_WB,
+                          double phase, double stride_hz);
 
 /// X_BC of a camera at rest on the mount: z forward along body y, x right, pitched.
 Eigen::Isometry3d MountPose(const BodyMountOptions& mount);

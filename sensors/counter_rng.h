@@ -41,10 +41,11 @@ extern const std::array<float, kNormalCells + 1> kNormalQuantileCells;
 /// Tails are clipped at about +/-3.9 sigma, which is harmless for sensor noise.
 inline float GaussianFromBits(uint64_t bits) {
   const auto& t = detail::kNormalQuantileCells;
-  const uint32_t cell = static_cast<uint32_t>(bits >> 52);                                // 12 bits
+  const uint32_t cell = static_cast<uint32_t>(bits >> 52);  // 12 bits
   // 24 bits, converted from int32: the same float (exact either way), but an unsigned 64-bit
   // conversion is a branchy sequence on x86-64 and was a fifth of the depth model's pass 1.
-  const float frac = static_cast<float>(static_cast<int32_t>((bits >> 28) & 0xffffff)) * (1.0f / 16777216.0f);
+  const float frac =
+      static_cast<float>(static_cast<int32_t>((bits >> 28) & 0xffffff)) * (1.0f / 16777216.0f);
   return t[cell] + (t[cell + 1] - t[cell]) * frac;
 }
 
@@ -59,7 +60,8 @@ class CounterRng {
   }
   /// Uniform in [0, 1).
   float Uniform(uint64_t counter, uint32_t channel = 0) const {
-    return static_cast<float>(static_cast<int32_t>(Bits(counter, channel) >> 40)) * (1.0f / 16777216.0f);  // as above
+    return static_cast<float>(static_cast<int32_t>(Bits(counter, channel) >> 40)) *
+           (1.0f / 16777216.0f);  // as above
   }
   float Gaussian(uint64_t counter, uint32_t channel = 0) const {
     return GaussianFromBits(Bits(counter, channel));

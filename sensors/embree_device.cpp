@@ -28,7 +28,8 @@ int EmbreeDevice::native_packet_width() const {
 void EmbreeDevice::OnError(void* self, RTCError code, const char* message) {
   auto* d = static_cast<EmbreeDevice*>(self);
   std::lock_guard<std::mutex> lock(d->mutex_);
-  if (d->error_.empty()) d->error_ = "error " + std::to_string(int(code)) + ": " + (message ? message : "");
+  if (d->error_.empty())
+    d->error_ = "error " + std::to_string(int(code)) + ": " + (message ? message : "");
 }
 
 void EmbreeDevice::Check(const char* operation) const {

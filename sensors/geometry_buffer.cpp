@@ -76,7 +76,8 @@ void FillPrimary(RTCRayHit16& rh, const TileDirs& d) {
   }
 }
 
-void SetShadowRay(RTCRay16& r, int i, const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, float tfar) {
+void SetShadowRay(RTCRay16& r, int i, const Eigen::Vector3f& o, const Eigen::Vector3f& d,
+                  float tnear, float tfar) {
   r.org_x[i] = o.x(), r.org_y[i] = o.y(), r.org_z[i] = o.z();
   r.dir_x[i] = d.x(), r.dir_y[i] = d.y(), r.dir_z[i] = d.z();
   r.tnear[i] = tnear, r.tfar[i] = tfar;
@@ -88,17 +89,21 @@ void SetShadowRay(RTCRay16& r, int i, const Eigen::Vector3f& o, const Eigen::Vec
 // need; the whole image when the box reaches behind the camera, none without people.
 struct PixelRect {
   double u0 = 0, u1 = -1, v0 = 0, v1 = -1;
-  bool Overlaps(int ua, int ub, int va, int vb) const { return ub >= u0 && ua <= u1 && vb >= v0 && va <= v1; }
+  bool Overlaps(int ua, int ub, int va, int vb) const {
+    return ub >= u0 && ua <= u1 && vb >= v0 && va <= v1;
+  }
   static PixelRect All() { return {-1e9, 1e9, -1e9, 1e9}; }
 };
-PixelRect PeopleRect(const Eigen::AlignedBox3f& box_W, const PinholeIntrinsics& K, const Eigen::Isometry3d& X_WC) {
+PixelRect PeopleRect(const Eigen::AlignedBox3f& box_W, const PinholeIntrinsics& K,
+                     const Eigen::Isometry3d& X_WC) {
   PixelRect r;
   if (box_W.isEmpty()) return r;
   const Eigen::Isometry3d X_CW = X_WC.inverse();
   r.u0 = r.v0 = std::numeric_limits<double>::infinity();
   r.u1 = r.v1 = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < 8; ++k) {
-    const Eigen::Vector3d p_C = X_CW * box_W.corner(Eigen::AlignedBox3f::CornerType(k)).cast<double>();
+    const Eigen::Vector3d p_C =
+        X_CW * box_W.corner(Eigen::AlignedBox3f::CornerType(k)).cast<double>();
     if (!(p_C.z() > 1e-3)) return PixelRect::All();
     const Eigen::Vector2d uv = K.Project(p_C);
     r.u0 = std::min(r.u0, uv.x() - 2), r.u1 = std::max(r.u1, uv.x() + 2);
@@ -108,7 +113,8 @@ PixelRect PeopleRect(const Eigen::AlignedBox3f& box_W, const PinholeIntrinsics& 
 }
 
 // Image-space projector shadows of rows [v0, v1) (see GeometryPassOptions::Shadows::kEpipolar).
-void EpipolarShadows(float fb, int w, int v0, int v1, const float* range, const float* depth, uint8_t* shadowed) {
+void EpipolarShadows(float fb, int w, int v0, int v1, const float* range, const float* depth,
+                     uint8_t* shadowed) {
   constexpr float kSlack = 0.05f;  // px: equal projector columns are the same ray, not a shadow
   for (int v = v0; v < v1; ++v) {
     float min_up = kInf;
@@ -125,9 +131,17 @@ void EpipolarShadows(float fb, int w, int v0, int v1, const float* range, const 
 // Sun shadow rays in packets of 16: Add() queues a pixel, Flush() casts and stores the sun.
 class SunBatch {
  public:
-  SunBatch(const RayCaster& caster, GeometryBuffer& g, const Eigen::Vector3f& o_W, const CameraRays& rays,
-           const Eigen::Matrix3f& R_WC, const Eigen::Vector3f& to_sun, float e, uint8_t* state)
-      : caster_(caster), g_(g), o_W_(o_W), rays_(rays), R_WC_(R_WC), to_sun_(to_sun), e_(e), state_(state) {
+  SunBatch(const RayCaster& caster, GeometryBuffer& g, const Eigen::Vector3f& o_W,
+           const CameraRays& rays, const Eigen::Matrix3f& R_WC, const Eigen::Vector3f& to_sun,
+           float e, uint8_t* state)
+      : caster_(caster),
+        g_(g),
+        o_W_(o_W),
+        rays_(rays),
+        R_WC_(R_WC),
+        to_sun_(to_sun),
+        e_(e),
+        state_(state) {
     PoisonPacket(r_);
   }
   ~SunBatch() { Flush(); }
@@ -179,7 +193,7 @@ class SunBatch {
 // pass while each tile's surfaces are still in registers (a separate sweep over the buffer
 // cost more than the sun rays themselves). Reused across frames by each thread.
 struct SunScratch {
-  std::vector<uint8_t> facing;  ///< a surface in the depth range whose normal has n.s > 0
+  std::vector<uint8_t> facing;   ///< a surface in the depth range whose normal has n.s > 0
   std::vector<float> n_dot_sun;  ///< n.s of the sensed surface (the expression SunBatch uses)
   /// Blocks that are one surface facing the sun ("whole": all their pixels inside the image
   /// face the sun and share the top-left pixel's instance); the refinement asks for every block
@@ -189,20 +203,22 @@ struct SunScratch {
   std::vector<uint8_t> agree4, agree2;  ///< the 8 blocks around have the block's state
   void Resize(int w, int h) {
     facing.resize(size_t(w) * h), n_dot_sun.resize(size_t(w) * h);
-    whole2.resize(size_t((w + 1) / 2) * ((h + 1) / 2)), whole4.resize(size_t((w + 3) / 4) * ((h + 3) / 4));
+    whole2.resize(size_t((w + 1) / 2) * ((h + 1) / 2)),
+        whole4.resize(size_t((w + 3) / 4) * ((h + 3) / 4));
   }
 };
 
 // The block entries of tile (tx, ty) from its lanes' facing flags and sensed instances.
-void SunTileBlocks(const CameraRays& rays, int tx, int ty, int w, int h, const bool face[16], const InstanceId id[16],
-                   SunScratch& S) {
+void SunTileBlocks(const CameraRays& rays, int tx, int ty, int w, int h, const bool face[16],
+                   const InstanceId id[16], SunScratch& S) {
   const int* valid = rays.valid(tx, ty);
   const int bw2 = (w + 1) / 2, bh2 = (h + 1) / 2;
   bool all4 = true;
   for (int k = 0; k < 4; ++k) {
     const int cx = 2 * tx + k % 2, cy = 2 * ty + k / 2;
     if (cx >= bw2 || cy >= bh2) continue;
-    const int l0 = (k / 2) * 2 * CameraRays::kTile + (k % 2) * 2;  // lane of the block's top-left pixel
+    const int l0 =
+        (k / 2) * 2 * CameraRays::kTile + (k % 2) * 2;  // lane of the block's top-left pixel
     bool all = face[l0];
     for (const int l : {l0 + 1, l0 + CameraRays::kTile, l0 + CameraRays::kTile + 1})
       if (valid[l]) all = all && face[l] && id[l] == id[l0];
@@ -213,8 +229,8 @@ void SunTileBlocks(const CameraRays& rays, int tx, int ty, int w, int h, const b
 }
 
 // Fills the scratch's pixel and block entries of tile (tx, ty) from the sensed surfaces.
-void PrepareSunTile(const CameraRays& rays, int tx, int ty, const GeometryBuffer& g, const Eigen::Vector3f& to_sun,
-                    float zlo, float zhi, SunScratch& S) {
+void PrepareSunTile(const CameraRays& rays, int tx, int ty, const GeometryBuffer& g,
+                    const Eigen::Vector3f& to_sun, float zlo, float zhi, SunScratch& S) {
   const int* valid = rays.valid(tx, ty);
   bool face[16];
   InstanceId id[16];
@@ -242,8 +258,8 @@ void MarkAgreement(const uint8_t* states, int bw, int bh, uint8_t* agree) {
     uint8_t* a = agree + size_t(by) * bw;
     auto at = [&](int bx, int l, int r) {
       const uint8_t c = mid[bx];
-      return uint8_t((up[l] == c) & (up[bx] == c) & (up[r] == c) & (mid[l] == c) & (mid[r] == c) & (dn[l] == c) &
-                     (dn[bx] == c) & (dn[r] == c));
+      return uint8_t((up[l] == c) & (up[bx] == c) & (up[r] == c) & (mid[l] == c) & (mid[r] == c) &
+                     (dn[l] == c) & (dn[bx] == c) & (dn[r] == c));
     };
     a[0] = at(0, 0, std::min(1, bw - 1));
     for (int bx = 1; bx + 1 < bw; ++bx) a[bx] = at(bx, bx - 1, bx + 1);
@@ -423,7 +439,8 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
         const float* dz_C = rays.z(tx, ty);
         primary.Restore();
         if (avx512_tiles) {
-          FillPrimaryPacket(R_WC, rays.x(tx, ty), rays.y(tx, ty), rays.z(tx, ty), d.x, d.y, d.z, rh);
+          FillPrimaryPacket(R_WC, rays.x(tx, ty), rays.y(tx, ty), rays.z(tx, ty), d.x, d.y, d.z,
+                            rh);
         } else {
           d.Rotate(R_WC, rays, tx, ty);
           FillPrimary(rh, d);
@@ -433,16 +450,20 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
         const bool may_hit_people = people.Overlaps(tx * k, tx * k + k - 1, ty * k, ty * k + k - 1);
         caster.Intersect16(valid, rh, may_hit_people);
         if (simd_tiles) {
-          StaticTileInputs in{&rh, valid, d.x, d.y, d.z, dz_C, &R_CW, tables, rays.Pixel(tx, ty, 0), K.width};
-          StaticTileOutputs o{gt_depth, instance, cls, gt_material, normal_C->data(), range, depth, cos_incidence,
-                              material, sensed_normal->data(), sensed_instance};
+          StaticTileInputs in{
+              &rh, valid, d.x, d.y, d.z, dz_C, &R_CW, tables, rays.Pixel(tx, ty, 0), K.width};
+          StaticTileOutputs o{
+              gt_depth, instance,      cls,      gt_material,           normal_C->data(), range,
+              depth,    cos_incidence, material, sensed_normal->data(), sensed_instance};
           if (sunlight) {
             o.n_dot_sun = S.n_dot_sun.data(), o.facing = S.facing.data();
-            in.to_sun = to_sun, in.sun_min_depth = opt.sun_min_depth, in.sun_max_depth = opt.sun_max_depth;
+            in.to_sun = to_sun, in.sun_min_depth = opt.sun_min_depth,
+            in.sun_max_depth = opt.sun_max_depth;
           }
           bool face[16];
           InstanceId id[16];
-          if (avx512_tiles ? ShadeStaticTile(in, o, face, id) : ShadeStaticTileAvx2(in, o, face, id)) {
+          if (avx512_tiles ? ShadeStaticTile(in, o, face, id)
+                           : ShadeStaticTileAvx2(in, o, face, id)) {
             if (sunlight) SunTileBlocks(rays, tx, ty, K.width, K.height, face, id, S);
             continue;
           }
@@ -481,7 +502,8 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
             sense_nothing(p);
             continue;
           }
-          if (h.normal_W.x() * d.x[i] + h.normal_W.y() * d.y[i] + h.normal_W.z() * d.z[i] > 0) h.normal_W = -h.normal_W;
+          if (h.normal_W.x() * d.x[i] + h.normal_W.y() * d.y[i] + h.normal_W.z() * d.z[i] > 0)
+            h.normal_W = -h.normal_W;
           gt_depth[p] = h.t * dz_C[i];
           instance[p] = h.instance;
           cls[p] = static_cast<uint8_t>(h.cls);
@@ -506,7 +528,8 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
           for (int i = 0; i < 16; ++i) {
             if (!glass_valid[i] || behind.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
             HitRecord h = caster.Decode(behind, i);
-            if (h.normal_W.x() * d.x[i] + h.normal_W.y() * d.y[i] + h.normal_W.z() * d.z[i] > 0) h.normal_W = -h.normal_W;
+            if (h.normal_W.x() * d.x[i] + h.normal_W.y() * d.y[i] + h.normal_W.z() * d.z[i] > 0)
+              h.normal_W = -h.normal_W;
             sense(i, h);
           }
         }
@@ -517,10 +540,13 @@ void RunGeometryPass(const RayCaster& caster, const CameraRays& rays, const Eige
           for (int i = 0; i < 16; ++i)
             if (sensed_valid[i] && shadow.tfar[i] < 0) shadowed[rays.Pixel(tx, ty, i)] = 1;
         }
-        if (sunlight) PrepareSunTile(rays, tx, ty, out, to_sun, opt.sun_min_depth, opt.sun_max_depth, S);
+        if (sunlight)
+          PrepareSunTile(rays, tx, ty, out, to_sun, opt.sun_min_depth, opt.sun_max_depth, S);
       }
       // The band's rows are complete: their shadow scan runs while they are still in cache.
-      if (epipolar) EpipolarShadows(fb, K.width, int(row0 / K.width), int(row1 / K.width), range, depth, shadowed);
+      if (epipolar)
+        EpipolarShadows(fb, K.width, int(row0 / K.width), int(row1 / K.width), range, depth,
+                        shadowed);
     }
   });
   if (sunlight) SunPass(caster, rays, X_WC, opt, S, out);
@@ -562,7 +588,8 @@ void RunRawCast(const RayCaster& caster, const CameraRays& rays, const Eigen::Is
         const float* dz_C = rays.z(tx, ty);
         for (int i = 0; i < 16; ++i)
           if (valid[i])
-            depth_out[rays.Pixel(tx, ty, i)] = hit_valid[i] && shadow.tfar[i] >= 0 ? rh.ray.tfar[i] * dz_C[i] : kNaN;
+            depth_out[rays.Pixel(tx, ty, i)] =
+                hit_valid[i] && shadow.tfar[i] >= 0 ? rh.ray.tfar[i] * dz_C[i] : kNaN;
       }
   });
 }

@@ -50,18 +50,19 @@ struct GeometryPassOptions {
 struct GeometryBuffer {
   int width = 0, height = 0;
   // First surface, for ground truth.
-  std::vector<float> gt_depth;       ///< z in C, NaN = none
+  std::vector<float> gt_depth;  ///< z in C, NaN = none
   std::vector<InstanceId> instance;
   std::vector<uint8_t> cls;
   std::vector<MaterialId> gt_material;
-  std::vector<Eigen::Vector3f> normal_C;  ///< faced towards the camera; NaN where none (as GroundTruth)
+  std::vector<Eigen::Vector3f>
+      normal_C;  ///< faced towards the camera; NaN where none (as GroundTruth)
   // Surface the IR pattern lands on (the first non-glass one); range 0 where there is none.
-  std::vector<float> range;       ///< m along the ray
-  std::vector<float> depth;       ///< z in C, NaN where nothing
+  std::vector<float> range;  ///< m along the ray
+  std::vector<float> depth;  ///< z in C, NaN where nothing
   std::vector<float> cos_incidence;
   std::vector<MaterialId> material;
-  std::vector<uint8_t> shadowed;    ///< 1 when the projector cannot light the point
-  std::vector<float> sun;           ///< W/m^2 of sun on the surface (E cos theta), 0 in shade
+  std::vector<uint8_t> shadowed;  ///< 1 when the projector cannot light the point
+  std::vector<float> sun;         ///< W/m^2 of sun on the surface (E cos theta), 0 in shade
   std::vector<Eigen::Vector3f> sensed_normal_W;  ///< faced towards the camera
   std::vector<InstanceId> sensed_instance;
 

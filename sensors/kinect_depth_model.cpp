@@ -90,10 +90,13 @@ ETASIM_DISPATCH_BODY void ReturnsOfRowsBody(const ReturnsPass& a, int v0, int v1
   // alias the stores, and the loops would not vectorise.
   const ReturnsPass c = a;
   const CounterRng rng = c.rng;
-  const float sun_gain = c.sun_gain, signal_1m = c.signal_1m, speckle_sigma = c.speckle_sigma, read2 = c.read2;
+  const float sun_gain = c.sun_gain, signal_1m = c.signal_1m, speckle_sigma = c.speckle_sigma,
+              read2 = c.read2;
   const float fb = c.fb, inv_fb = c.inv_fb, q2_12 = c.q2_12, snr_ref = c.snr_ref;
-  const float na = c.na, nb = c.nb, nc = c.nc, nd = c.nd, lobe_cut = c.lobe_cut, inv_lobe2 = c.inv_lobe2;
-  const float snr_min = c.snr_min, zmin = c.zmin, zmax = c.zmax, graze0 = c.graze0, graze1 = c.graze1;
+  const float na = c.na, nb = c.nb, nc = c.nc, nd = c.nd, lobe_cut = c.lobe_cut,
+              inv_lobe2 = c.inv_lobe2;
+  const float snr_min = c.snr_min, zmin = c.zmin, zmax = c.zmax, graze0 = c.graze0,
+              graze1 = c.graze1;
   const float washout = c.washout;
   const bool want_snr = c.want_snr;
   const int w = c.w;
@@ -194,8 +197,8 @@ ETASIM_DISPATCH_BODY void ReturnsOfRowsBody(const ReturnsPass& a, int v0, int v1
     }
   }
 }
-ETASIM_DISPATCH(void, ReturnsOfRows, (const ReturnsPass& a, int v0, int v1, float* buf), (a, v0, v1, buf), ReturnsOfRowsBody)
-
+ETASIM_DISPATCH(void, ReturnsOfRows, (const ReturnsPass& a, int v0, int v1, float* buf),
+                (a, v0, v1, buf), ReturnsOfRowsBody)
 
 // Pass 3 of the model for row v: correlated and white disparity noise, quantisation, depth.
 struct NoisePass {
@@ -226,7 +229,8 @@ ETASIM_DISPATCH_BODY void NoiseOfRowBody(const NoisePass& a, int v, float* row, 
   for (int u = 0; u < w; ++u) {
     const int lx = c.lx_of[u], ix = c.ix_of[u];
     const float fx = (ix + 0.5f) / L;
-    lat_r[u] = ((1 - fx) * (1 - fy) * l0[lx] + fx * (1 - fy) * l0[lx + 1] + (1 - fx) * fy * l1[lx] + fx * fy * l1[lx + 1]) *
+    lat_r[u] = ((1 - fx) * (1 - fy) * l0[lx] + fx * (1 - fy) * l0[lx + 1] + (1 - fx) * fy * l1[lx] +
+                fx * fy * l1[lx + 1]) *
                norm_r[ix];
     // The white part reuses the pixel's hash: its low 28 bits are independent of the
     // speckle draw's high bits.
@@ -252,8 +256,8 @@ ETASIM_DISPATCH_BODY void NoiseOfRowBody(const NoisePass& a, int v, float* row, 
     row[u] = z >= zmin && z <= zmax ? z : kNaN;
   }
 }
-ETASIM_DISPATCH(void, NoiseOfRow, (const NoisePass& a, int v, float* row, float* buf), (a, v, row, buf), NoiseOfRowBody)
-
+ETASIM_DISPATCH(void, NoiseOfRow, (const NoisePass& a, int v, float* row, float* buf),
+                (a, v, row, buf), NoiseOfRowBody)
 
 }  // namespace
 
@@ -261,11 +265,13 @@ double NguyenAxialSigma(const KinectOptions& o, double z, double theta) {
   const double half_pi = std::numbers::pi / 2;
   const double th = std::min(theta, half_pi - 0.02);  // the model diverges at 90 degrees
   const double zc = z - o.nguyen_c;
-  return o.nguyen_a + o.nguyen_b * zc * zc + o.nguyen_d / std::sqrt(z) * th * th / ((half_pi - th) * (half_pi - th));
+  return o.nguyen_a + o.nguyen_b * zc * zc +
+         o.nguyen_d / std::sqrt(z) * th * th / ((half_pi - th) * (half_pi - th));
 }
 
-void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& materials, const KinectOptions& o,
-                           const CounterRng& rng, cv::Mat& depth_out, cv::Mat* ir_out, KinectSignals* signals) {
+void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& materials,
+                           const KinectOptions& o, const CounterRng& rng, cv::Mat& depth_out,
+                           cv::Mat* ir_out, KinectSignals* signals) {
   const int w = g.width, h = g.height;
   const size_t n = g.size();
   const float fb = static_cast<float>(o.intrinsics.fx * o.baseline);
@@ -284,14 +290,18 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
   const float read2 = static_cast<float>(o.read_noise * o.read_noise);
   const float inv_lobe2 = static_cast<float>(1.0 / (2 * o.specular_lobe * o.specular_lobe));
   const float lobe_cut = static_cast<float>(4 * o.specular_lobe);
-  const float signal_1m = static_cast<float>(o.signal_1m), sun_gain = static_cast<float>(o.sun_gain);
-  const float speckle_sigma = static_cast<float>(o.speckle_sigma), snr_min = static_cast<float>(o.snr_threshold);
+  const float signal_1m = static_cast<float>(o.signal_1m),
+              sun_gain = static_cast<float>(o.sun_gain);
+  const float speckle_sigma = static_cast<float>(o.speckle_sigma),
+              snr_min = static_cast<float>(o.snr_threshold);
   const float snr_ref = static_cast<float>(o.snr_reference);
   const float zmin = static_cast<float>(o.min_range), zmax = static_cast<float>(o.max_range);
-  const float na = float(o.nguyen_a), nb = float(o.nguyen_b), nc = float(o.nguyen_c), nd = float(o.nguyen_d);
+  const float na = float(o.nguyen_a), nb = float(o.nguyen_b), nc = float(o.nguyen_c),
+              nd = float(o.nguyen_d);
   const bool want_snr = signals != nullptr;
   const float inv_fb = 1.0f / fb;
-  const float graze0 = static_cast<float>(o.grazing_start), graze1 = static_cast<float>(o.grazing_end);
+  const float graze0 = static_cast<float>(o.grazing_start),
+              graze1 = static_cast<float>(o.grazing_end);
 
   // Returned speckle signal and sun pedestal of pixel p (electrons per window).
   const float* const rho_m = rho.data();
@@ -305,7 +315,8 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
     const float c = std::min(1.0f, g.cos_incidence[p]);
     const float tr = transparency_m[gt_material_g[p]];
     float ret = (1 - gloss_m[m]) * c;
-    if (gloss_m[m] > 0 && theta < lobe_cut) ret += gloss_m[m] * std::exp(-theta * theta * inv_lobe2);
+    if (gloss_m[m] > 0 && theta < lobe_cut)
+      ret += gloss_m[m] * std::exp(-theta * theta * inv_lobe2);
     const float r = g.range[p];
     *ambient = sun_gain * rho_m[m] * tr * sun_g[p];
     return signal_1m * rho_m[m] * tr * tr * ret / (r * r);
@@ -397,7 +408,8 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
       uint8_t* const b = band_p + size_t(v) * w;
       if (v + 1 < h) {
         const float* const below = d + w;
-        for (int u = 0; u + 1 < w; ++u) b[u] = (std::abs(d[u] - d[u + 1]) > jump) | (std::abs(d[u] - below[u]) > jump);
+        for (int u = 0; u + 1 < w; ++u)
+          b[u] = (std::abs(d[u] - d[u + 1]) > jump) | (std::abs(d[u] - below[u]) > jump);
         b[w - 1] = std::abs(d[w - 1] - below[w - 1]) > jump;
       } else {
         for (int u = 0; u + 1 < w; ++u) b[u] = std::abs(d[u] - d[u + 1]) > jump;
@@ -451,8 +463,10 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
             const float e = disp_p[size_t(vv) * w + uu];
             if (std::isnan(e)) continue;
             ++valid;
-            if (std::abs(e - d) <= 0.5f * jump) ++own;
-            else other_sum += e;
+            if (std::abs(e - d) <= 0.5f * jump)
+              ++own;
+            else
+              other_sum += e;
           }
         const float f_own = float(own) / float(std::max(valid, 1));
         if (f_own >= 0.65f) continue;
@@ -478,7 +492,8 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
   for (int j = 0; j < L; ++j)
     for (int i = 0; i < L; ++i) {
       const float fx = (i + 0.5f) / L, fy = (j + 0.5f) / L;
-      const float w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+      const float w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy,
+                  w11 = fx * fy;
       norm[size_t(j) * L + i] = 1.0f / std::sqrt(w00 * w00 + w10 * w10 + w01 * w01 + w11 * w11);
     }
   const float cf = std::sqrt(static_cast<float>(o.correlated_fraction));
@@ -489,11 +504,13 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
   // Lattice column and position in the cell of every image column, once per frame.
   std::vector<int> lx_of(static_cast<size_t>(w)), ix_of(static_cast<size_t>(w));
   for (int u = 0; u < w; ++u) lx_of[size_t(u)] = u / L, ix_of[size_t(u)] = u % L;
-  const NoisePass pass3{disp2_p, sdisp_p, bits_p, lattice_p, norm.data(), lx_of.data(), ix_of.data(), L, lw, w,
-                        cf, wf, steps, fb, zmin, zmax};
+  const NoisePass pass3{disp2_p,      sdisp_p, bits_p, lattice_p, norm.data(), lx_of.data(),
+                        ix_of.data(), L,       lw,     w,         cf,          wf,
+                        steps,        fb,      zmin,   zmax};
   tbb::parallel_for(RowRange(0, h), [&](const RowRange& rows) {
     std::vector<float> buf(size_t(3) * w);
-    for (int v = rows.begin(); v < rows.end(); ++v) NoiseOfRow(pass3, v, depth_out.ptr<float>(v), buf.data());
+    for (int v = rows.begin(); v < rows.end(); ++v)
+      NoiseOfRow(pass3, v, depth_out.ptr<float>(v), buf.data());
   });
 
   if (ir_out) {
@@ -513,7 +530,9 @@ void ApplyKinectDepthModel(const GeometryBuffer& g, const MaterialLibrary& mater
           const float s = signal_of(p, FastAcos(std::min(1.0f, g.cos_incidence[p])), &a);
           const float d = g.shadowed[p] ? 0.0f : fb / std::max(g.depth[p], 0.05f);
           const int up = static_cast<int>(std::floor(u - d));
-          const bool dot = !g.shadowed[p] && (Mix64(uint64_t(uint32_t(up)) * 0x9e37u + uint64_t(v) * 0x85ebca6bu) & 0xff) < 28;
+          const bool dot =
+              !g.shadowed[p] &&
+              (Mix64(uint64_t(uint32_t(up)) * 0x9e37u + uint64_t(v) * 0x85ebca6bu) & 0xff) < 28;
           const float value = (dot ? 8.0f * s : 0.0f) + a + 2.0f;
           row[u] = static_cast<uint16_t>(std::min(65535.0f, value * 4.0f));
         }

@@ -14,8 +14,8 @@ namespace etasim {
 
 /// Intermediate channels, exposed for tests and previews.
 struct KinectSignals {
-  cv::Mat snr;          ///< CV_32F speckle SNR, 0 where nothing returns
-  cv::Mat disparity;    ///< CV_32F clean disparity after window effects, NaN = dropped
+  cv::Mat snr;        ///< CV_32F speckle SNR, 0 where nothing returns
+  cv::Mat disparity;  ///< CV_32F clean disparity after window effects, NaN = dropped
 };
 
 /// Observed depth (CV_32F, NaN = no reading) and, if `ir` is given, the IR image (CV_16U).

@@ -105,7 +105,11 @@ struct KinectOptions {
   /// The keys a user sets under `device.sensor` for this model, declared once.
   static const OptionTable<KinectOptions>& Table();
   SensorChannels Channels() const {
-    return {.depth = true, .ir = render_ir, .rgb = render_rgb, .player = render_player, .stereo = false};
+    return {.depth = true,
+            .ir = render_ir,
+            .rgb = render_rgb,
+            .player = render_player,
+            .stereo = false};
   }
   /// Renders only the channels `needed` asks for (depth always).
   void KeepOnly(const SensorChannels& needed) {

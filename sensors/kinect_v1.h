@@ -22,12 +22,13 @@ class KinectV1 final : public Sensor {
   SensorChannels channels() const override { return options_.Channels(); }
   const KinectOptions& options() const { return options_; }
 
-  Frame Capture(const RayCaster& caster, const MountedCamera& camera, const Eigen::Isometry3d& X_WB, double t,
-                uint64_t frame_index) const override;
+  Frame Capture(const RayCaster& caster, const MountedCamera& camera, const Eigen::Isometry3d& X_WB,
+                double t, uint64_t frame_index) const override;
 
   /// The same frame split in its stages, for tests and benchmarks: clean geometry first,
   /// then the observation of it.
-  void CastGeometry(const RayCaster& caster, const Eigen::Isometry3d& X_WC, GeometryBuffer& g) const;
+  void CastGeometry(const RayCaster& caster, const Eigen::Isometry3d& X_WC,
+                    GeometryBuffer& g) const;
   GeometryPassOptions geometry_options() const;
   const CameraRays& rays() const { return *rays_; }
   CounterRng StreamFor(uint64_t frame_index, const char* channel) const;

@@ -5,8 +5,8 @@
 
 namespace etasim {
 
-void ComputePlayerMask(const GeometryBuffer& g, const Scene& scene, const cv::Mat& depth, const PlayerMaskOptions& o,
-                       const CounterRng& rng, cv::Mat& player) {
+void ComputePlayerMask(const GeometryBuffer& g, const Scene& scene, const cv::Mat& depth,
+                       const PlayerMaskOptions& o, const CounterRng& rng, cv::Mat& player) {
   constexpr uint32_t kChannel = 21;
   const int w = g.width, h = g.height;
   player = cv::Mat::zeros(h, w, CV_8U);
@@ -15,7 +15,8 @@ void ComputePlayerMask(const GeometryBuffer& g, const Scene& scene, const cv::Ma
   std::vector<uint8_t> slot(scene.instances.size(), 0);
   bool any = false;
   for (size_t i = 0, k = 0; i < scene.instances.size(); ++i)
-    if (scene.instances[i].cls == SemanticClass::kPerson) slot[i] = uint8_t(k++ % 6 + 1), any = true;
+    if (scene.instances[i].cls == SemanticClass::kPerson)
+      slot[i] = uint8_t(k++ % 6 + 1), any = true;
   if (!any) return;
   std::vector<int> count(slot.size(), 0);
   std::vector<InstanceId> ids(size_t(w) * h, 0);

@@ -12,9 +12,9 @@
 namespace etasim {
 
 struct PlayerMaskOptions {
-  double max_range = 4.0;      ///< m; Kinect SDK skeletal tracking range 0.8-4 m.
-  double edge_miss = 0.5;      ///< probability of losing an outline pixel.
-  int min_pixels = 600;        ///< at 640x480; scaled with the image area.
+  double max_range = 4.0;  ///< m; Kinect SDK skeletal tracking range 0.8-4 m.
+  double edge_miss = 0.5;  ///< probability of losing an outline pixel.
+  int min_pixels = 600;    ///< at 640x480; scaled with the image area.
 };
 
 /// CV_8U player index (0 = none) from the sensed surfaces and the observed depth (a pixel

@@ -12,16 +12,17 @@ namespace etasim {
 namespace {
 
 // Uploads a mesh as an Embree triangle geometry into `scene`; returns its geomID.
-unsigned AddTriangles(const EmbreeDevice& device, RTCScene scene, const TriangleMesh& mesh, unsigned mask) {
+unsigned AddTriangles(const EmbreeDevice& device, RTCScene scene, const TriangleMesh& mesh,
+                      unsigned mask) {
   // Loaders refuse such meshes (scenes/gltf_io.cpp); this keeps a bug from reading memory in
   // Embree's build and in TriangleNormals, which both follow.
   if (!mesh.IndicesInRange())
     throw std::invalid_argument("a triangle index is beyond the mesh's vertices");
   RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                        3 * sizeof(float), mesh.vertices.size()));
-  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                             3 * sizeof(unsigned), mesh.triangles.size()));
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertices.size()));
+  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangles.size()));
   device.Check("allocating geometry buffers");
   for (size_t i = 0; i < mesh.vertices.size(); ++i)
     for (int k = 0; k < 3; ++k) v[3 * i + k] = mesh.vertices[i][k];
@@ -41,14 +42,15 @@ std::vector<Eigen::Vector3f> FirstVertices(const TriangleMesh& m) {
   return v;
 }
 
-
 std::vector<Eigen::Vector3f> TriangleNormals(const TriangleMesh& m) {
   std::vector<Eigen::Vector3f> n(m.triangles.size());
   for (size_t i = 0; i < n.size(); ++i) {
     const auto& t = m.triangles[i];
-    const Eigen::Vector3f c = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
+    const Eigen::Vector3f c =
+        (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
     const float len = c.norm();
-    n[i] = len > 0 ? Eigen::Vector3f(c / len) : Eigen::Vector3f::UnitZ();  // degenerate: any unit vector
+    n[i] = len > 0 ? Eigen::Vector3f(c / len)
+                   : Eigen::Vector3f::UnitZ();  // degenerate: any unit vector
   }
   return n;
 }
@@ -61,14 +63,17 @@ unsigned MaskOf(const Scene& scene, MaterialId m) {
 
 SceneGeometry::SceneGeometry(std::shared_ptr<const Scene> scene, int threads)
     : scene_(std::move(scene)),
-      device_(std::make_unique<EmbreeDevice>(threads > 0 ? "threads=" + std::to_string(threads) : "")) {
+      device_(
+          std::make_unique<EmbreeDevice>(threads > 0 ? "threads=" + std::to_string(threads) : "")) {
   static_scene_.reset(rtcNewScene(device_->get()));
   rtcSetSceneBuildQuality(static_scene_.get(), RTC_BUILD_QUALITY_HIGH);
   for (const auto& m : scene_->static_meshes) {
-    const unsigned id = AddTriangles(*device_, static_scene_.get(), m.mesh, MaskOf(*scene_, m.material));
+    const unsigned id =
+        AddTriangles(*device_, static_scene_.get(), m.mesh, MaskOf(*scene_, m.material));
     if (id >= static_labels_.size()) static_labels_.resize(id + 1), static_first_.resize(id + 1, 0);
     static_labels_[id] = {m.instance, m.cls, m.material};
-    if (id >= static_label_words_.size()) static_label_words_.resize(id + 1, 0), static_material_words_.resize(id + 1, 0);
+    if (id >= static_label_words_.size())
+      static_label_words_.resize(id + 1, 0), static_material_words_.resize(id + 1, 0);
     const uint32_t glass = scene_->materials.at(m.material).IsGlass() ? 1u : 0u;
     static_label_words_[id] = uint32_t(m.instance) | uint32_t(m.cls) << 16 | glass << 24;
     static_material_words_[id] = m.material;
@@ -89,7 +94,11 @@ SceneGeometry::SceneGeometry(std::shared_ptr<const Scene> scene, int threads)
       AddTriangles(*device_, s.get(), part.mesh, MaskOf(*scene_, part.material));
       rtcCommitScene(s.get());
       device_->Check("building an actor part");
-      parts_.push_back({a, p, s.get(), {actor.instance(), actor.cls(), part.material}, TriangleNormals(part.mesh),
+      parts_.push_back({a,
+                        p,
+                        s.get(),
+                        {actor.instance(), actor.cls(), part.material},
+                        TriangleNormals(part.mesh),
                         FirstVertices(part.mesh)});
       part_scenes_.push_back(std::move(s));
     }
@@ -132,7 +141,8 @@ RayCaster::RayCaster(std::shared_ptr<const SceneGeometry> geometry)
     part_of_instance_[id] = static_cast<int>(i);
   }
   part_rotation_.assign(geometry_->parts_.size(), Eigen::Matrix3f::Identity());
-  part_normals_W_.resize(geometry_->parts_.size()), part_vertex0_W_.resize(geometry_->parts_.size());
+  part_normals_W_.resize(geometry_->parts_.size()),
+      part_vertex0_W_.resize(geometry_->parts_.size());
   SetTime(0.0);
 }
 
@@ -150,7 +160,8 @@ void RayCaster::SetTime(double t) {
   for (size_t a = 0; a < scene.actors.size(); ++a) {
     scene.actors[a]->PartPoses(t, poses);
     for (size_t p = 0; p < poses.size(); ++p, ++next) {
-      const Eigen::Matrix4f M = poses[p].matrix();  // column-major: exactly Embree's 3x4 layout + row 4
+      const Eigen::Matrix4f M =
+          poses[p].matrix();  // column-major: exactly Embree's 3x4 layout + row 4
       RTCGeometry g = rtcGetGeometry(people_.get(), part_instance_ids_[next]);
       rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, M.data());
       rtcCommitGeometry(g);
@@ -196,13 +207,15 @@ void TakeHalf(const Wide& w, int half, Narrow& n) {
   static_assert(sizeof(Wide) == 2 * sizeof(Narrow) && sizeof(Narrow) % 32 == 0);
   const auto* src = reinterpret_cast<const unsigned char*>(&w);
   auto* dst = reinterpret_cast<unsigned char*>(&n);
-  for (size_t f = 0; f < sizeof(Narrow) / 32; ++f) std::memcpy(dst + 32 * f, src + 64 * f + 32 * half, 32);
+  for (size_t f = 0; f < sizeof(Narrow) / 32; ++f)
+    std::memcpy(dst + 32 * f, src + 64 * f + 32 * half, 32);
 }
 template <class Wide, class Narrow>
 void PutHalf(const Narrow& n, int half, Wide& w) {
   const auto* src = reinterpret_cast<const unsigned char*>(&n);
   auto* dst = reinterpret_cast<unsigned char*>(&w);
-  for (size_t f = 0; f < sizeof(Narrow) / 32; ++f) std::memcpy(dst + 64 * f + 32 * half, src + 32 * f, 32);
+  for (size_t f = 0; f < sizeof(Narrow) / 32; ++f)
+    std::memcpy(dst + 64 * f + 32 * half, src + 32 * f, 32);
 }
 static_assert(RTC_MAX_INSTANCE_LEVEL_COUNT == 1, "TakeHalf assumes one instance level");
 
@@ -227,13 +240,16 @@ void Trace8x2(const int* valid, Wide& packet, Query query) {
 
 }  // namespace
 
-void RayCaster::Trace(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRayHit16& rh) const {
+void RayCaster::Trace(const int* valid, RTCScene scene, RTCIntersectContext* ctx,
+                      RTCRayHit16& rh) const {
   if (split8_)
-    Trace8x2<RTCRayHit8>(valid, rh, [&](const int* v, RTCRayHit8* h) { rtcIntersect8(v, scene, ctx, h); });
+    Trace8x2<RTCRayHit8>(valid, rh,
+                         [&](const int* v, RTCRayHit8* h) { rtcIntersect8(v, scene, ctx, h); });
   else
     rtcIntersect16(valid, scene, ctx, &rh);
 }
-void RayCaster::Trace(const int* valid, RTCScene scene, RTCIntersectContext* ctx, RTCRay16& r) const {
+void RayCaster::Trace(const int* valid, RTCScene scene, RTCIntersectContext* ctx,
+                      RTCRay16& r) const {
   if (split8_)
     Trace8x2<RTCRay8>(valid, r, [&](const int* v, RTCRay8* h) { rtcOccluded8(v, scene, ctx, h); });
   else
@@ -250,7 +266,6 @@ void RayCaster::Intersect16(const int* valid, RTCRayHit16& rayhit, bool may_hit_
   if (people) Trace(valid, people_.get(), &ctx, rayhit);
 }
 
-
 void RayCaster::Occluded16(const int* valid, RTCRay16& ray) const {
   CheckPacket("Occluded16", valid, ray);
   RTCIntersectContext ctx;
@@ -266,8 +281,8 @@ void RayCaster::Occluded16(const int* valid, RTCRay16& ray) const {
   if (any) Trace(open, people_.get(), &ctx, ray);
 }
 
-HitRecord RayCaster::Cast(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, float tfar,
-                          unsigned mask) const {
+HitRecord RayCaster::Cast(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear,
+                          float tfar, unsigned mask) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh;
@@ -286,8 +301,8 @@ HitRecord RayCaster::Cast(const Eigen::Vector3f& o, const Eigen::Vector3f& d, fl
   return h;
 }
 
-bool RayCaster::Occluded(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear, float tfar,
-                         unsigned mask) const {
+bool RayCaster::Occluded(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear,
+                         float tfar, unsigned mask) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRay r;

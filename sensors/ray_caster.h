@@ -31,8 +31,8 @@ enum RayMask : unsigned { kMaskOpaque = 1u, kMaskGlass = 2u, kMaskAll = 0xffffff
 /// plane (Embree hit an edge; the plane gives no distance). Embree's own hit distance is not
 /// used: its kernels round it differently per ISA (AVX-512 and AVX2 disagreed in the last bit
 /// on 9 % of a default frame's pixels, measured), and etasim gives the same bytes on every CPU.
-inline float PlaneDistance(const Eigen::Vector3f& n, const Eigen::Vector3f& v0, const Eigen::Vector3f& o,
-                           const Eigen::Vector3f& d, float fallback) {
+inline float PlaneDistance(const Eigen::Vector3f& n, const Eigen::Vector3f& v0,
+                           const Eigen::Vector3f& o, const Eigen::Vector3f& d, float fallback) {
   const float nd = n.x() * d.x() + n.y() * d.y() + n.z() * d.z();
   const float num = n.x() * (v0.x() - o.x()) + n.y() * (v0.y() - o.y()) + n.z() * (v0.z() - o.z());
   return std::abs(nd) > 1e-20f ? num / nd : fallback;
@@ -41,7 +41,7 @@ inline float PlaneDistance(const Eigen::Vector3f& n, const Eigen::Vector3f& v0, 
 /// What a ray hit, with labels; `hit` false when it escaped.
 struct HitRecord {
   bool hit = false;
-  float t = 0.0f;                    ///< distance along the (unit) ray direction, m.
+  float t = 0.0f;                     ///< distance along the (unit) ray direction, m.
   Eigen::Vector3f normal_W{0, 0, 1};  ///< unit geometric normal, world frame, not yet faced.
   InstanceId instance = 0;
   SemanticClass cls = SemanticClass::kNone;
@@ -117,8 +117,8 @@ class RayCaster {
     const float* vertex0;
   };
   StaticTables static_tables() const {
-    return {geometry_->static_label_words_.data(), geometry_->static_material_words_.data(), static_first_,
-            static_normals_->data(), static_vertex0_->data()};
+    return {geometry_->static_label_words_.data(), geometry_->static_material_words_.data(),
+            static_first_, static_normals_->data(), static_vertex0_->data()};
   }
 
   /// Raw 16-wide packets (64-byte aligned), for hot loops. `valid[i]` = -1 active, 0 not;
@@ -189,11 +189,11 @@ class RayCaster {
   const Eigen::Vector3f* static_normals_ = nullptr;
   const uint32_t* static_first_ = nullptr;
   const Eigen::Vector3f* static_vertex0_ = nullptr;
-  RTCScene static_ = nullptr;  ///< the geometry's static BVH
-  ScenePtr people_;            ///< instances of the actor parts, posed by SetTime()
-  std::vector<unsigned> part_instance_ids_;      ///< geomID of each part in people_
-  std::vector<int> part_of_instance_;            ///< geomID in people_ -> part index
-  std::vector<Eigen::Matrix3f> part_rotation_;   ///< current rotation of each part, for normals
+  RTCScene static_ = nullptr;                ///< the geometry's static BVH
+  ScenePtr people_;                          ///< instances of the actor parts, posed by SetTime()
+  std::vector<unsigned> part_instance_ids_;  ///< geomID of each part in people_
+  std::vector<int> part_of_instance_;        ///< geomID in people_ -> part index
+  std::vector<Eigen::Matrix3f> part_rotation_;  ///< current rotation of each part, for normals
   /// Each part's triangle planes in the world at the current time: normal and first vertex.
   std::vector<std::vector<Eigen::Vector3f>> part_normals_W_, part_vertex0_W_;
   std::vector<GeometryPtr> instances_;

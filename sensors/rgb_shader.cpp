@@ -13,7 +13,8 @@ enum Channel : uint32_t { kPixelNoise = 11 };
 
 // Cheap lattice hash in [0, 1): textures need decorrelation, not cryptographic quality.
 inline float Hash01(int64_t a, int64_t b, int64_t c) {
-  uint64_t x = uint64_t(a) * 0x9e3779b97f4a7c15ull ^ uint64_t(b) * 0xc2b2ae3d27d4eb4full ^ uint64_t(c) * 0x165667b19e3779f9ull;
+  uint64_t x = uint64_t(a) * 0x9e3779b97f4a7c15ull ^ uint64_t(b) * 0xc2b2ae3d27d4eb4full ^
+               uint64_t(c) * 0x165667b19e3779f9ull;
   x ^= x >> 29;
   x *= 0xbf58476d1ce4e5b9ull;
   x ^= x >> 32;
@@ -27,7 +28,8 @@ float ValueNoise(float a, float b) {
   float ta = a - fa, tb = b - fb;
   ta = ta * ta * (3 - 2 * ta);
   tb = tb * tb * (3 - 2 * tb);
-  const float v00 = Hash01(ia, ib, 7), v10 = Hash01(ia + 1, ib, 7), v01 = Hash01(ia, ib + 1, 7), v11 = Hash01(ia + 1, ib + 1, 7);
+  const float v00 = Hash01(ia, ib, 7), v10 = Hash01(ia + 1, ib, 7), v01 = Hash01(ia, ib + 1, 7),
+              v11 = Hash01(ia + 1, ib + 1, 7);
   return 2 * ((v00 * (1 - ta) + v10 * ta) * (1 - tb) + (v01 * (1 - ta) + v11 * ta) * tb) - 1;
 }
 
@@ -57,9 +59,12 @@ float TextureFactor(const Texture& t, const Eigen::Vector3f& p, const Eigen::Vec
   // Planar projection along the dominant normal axis (no UVs needed).
   const Eigen::Vector3f an = n.cwiseAbs();
   float a, b;
-  if (an.z() >= an.x() && an.z() >= an.y()) a = p.x(), b = p.y();
-  else if (an.x() >= an.y()) a = p.y(), b = p.z();
-  else a = p.x(), b = p.z();
+  if (an.z() >= an.x() && an.z() >= an.y())
+    a = p.x(), b = p.y();
+  else if (an.x() >= an.y())
+    a = p.y(), b = p.z();
+  else
+    a = p.x(), b = p.z();
   const float s = static_cast<float>(t.scale), c = static_cast<float>(t.contrast);
   a /= s, b /= s;
   switch (t.pattern) {
@@ -75,7 +80,8 @@ float TextureFactor(const Texture& t, const Eigen::Vector3f& p, const Eigen::Vec
       return 1 + 0.3f * c * (2 * Hash01(int64_t(std::floor(a)), int64_t(std::floor(b)), 3) - 1);
     }
     case Texture::Pattern::kWood:
-      return 1 + c * std::sin(2 * std::numbers::pi_v<float> * (a + 0.6f * ValueNoise(0.2f * a, 3.0f * b)));
+      return 1 + c * std::sin(2 * std::numbers::pi_v<float> *
+                              (a + 0.6f * ValueNoise(0.2f * a, 3.0f * b)));
     default:
       return 1.0f;
   }
@@ -118,8 +124,8 @@ Eigen::Vector3f RadianceModel::At(const GeometryBuffer& g, int u, int v) const {
   return c;
 }
 
-void ShadeRgb(const GeometryBuffer& g, const Scene& scene, const CameraRays& rays, const Eigen::Isometry3d& X_WC,
-              const CounterRng& rng, cv::Mat& bgr) {
+void ShadeRgb(const GeometryBuffer& g, const Scene& scene, const CameraRays& rays,
+              const Eigen::Isometry3d& X_WC, const CounterRng& rng, cv::Mat& bgr) {
   const int w = g.width, h = g.height;
   bgr.create(h, w, CV_8UC3);
   // Full sun (~1000 W/m^2) saturates a matte white: a look, not photometry (the stereo camera

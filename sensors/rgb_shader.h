@@ -40,7 +40,7 @@ class RadianceModel {
 };
 
 /// Shades the RGB image (CV_8UC3, BGR) of a geometry pass cast from X_WC with `rays`.
-void ShadeRgb(const GeometryBuffer& g, const Scene& scene, const CameraRays& rays, const Eigen::Isometry3d& X_WC,
-              const CounterRng& rng, cv::Mat& bgr);
+void ShadeRgb(const GeometryBuffer& g, const Scene& scene, const CameraRays& rays,
+              const Eigen::Isometry3d& X_WC, const CounterRng& rng, cv::Mat& bgr);
 
 }  // namespace etasim

@@ -18,7 +18,7 @@ struct SensorFrame {
   cv::Mat depth;                 ///< CV_32F, metres along the optical axis, NaN = no reading.
   cv::Mat ir;                    ///< CV_16U IR image (speckle pattern + sunlight); may be empty.
   cv::Mat rgb;                   ///< CV_8UC3 in OpenCV's BGR order; may be empty.
-  cv::Mat player;                ///< CV_8U Kinect-SDK-like player index 0 = none, 1..6; may be empty.
+  cv::Mat player;  ///< CV_8U Kinect-SDK-like player index 0 = none, 1..6; may be empty.
   /** A stereo pair: CV_8U grey, rectified unless `stereo_raw`, `left` registered to
       `intrinsics`; both empty for a sensor without one. */
   cv::Mat left;
@@ -35,10 +35,10 @@ struct SensorFrame {
 /// Exact truth of every pixel, from the first surface each ray meets (glass included: a glass
 /// door is there even though the IR pattern passes it).
 struct GroundTruth {
-  cv::Mat depth;     ///< CV_32F true depth along the optical axis, NaN = no surface.
-  cv::Mat instance;  ///< CV_16U InstanceId, 0 = none.
-  cv::Mat cls;       ///< CV_8U SemanticClass.
-  cv::Mat normal;    ///< CV_32FC3 unit normal in camera frame C, facing the camera.
+  cv::Mat depth;      ///< CV_32F true depth along the optical axis, NaN = no surface.
+  cv::Mat instance;   ///< CV_16U InstanceId, 0 = none.
+  cv::Mat cls;        ///< CV_8U SemanticClass.
+  cv::Mat normal;     ///< CV_32FC3 unit normal in camera frame C, facing the camera.
   cv::Mat disparity;  ///< CV_32F true disparity of the left image, px (NaN = none); stereo only.
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< camera pose in world.
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< body pose in world.

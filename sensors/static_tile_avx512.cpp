@@ -15,7 +15,9 @@ namespace etasim {
 #if defined(__x86_64__) && defined(__GNUC__)
 // A kernel runs on the avx512 and avx2 paths (scenes/isa_path.h); on the sse2 path every
 // tile goes to the scalar loop.
-bool StaticTileKernelAvailable() { return ActiveIsa() >= IsaPath::kAvx2; }
+bool StaticTileKernelAvailable() {
+  return ActiveIsa() >= IsaPath::kAvx2;
+}
 
 // The kernel alone is compiled for AVX-512 (a target attribute, not a file flag: the rest of
 // etasim, and the Eigen it shares with Debian's PCL, stay at the baseline ISA). No FMA is
@@ -66,8 +68,10 @@ ETASIM_AVX512 inline __m512 Dot3Eigen(__m512 ax, __m512 ay, __m512 az, __m512 bx
 }
 
 // (a0 + a1) + a2, as C++ sums a written-out 3-term expression (TileDirs::Rotate, the flip test).
-ETASIM_AVX512 inline __m512 Dot3LeftToRight(__m512 ax, __m512 ay, __m512 az, __m512 bx, __m512 by, __m512 bz) {
-  return _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(ax, bx), _mm512_mul_ps(ay, by)), _mm512_mul_ps(az, bz));
+ETASIM_AVX512 inline __m512 Dot3LeftToRight(__m512 ax, __m512 ay, __m512 az, __m512 bx, __m512 by,
+                                            __m512 bz) {
+  return _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(ax, bx), _mm512_mul_ps(ay, by)),
+                       _mm512_mul_ps(az, bz));
 }
 
 ETASIM_AVX512 inline __m512 Splat(float x) {
@@ -76,14 +80,16 @@ ETASIM_AVX512 inline __m512 Splat(float x) {
 
 }  // namespace
 
-ETASIM_AVX512 void FillPrimaryPacket(const Eigen::Matrix3f& R, const float* cam_x, const float* cam_y,
-                                     const float* cam_z, float* dir_x, float* dir_y, float* dir_z, RTCRayHit16& rh) {
+ETASIM_AVX512 void FillPrimaryPacket(const Eigen::Matrix3f& R, const float* cam_x,
+                                     const float* cam_y, const float* cam_z, float* dir_x,
+                                     float* dir_y, float* dir_z, RTCRayHit16& rh) {
   const __m512 cx = _mm512_load_ps(cam_x), cy = _mm512_load_ps(cam_y), cz = _mm512_load_ps(cam_z);
   const __m512 x = Dot3LeftToRight(Splat(R(0, 0)), Splat(R(0, 1)), Splat(R(0, 2)), cx, cy, cz);
   const __m512 y = Dot3LeftToRight(Splat(R(1, 0)), Splat(R(1, 1)), Splat(R(1, 2)), cx, cy, cz);
   const __m512 z = Dot3LeftToRight(Splat(R(2, 0)), Splat(R(2, 1)), Splat(R(2, 2)), cx, cy, cz);
   _mm512_store_ps(dir_x, x), _mm512_store_ps(dir_y, y), _mm512_store_ps(dir_z, z);
-  _mm512_store_ps(rh.ray.dir_x, x), _mm512_store_ps(rh.ray.dir_y, y), _mm512_store_ps(rh.ray.dir_z, z);
+  _mm512_store_ps(rh.ray.dir_x, x), _mm512_store_ps(rh.ray.dir_y, y),
+      _mm512_store_ps(rh.ray.dir_z, z);
   _mm512_store_ps(rh.ray.tnear, _mm512_setzero_ps());
   _mm512_store_ps(rh.ray.tfar, _mm512_set1_ps(std::numeric_limits<float>::infinity()));
   _mm512_store_si512(rh.hit.geomID, _mm512_set1_epi32(-1));
@@ -126,7 +132,8 @@ ETASIM_AVX512 bool ShadeStaticTile(const StaticTileInputs& in, const StaticTileO
   const __m512 num = Dot3LeftToRight(nx, ny, nz, _mm512_sub_ps(vx, _mm512_loadu_ps(rh.ray.org_x)),
                                      _mm512_sub_ps(vy, _mm512_loadu_ps(rh.ray.org_y)),
                                      _mm512_sub_ps(vz, _mm512_loadu_ps(rh.ray.org_z)));
-  const __mmask16 has_plane = _mm512_cmp_ps_mask(_mm512_abs_ps(facing_away), _mm512_set1_ps(1e-20f), _CMP_GT_OQ);
+  const __mmask16 has_plane =
+      _mm512_cmp_ps_mask(_mm512_abs_ps(facing_away), _mm512_set1_ps(1e-20f), _CMP_GT_OQ);
   const __m512 t = _mm512_mask_div_ps(_mm512_loadu_ps(rh.ray.tfar), has_plane, num, facing_away);
   const __mmask16 flip = _mm512_cmp_ps_mask(facing_away, zero, _CMP_GT_OQ);
   const __m512 sign = _mm512_set1_ps(-0.0f);
@@ -180,9 +187,11 @@ ETASIM_AVX512 bool ShadeStaticTile(const StaticTileInputs& in, const StaticTileO
 }
 
 #else
-bool StaticTileKernelAvailable() { return false; }  // the scalar loop everywhere
-void FillPrimaryPacket(const Eigen::Matrix3f&, const float*, const float*, const float*, float*, float*, float*,
-                       RTCRayHit16&) {}
+bool StaticTileKernelAvailable() {
+  return false;
+}  // the scalar loop everywhere
+void FillPrimaryPacket(const Eigen::Matrix3f&, const float*, const float*, const float*, float*,
+                       float*, float*, RTCRayHit16&) {}
 bool ShadeStaticTile(const StaticTileInputs&, const StaticTileOutputs&, bool*, InstanceId*) {
   return false;
 }

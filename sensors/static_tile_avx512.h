@@ -58,8 +58,9 @@ struct StaticTileInputs {
 /// TileDirs::Rotate's sums, in its order) into dir_x/y/z and the packet, tnear 0, tfar
 /// infinity, no hit yet. Whole-register stores: Embree reads the packet with 16-wide loads,
 /// which narrower stores cannot forward to. Requires StaticTileKernelAvailable().
-void FillPrimaryPacket(const Eigen::Matrix3f& R_WC, const float* cam_x, const float* cam_y, const float* cam_z,
-                       float* dir_x, float* dir_y, float* dir_z, RTCRayHit16& rayhit);
+void FillPrimaryPacket(const Eigen::Matrix3f& R_WC, const float* cam_x, const float* cam_y,
+                       const float* cam_z, float* dir_x, float* dir_y, float* dir_z,
+                       RTCRayHit16& rayhit);
 
 /// Fills the tile's pixels and returns true, or returns false having written nothing when
 /// the tile is not one the kernel handles. `face` and `id` get, per lane, the facing flag and

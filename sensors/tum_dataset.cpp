@@ -123,8 +123,7 @@ std::string TypeText(int type) {
 // An image a frame lists, of exactly `type` and `size`; an InputError naming the file otherwise.
 cv::Mat ReadImage(const std::string& path, int flags, int type, const cv::Size& size,
                   const char* what) {
-  const cv::Mat img =
-      ReadImageFile(path, flags, std::string("the frame's ") + what + " image");
+  const cv::Mat img = ReadImageFile(path, flags, std::string("the frame's ") + what + " image");
   if (img.type() != type)
     ThrowInputError(
         path, 0, "",

@@ -1,7 +1,6 @@
 // etasim: simulation testbed for electronic travel aids. One executable, one subcommand per job.
 
 #include <malloc.h>
-
 #include <pcl/console/print.h>
 
 #include <CLI/CLI.hpp>
@@ -10,6 +9,8 @@
 #include <string>
 
 #include "scenes/input_error.h"
+#include "scenes/isa_path.h"
+#include "sensors/isa_report.h"
 #include "sim/cli/bench_command.h"
 #include "sim/cli/calibrate_command.h"
 #include "sim/cli/detect_command.h"
@@ -22,8 +23,6 @@
 #include "sim/cli/sweep_command.h"
 #include "sim/cli/trial_command.h"
 #include "sim/version.h"
-#include "scenes/isa_path.h"
-#include "sensors/isa_report.h"
 
 namespace {
 
@@ -46,10 +45,13 @@ int main(int argc, char** argv) {
   // PCL reports "RANSAC found no model" on stderr; for a detector that is an ordinary outcome
   // (no ground in view), and the one-line error contract of the CLI must not be broken by it.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  CLI::App app("etasim: test electronic travel aids (sensor, detector, warning code, walker) in simulation", "etasim");
+  CLI::App app(
+      "etasim: test electronic travel aids (sensor, detector, warning code, walker) in simulation",
+      "etasim");
   // The version says which ISA path runs (scenes/isa_path.h): figures and bugs depend on it.
   app.set_version_flag("--version", [] {
-    return std::string("etasim ") + etasim::kEtasimVersion + "\n" + etasim::FormatIsaReport(etasim::MakeIsaReport());
+    return std::string("etasim ") + etasim::kEtasimVersion + "\n" +
+           etasim::FormatIsaReport(etasim::MakeIsaReport());
   });
   app.require_subcommand(1);
   etasim::AddRenderCommand(app);

@@ -16,7 +16,8 @@
 
 namespace etasim::test {
 
-ScenarioDetection DetectOnScenario(const std::string& yaml, double t, bool clean, const std::string& detector) {
+ScenarioDetection DetectOnScenario(const std::string& yaml, double t, bool clean,
+                                   const std::string& detector) {
   FrameSourceOptions o;
   o.frames = 1, o.start = t, o.clean = clean;
   const auto src = OpenScenarioSource(ParseScenario(yaml, "test.yaml"), o);
@@ -35,8 +36,8 @@ std::shared_ptr<Scene> EmptyScene() {
   return s;
 }
 
-InstanceId AddBox(Scene& scene, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, SemanticClass cls,
-                  const std::string& material) {
+InstanceId AddBox(Scene& scene, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
+                  SemanticClass cls, const std::string& material) {
   const InstanceId id = scene.AddInstance(cls, std::string(ClassName(cls)));
   scene.AddMesh(MakeBox(lo, hi), id, cls, *scene.materials.Find(material));
   return id;
@@ -67,7 +68,9 @@ Eigen::Isometry3d CameraLookingForward(double height, double pitch) {
   return MountPose(m);
 }
 
-MountedCamera AtRest(const Eigen::Isometry3d& X_WC) { return {X_WC, Eigen::Vector3d::Zero()}; }
+MountedCamera AtRest(const Eigen::Isometry3d& X_WC) {
+  return {X_WC, Eigen::Vector3d::Zero()};
+}
 
 BufferPair RenderTwice(const RayCaster& caster, const Eigen::Isometry3d& X_WC,
                        const std::function<void(GeometryPassOptions&)>& reference,
@@ -93,7 +96,8 @@ void ExpectSameBuffers(const BufferPair& pair, const std::string& what) {
   const GeometryBuffer &a = pair.reference, &b = pair.candidate;
   EXPECT_EQ(a.width, b.width);
   EXPECT_EQ(a.height, b.height);
-#define EXPECT_SAME_ARRAY(field) EXPECT_TRUE(SameBytes(a.field, b.field)) << #field " differs " << what
+#define EXPECT_SAME_ARRAY(field) \
+  EXPECT_TRUE(SameBytes(a.field, b.field)) << #field " differs " << what
   EXPECT_SAME_ARRAY(gt_depth);
   EXPECT_SAME_ARRAY(instance);
   EXPECT_SAME_ARRAY(cls);
@@ -110,8 +114,8 @@ void ExpectSameBuffers(const BufferPair& pair, const std::string& what) {
 #undef EXPECT_SAME_ARRAY
 }
 
-Frame Capture(const std::shared_ptr<Scene>& scene, const Eigen::Isometry3d& X_WC, uint64_t seed, double t,
-              uint64_t frame, KinectOptions options) {
+Frame Capture(const std::shared_ptr<Scene>& scene, const Eigen::Isometry3d& X_WC, uint64_t seed,
+              double t, uint64_t frame, KinectOptions options) {
   auto geometry = std::make_shared<SceneGeometry>(scene);
   RayCaster caster(geometry);
   caster.SetTime(t);
@@ -146,7 +150,8 @@ int RunShell(const std::string& script, std::string* output) {
 }
 
 std::string TempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("etasim_test_" + name + "_" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("etasim_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

@@ -71,7 +71,8 @@ struct ScenarioDetection {
 };
 /// Renders the frame at time t of scenario `yaml` (clean: the true depth instead of the
 /// sensor's) and runs detector `detector`, built with default options for its mounting, on it.
-ScenarioDetection DetectOnScenario(const std::string& yaml, double t, bool clean, const std::string& detector);
+ScenarioDetection DetectOnScenario(const std::string& yaml, double t, bool clean,
+                                   const std::string& detector);
 
 /// Runs `etasim ARGS` (a shell command line), returns its exit code; stdout+stderr in *output.
 int RunEtasim(const std::string& args, std::string* output);

@@ -7,20 +7,23 @@
 namespace etasim {
 namespace {
 
-Eigen::Vector2d Dir(double heading) { return {-std::sin(heading), std::cos(heading)}; }
+Eigen::Vector2d Dir(double heading) {
+  return {-std::sin(heading), std::cos(heading)};
+}
 
 }  // namespace
 
-BodyProbe::BodyProbe(const RayCaster& caster, const WalkerProfile& profile) : caster_(caster), w_(profile) {}
+BodyProbe::BodyProbe(const RayCaster& caster, const WalkerProfile& profile)
+    : caster_(caster), w_(profile) {}
 
 bool BodyProbe::Ignored(InstanceId id) const {
   const SemanticClass c = caster_.scene().instances.at(id).cls;
-  return c == SemanticClass::kFloor || c == SemanticClass::kCeiling || c == SemanticClass::kStairs ||
-         c == SemanticClass::kHandrail || c == SemanticClass::kNone;
+  return c == SemanticClass::kFloor || c == SemanticClass::kCeiling ||
+         c == SemanticClass::kStairs || c == SemanticClass::kHandrail || c == SemanticClass::kNone;
 }
 
-std::map<InstanceId, Contact> BodyProbe::Surroundings(const Eigen::Vector2d& p, double heading, double floor_z,
-                                                      double margin) const {
+std::map<InstanceId, Contact> BodyProbe::Surroundings(const Eigen::Vector2d& p, double heading,
+                                                      double floor_z, double margin) const {
   // Rays out of the body axis at knee, hip, chest, shoulder and head height; the body is a
   // vertical cylinder of body_radius, the head one of 0.10 m.
   std::map<InstanceId, Contact> out;
@@ -34,7 +37,8 @@ std::map<InstanceId, Contact> BodyProbe::Surroundings(const Eigen::Vector2d& p, 
       const double a = heading + 2 * std::numbers::pi * k / kDirections;
       const Eigen::Vector2d d = Dir(a);
       const Eigen::Vector3f o(float(p.x()), float(p.y()), float(floor_z + h));
-      const HitRecord hit = caster_.Cast(o, Eigen::Vector3f(float(d.x()), float(d.y()), 0), 0, float(radius + margin));
+      const HitRecord hit = caster_.Cast(o, Eigen::Vector3f(float(d.x()), float(d.y()), 0), 0,
+                                         float(radius + margin));
       if (!hit.hit || Ignored(hit.instance)) continue;
       const double clearance = hit.t - radius;
       auto [it, fresh] = out.try_emplace(hit.instance, Contact{hit.instance, clearance, head});
@@ -88,8 +92,9 @@ InstanceId BodyProbe::Overlap(const Eigen::Vector2d& p, double floor_z) const {
   for (const auto& [id, c] : Surroundings(p, 0, floor_z, 0.0))
     if (c.clearance < 0) return id;
   const double r = w_.body_radius;
-  for (const Eigen::Vector2d& d : {Eigen::Vector2d(0, 0), Eigen::Vector2d(r, 0), Eigen::Vector2d(-r, 0), Eigen::Vector2d(0, r),
-                                   Eigen::Vector2d(0, -r)}) {
+  for (const Eigen::Vector2d& d :
+       {Eigen::Vector2d(0, 0), Eigen::Vector2d(r, 0), Eigen::Vector2d(-r, 0), Eigen::Vector2d(0, r),
+        Eigen::Vector2d(0, -r)}) {
     const Eigen::Vector3f o(float(p.x() + d.x()), float(p.y() + d.y()), float(floor_z + w_.height));
     const HitRecord hit = caster_.Cast(o, Eigen::Vector3f(0, 0, -1), 0, float(w_.height - 0.02));
     if (hit.hit && !Ignored(hit.instance)) return hit.instance;
@@ -97,7 +102,8 @@ InstanceId BodyProbe::Overlap(const Eigen::Vector2d& p, double floor_z) const {
   return 0;
 }
 
-std::optional<Percept> BodyProbe::Cane(const Eigen::Vector2d& p, double heading, double floor_z, double t) const {
+std::optional<Percept> BodyProbe::Cane(const Eigen::Vector2d& p, double heading, double floor_z,
+                                       double t) const {
   // The tip sweeps an arc of about +-40 degrees, 1 m ahead, low: what reaches below the knee.
   double best = 1e9;
   InstanceId what = 0;
@@ -107,10 +113,12 @@ std::optional<Percept> BodyProbe::Cane(const Eigen::Vector2d& p, double heading,
       const double a = heading + k * 0.35;
       const Eigen::Vector2d d = Dir(a);
       const Eigen::Vector3f o(float(p.x()), float(p.y()), float(floor_z + h));
-      const HitRecord hit = caster_.Cast(o, Eigen::Vector3f(float(d.x()), float(d.y()), 0), 0.05f, float(w_.cane_reach));
+      const HitRecord hit = caster_.Cast(o, Eigen::Vector3f(float(d.x()), float(d.y()), 0), 0.05f,
+                                         float(w_.cane_reach));
       if (!hit.hit || Ignored(hit.instance)) continue;
       // Sliding along a wall (shorelining) is how cane users keep their line, not an obstacle.
-      if (caster_.scene().instances.at(hit.instance).cls == SemanticClass::kWall && k != 0) continue;
+      if (caster_.scene().instances.at(hit.instance).cls == SemanticClass::kWall && k != 0)
+        continue;
       if (hit.t < best) best = hit.t, what = hit.instance, side = k;
     }
   Percept pc;
@@ -132,13 +140,16 @@ std::optional<Percept> BodyProbe::Cane(const Eigen::Vector2d& p, double heading,
   pc.meaning.cls = met == SemanticClass::kPerson ? Warning::Class::kMoving
                    : met == SemanticClass::kWall ? Warning::Class::kBlocked
                                                  : Warning::Class::kStationary;
-  pc.meaning.direction = side < 0 ? Warning::Direction::kRight : side > 0 ? Warning::Direction::kLeft : Warning::Direction::kFront;
+  pc.meaning.direction = side < 0   ? Warning::Direction::kRight
+                         : side > 0 ? Warning::Direction::kLeft
+                                    : Warning::Direction::kFront;
   pc.meaning.level = Warning::Level::kNear;
   pc.meaning.distance = best;
   return pc;
 }
 
-std::optional<Percept> BodyProbe::Sight(const Eigen::Vector2d& p, double heading, double floor_z, double t) const {
+std::optional<Percept> BodyProbe::Sight(const Eigen::Vector2d& p, double heading, double floor_z,
+                                        double t) const {
   // Nearest thing in the walking lane (body width plus a margin) ahead, at every height.
   double best = 1e9;
   InstanceId what = 0;
@@ -148,7 +159,8 @@ std::optional<Percept> BodyProbe::Sight(const Eigen::Vector2d& p, double heading
       const double a = heading + k * 0.07;
       const Eigen::Vector2d d = Dir(a);
       const Eigen::Vector3f o(float(p.x()), float(p.y()), float(floor_z + h));
-      const HitRecord hit = caster_.Cast(o, Eigen::Vector3f(float(d.x()), float(d.y()), 0), 0.05f, float(w_.sight_range));
+      const HitRecord hit = caster_.Cast(o, Eigen::Vector3f(float(d.x()), float(d.y()), 0), 0.05f,
+                                         float(w_.sight_range));
       if (!hit.hit || Ignored(hit.instance)) continue;
       const double lat = hit.t * std::sin(k * 0.07);
       if (std::abs(lat) > w_.body_radius + 0.25) continue;
@@ -163,7 +175,9 @@ std::optional<Percept> BodyProbe::Sight(const Eigen::Vector2d& p, double heading
     if (std::abs(dz) > 0.05) {
       pc.meaning.cls = dz < 0 ? Warning::Class::kStairsDown : Warning::Class::kStairsUp;
       pc.meaning.distance = s;
-      pc.meaning.level = s < 1.0 ? Warning::Level::kNear : s < 2.0 ? Warning::Level::kMedium : Warning::Level::kFar;
+      pc.meaning.level = s < 1.0   ? Warning::Level::kNear
+                         : s < 2.0 ? Warning::Level::kMedium
+                                   : Warning::Level::kFar;
       if (s < best) return pc;
       break;
     }
@@ -174,14 +188,18 @@ std::optional<Percept> BodyProbe::Sight(const Eigen::Vector2d& p, double heading
   pc.meaning.cls = c == SemanticClass::kPerson ? Warning::Class::kMoving
                    : c == SemanticClass::kWall ? Warning::Class::kBlocked
                                                : Warning::Class::kStationary;
-  pc.meaning.direction = lateral > 0.1 ? Warning::Direction::kLeft : lateral < -0.1 ? Warning::Direction::kRight
-                                                                                    : Warning::Direction::kFront;
+  pc.meaning.direction = lateral > 0.1    ? Warning::Direction::kLeft
+                         : lateral < -0.1 ? Warning::Direction::kRight
+                                          : Warning::Direction::kFront;
   pc.meaning.distance = best;
-  pc.meaning.level = best < 1.0 ? Warning::Level::kNear : best < 2.0 ? Warning::Level::kMedium : Warning::Level::kFar;
+  pc.meaning.level = best < 1.0   ? Warning::Level::kNear
+                     : best < 2.0 ? Warning::Level::kMedium
+                                  : Warning::Level::kFar;
   return pc;
 }
 
-std::optional<double> BodyProbe::FindOpening(const Eigen::Vector2d& p, double floor_z, const Scan& scan) const {
+std::optional<double> BodyProbe::FindOpening(const Eigen::Vector2d& p, double floor_z,
+                                             const Scan& scan) const {
   std::vector<double> heights;
   for (double h : {0.05, 0.2, 0.45, 0.9, 1.3, w_.height - 0.1})
     if (h <= scan.max_height + 1e-9) heights.push_back(h);
@@ -199,10 +217,12 @@ std::optional<double> BodyProbe::FindOpening(const Eigen::Vector2d& p, double fl
       // Sliding sideways: the leading shoulder sweeps the front, middle and back of the body.
       if (std::abs(slide) > 1e-3)
         for (float dy : {-0.5f * r, 0.f, r, float(w_.frame_depth)})
-          if (blocked({float(p.x()), float(p.y()) + dy, z}, side, float(std::abs(slide)) + r)) return false;
+          if (blocked({float(p.x()), float(p.y()) + dy, z}, side, float(std::abs(slide)) + r))
+            return false;
       // Then straight ahead across the lane's width.
       for (float dx : {-r, -0.5f * r, 0.f, 0.5f * r, r})
-        if (blocked({float(x) + dx, float(p.y()) - 0.1f, z}, ahead, float(scan.range) + 0.1f)) return false;
+        if (blocked({float(x) + dx, float(p.y()) - 0.1f, z}, ahead, float(scan.range) + 0.1f))
+          return false;
     }
     return true;
   };

@@ -26,21 +26,24 @@ class BodyProbe {
 
   /// Nearest surface of every instance within `margin` of the body (floor, ceiling, stairs,
   /// handrails excluded: walking on and holding them is not a collision).
-  std::map<InstanceId, Contact> Surroundings(const Eigen::Vector2d& p, double heading, double floor_z,
-                                             double margin) const;
+  std::map<InstanceId, Contact> Surroundings(const Eigen::Vector2d& p, double heading,
+                                             double floor_z, double margin) const;
   /// Something the body standing at p would be inside of or overlap (0: nothing): a walker's
   /// start and goal must be free. Vertical rays through the body's cylinder catch the inside of
   /// large things that the outward rays of Surroundings never reach.
   InstanceId Overlap(const Eigen::Vector2d& p, double floor_z) const;
   /// The cane's sweep: the nearest thing below cane_height within cane_reach ahead, and
   /// whether the floor drops within reach.
-  std::optional<Percept> Cane(const Eigen::Vector2d& p, double heading, double floor_z, double t) const;
+  std::optional<Percept> Cane(const Eigen::Vector2d& p, double heading, double floor_z,
+                              double t) const;
   /// A sighted person's view: the nearest obstacle, wall or stairs ahead within sight range.
-  std::optional<Percept> Sight(const Eigen::Vector2d& p, double heading, double floor_z, double t) const;
+  std::optional<Percept> Sight(const Eigen::Vector2d& p, double heading, double floor_z,
+                               double t) const;
 
   /// How the person explores a way round what is in front of them (docs/ARCHITECTURE.md §6).
   struct Scan {
-    double max_height = 0.5;  ///< m: the cane finds what reaches below its height; touch and eyes everything
+    double max_height =
+        0.5;  ///< m: the cane finds what reaches below its height; touch and eyes everything
     double range = 1.3;       ///< m ahead the new lane must be free
     int prefer_side = 1;      ///< +1 right (+x), -1 left: tried first at every offset
     double max_offset = 1.2;  ///< m: the widest step considered
@@ -48,7 +51,8 @@ class BodyProbe {
   /// The world x of the nearest free walking lane (+y) from p: the body can slide sideways to
   /// it and then walk `range` ahead without touching anything below `max_height`. nullopt: no
   /// such lane within max_offset (blocked). The walking direction is +y (docs/ARCHITECTURE.md §3).
-  std::optional<double> FindOpening(const Eigen::Vector2d& p, double floor_z, const Scan& scan) const;
+  std::optional<double> FindOpening(const Eigen::Vector2d& p, double floor_z,
+                                    const Scan& scan) const;
 
  private:
   bool Ignored(InstanceId id) const;

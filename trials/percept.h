@@ -15,11 +15,12 @@ struct Percept {
     kSight,   ///< a sighted walker's eyes
   };
   Warning meaning;
-  bool knows_distance = false;  ///< voice, sight, cane and touch say how far; tongue and belt only a level
+  bool knows_distance =
+      false;  ///< voice, sight, cane and touch say how far; tongue and belt only a level
   bool knows_direction = true;  ///< walker handles do not say where
   double t = 0;                 ///< s when the walker acts on it (reaction time included)
   Source source = Source::kDevice;
-  InstanceId instance = 0;      ///< what the cane, body or eyes met (0 for device codes)
+  InstanceId instance = 0;  ///< what the cane, body or eyes met (0 for device codes)
 };
 
 }  // namespace etasim

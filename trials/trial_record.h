@@ -15,36 +15,36 @@
 namespace etasim {
 
 struct PathSample {
-  double t = 0;        ///< s
-  double x = 0, y = 0; ///< m, world
-  double heading = 0;  ///< rad, atan2 convention of PlanarPose (0 = +y)
-  double speed = 0;    ///< m/s
+  double t = 0;         ///< s
+  double x = 0, y = 0;  ///< m, world
+  double heading = 0;   ///< rad, atan2 convention of PlanarPose (0 = +y)
+  double speed = 0;     ///< m/s
 };
 
 struct TrialEvent {
   enum class Type {
-    kCollision,          ///< body (or head) contact with an obstacle, wall or person; once per instance
-    kNearMiss,           ///< clearance under 0.3 m to an instance never touched
-    kFall,               ///< stepped into a descending stair or drop unwarned
-    kWarningSent,        ///< the device started delivering a code
-    kWarningPerceived,   ///< the person understood a code (correctly or not)
-    kMisread,            ///< perceived code differs from the delivered one
-    kStop,               ///< the walker stopped (to scan, at stairs, at a cane contact)
-    kCaneContact,        ///< the white cane touched something
-    kGoal,               ///< reached the goal
-    kTurnedBack,         ///< gave up: no way round after repeated scans
-    kTimeout,            ///< gave up: the trial's time limit
-    kWarningIgnored,     ///< understood, but not heeded: low trust (trials/trust_model.h)
-    kFalseAlarm,         ///< a warning episode with nothing found (what: the trust left)
+    kCollision,    ///< body (or head) contact with an obstacle, wall or person; once per instance
+    kNearMiss,     ///< clearance under 0.3 m to an instance never touched
+    kFall,         ///< stepped into a descending stair or drop unwarned
+    kWarningSent,  ///< the device started delivering a code
+    kWarningPerceived,  ///< the person understood a code (correctly or not)
+    kMisread,           ///< perceived code differs from the delivered one
+    kStop,              ///< the walker stopped (to scan, at stairs, at a cane contact)
+    kCaneContact,       ///< the white cane touched something
+    kGoal,              ///< reached the goal
+    kTurnedBack,        ///< gave up: no way round after repeated scans
+    kTimeout,           ///< gave up: the trial's time limit
+    kWarningIgnored,    ///< understood, but not heeded: low trust (trials/trust_model.h)
+    kFalseAlarm,        ///< a warning episode with nothing found (what: the trust left)
   };
   /// The last type: readers of event names (sim/study/suite_trial_line.cpp) iterate up to it, so a
   /// new type is added here, after kFalseAlarm, and moves this line.
   static constexpr Type kLastType = Type::kFalseAlarm;
   double t = 0;
   Type type = Type::kStop;
-  double x = 0, y = 0;      ///< where the walker was
-  int instance = 0;         ///< scene instance involved (0 = none)
-  std::string what;         ///< class or code name, e.g. "sign", "S-front-near"
+  double x = 0, y = 0;  ///< where the walker was
+  int instance = 0;     ///< scene instance involved (0 = none)
+  std::string what;     ///< class or code name, e.g. "sign", "S-front-near"
 };
 
 std::string_view ToString(TrialEvent::Type t);

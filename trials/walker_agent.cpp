@@ -68,7 +68,9 @@ double WalkerAgent::HalfWidth() const {
   return scene_.corridor_width > 0 ? scene_.corridor_width / 2 - half_body - 0.05 : 1e9;
 }
 
-double WalkerAgent::LineLimit() const { return HalfWidth() - 0.1; }  // not brushing the wall
+double WalkerAgent::LineLimit() const {
+  return HalfWidth() - 0.1;
+}  // not brushing the wall
 
 int WalkerAgent::FreeSide() {
   // Already going round on that side: keep it, unless the line is at the wall there (the cane

@@ -14,8 +14,8 @@
 
 namespace {
 
-using etasim::TriangleMesh;
 using Eigen::Vector3f;
+using etasim::TriangleMesh;
 constexpr float kPi = std::numbers::pi_v<float>;
 
 // Surface of revolution about +z through the (radius, height) profile, capped at both ends.
@@ -39,12 +39,15 @@ TriangleMesh Lathe(const std::vector<std::pair<float, float>>& profile, int segm
   m.vertices.emplace_back(0, 0, profile.back().second);
   for (int k = 0; k < segments; ++k) {
     m.triangles.emplace_back(bottom, (k + 1) % segments, k);
-    m.triangles.emplace_back(top, (rings - 1) * segments + k, (rings - 1) * segments + (k + 1) % segments);
+    m.triangles.emplace_back(top, (rings - 1) * segments + k,
+                             (rings - 1) * segments + (k + 1) % segments);
   }
   return m;
 }
 
-Eigen::Isometry3f At(float x, float y, float z) { return Eigen::Isometry3f(Eigen::Translation3f(x, y, z)); }
+Eigen::Isometry3f At(float x, float y, float z) {
+  return Eigen::Isometry3f(Eigen::Translation3f(x, y, z));
+}
 
 void Save(etasim::Scene& scene, const std::string& path) {
   etasim::ExportGltf(scene, 0.0, path);
@@ -57,7 +60,13 @@ void PlantPot(const std::string& dir) {
   s.materials = etasim::MaterialLibrary::Default();
   s.instances.push_back({etasim::SemanticClass::kNone, "none", false});
   const auto pot_id = s.AddInstance(etasim::SemanticClass::kPlantPot, "plant_pot");
-  TriangleMesh pot = Lathe({{0.13f, 0.0f}, {0.15f, 0.02f}, {0.19f, 0.34f}, {0.21f, 0.35f}, {0.21f, 0.38f}, {0.19f, 0.38f}}, 40);
+  TriangleMesh pot = Lathe({{0.13f, 0.0f},
+                            {0.15f, 0.02f},
+                            {0.19f, 0.34f},
+                            {0.21f, 0.35f},
+                            {0.21f, 0.38f},
+                            {0.19f, 0.38f}},
+                           40);
   s.AddMesh(pot, pot_id, etasim::SemanticClass::kPlantPot, *s.materials.Find("terracotta"));
   TriangleMesh plant;
   plant.Append(etasim::MakeCylinder(0.015f, 0.35f, 8).Transform(At(0, 0, 0.36f)));
@@ -84,7 +93,13 @@ void WaterCooler(const std::string& dir) {
   TriangleMesh body = etasim::MakeBox({-0.155f, -0.155f, 0.0f}, {0.155f, 0.155f, 0.78f});
   body.Append(etasim::MakeBox({-0.06f, 0.155f, 0.45f}, {0.06f, 0.20f, 0.55f}));  // tap block
   s.AddMesh(body, id, etasim::SemanticClass::kObstacle, *s.materials.Find("plastic_white"));
-  TriangleMesh bottle = Lathe({{0.03f, 0.78f}, {0.03f, 0.82f}, {0.13f, 0.86f}, {0.135f, 1.08f}, {0.11f, 1.12f}, {0.0f, 1.12f}}, 32);
+  TriangleMesh bottle = Lathe({{0.03f, 0.78f},
+                               {0.03f, 0.82f},
+                               {0.13f, 0.86f},
+                               {0.135f, 1.08f},
+                               {0.11f, 1.12f},
+                               {0.0f, 1.12f}},
+                              32);
   s.AddMesh(bottle, id, etasim::SemanticClass::kObstacle, *s.materials.Find("plastic_blue"));
   Save(s, dir + "/water_cooler.glb");
 }

@@ -30,11 +30,11 @@
 #include "sensors/rgb_shader.h"
 #include "sensors/stereo_camera.h"
 #include "sim/cli/cli_checks.h"
-#include "sim/study/detector_bench.h"
 #include "sim/engine/device_rig.h"
-#include "sim/study/interleaved_timer.h"
-#include "sim/output/output_dir.h"
 #include "sim/engine/trial_runner.h"
+#include "sim/output/output_dir.h"
+#include "sim/study/detector_bench.h"
+#include "sim/study/interleaved_timer.h"
 #include "sim/version.h"
 
 namespace etasim {
@@ -473,8 +473,8 @@ void BenchStereo(const BenchArgs& a) {
 }
 
 // Issue 12's speed targets in one run: every registry detector at its seed's resolution next to
-// its paper's time (sim/study/detector_bench.h), the seed 003 matcher against SGBM on the same pair and
-// range (MeasureDisparity), the stereo capture against one Kinect capture at the seeds' 640x480
+// its paper's time (sim/study/detector_bench.h), the seed 003 matcher against SGBM on the same pair
+// and range (MeasureDisparity), the stereo capture against one Kinect capture at the seeds' 640x480
 // (MeasureStereoCapture), and plane_segmentation against PCL (MeasurePlaneSegmentationVsPcl).
 void BenchDetect(const BenchArgs& a) {
   std::optional<OutputFile> json;  // checked before the run, not after it

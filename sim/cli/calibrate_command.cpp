@@ -9,12 +9,12 @@
 
 #include "scenes/input_error.h"
 #include "scenes/run_limits.h"
+#include "sim/cli/cli_checks.h"
+#include "sim/cli/progress.h"
+#include "sim/output/output_dir.h"
+#include "sim/report/html_text.h"
 #include "sim/study/calibrate_file.h"
 #include "sim/study/calibrate_fit.h"
-#include "sim/cli/cli_checks.h"
-#include "sim/report/html_text.h"
-#include "sim/output/output_dir.h"
-#include "sim/cli/progress.h"
 #include "sim/study/trial_replication.h"
 #include "sim/version.h"
 

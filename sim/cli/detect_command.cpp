@@ -17,10 +17,10 @@
 #include "scenes/run_limits.h"
 #include "scenes/yaml_reader.h"
 #include "sim/cli/cli_checks.h"
-#include "sim/report/detection_overlay.h"
+#include "sim/cli/progress.h"
 #include "sim/engine/frame_source.h"
 #include "sim/output/output_dir.h"
-#include "sim/cli/progress.h"
+#include "sim/report/detection_overlay.h"
 #include "sim/version.h"
 
 namespace etasim {
@@ -66,7 +66,8 @@ std::unique_ptr<Detector> BuildDetector(const DetectArgs& a, const FrameSource& 
     YamlMap m(s->device.detector_options, s->device.file, "device.detector_options");
     return MakeDetector(name, &m, src.mounting(), s->device.file, s->device.detector_line);
   }
-  return MakeDetector(name, nullptr, src.mounting(), a.detector.empty() && s ? s->device.file : "--detector",
+  return MakeDetector(name, nullptr, src.mounting(),
+                      a.detector.empty() && s ? s->device.file : "--detector",
                       a.detector.empty() && s ? s->device.detector_line : 0);
 }
 
@@ -83,14 +84,17 @@ void Detect(const DetectArgs& a) {
   }
   OutputDir out(a.out);
   std::unique_ptr<tbb::global_control> threads;
-  if (a.jobs > 0) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a.jobs);
+  if (a.jobs > 0)
+    threads =
+        std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a.jobs);
 
   const size_t n = source->size();
   std::vector<std::string> lines(n);
   std::vector<std::optional<FrameEvaluation>> evals(n);
   std::set<size_t> overlay_frames;
   for (int i = 0; i < a.overlays && n > 0; ++i)
-    overlay_frames.insert(a.overlays <= 1 ? 0 : size_t(std::lround(i * double(n - 1) / (a.overlays - 1))));
+    overlay_frames.insert(
+        a.overlays <= 1 ? 0 : size_t(std::lround(i * double(n - 1) / (a.overlays - 1))));
   tbb::enumerable_thread_specific<std::unique_ptr<Detector>> detectors;
   EvaluationAccumulator acc;
   Progress progress("detect", n, a.quiet);
@@ -131,14 +135,16 @@ void Detect(const DetectArgs& a) {
     j["threads"] = a.jobs;
     WriteFileAtomic(out.Path("evaluation.json"), j.dump(2) + "\n");
     if (!a.quiet) {
-      std::printf("%s on %s, %zu frames%s\n", detector_name.c_str(), source->description().c_str(), n,
-                  a.clean ? " (clean depth)" : "");
-      std::printf("  pixel  P %.3f R %.3f F %.3f   object  P %.3f R %.3f F %.3f\n", sum.pixel.precision(),
-                  sum.pixel.recall(), sum.pixel.f(), sum.object.precision(), sum.object.recall(), sum.object.f());
-      std::printf("  distance error: mean %.3f m, p95 %.3f m, within 10 cm %.0f%% (%d warnings)\n", sum.distance_mean,
-                  sum.distance_p95, 100 * sum.distance_within, sum.distance_count);
-      std::printf("  latency: mean %.2f ms, p95 %.2f ms per frame\n%s", sum.latency_mean, sum.latency_p95,
-                  sum.FormatTable().c_str());
+      std::printf("%s on %s, %zu frames%s\n", detector_name.c_str(), source->description().c_str(),
+                  n, a.clean ? " (clean depth)" : "");
+      std::printf("  pixel  P %.3f R %.3f F %.3f   object  P %.3f R %.3f F %.3f\n",
+                  sum.pixel.precision(), sum.pixel.recall(), sum.pixel.f(), sum.object.precision(),
+                  sum.object.recall(), sum.object.f());
+      std::printf("  distance error: mean %.3f m, p95 %.3f m, within 10 cm %.0f%% (%d warnings)\n",
+                  sum.distance_mean, sum.distance_p95, 100 * sum.distance_within,
+                  sum.distance_count);
+      std::printf("  latency: mean %.2f ms, p95 %.2f ms per frame\n%s", sum.latency_mean,
+                  sum.latency_p95, sum.FormatTable().c_str());
     }
   }
   out.Commit();
@@ -149,12 +155,14 @@ void Detect(const DetectArgs& a) {
 
 void AddDetectCommand(CLI::App& app) {
   auto args = std::make_shared<DetectArgs>();
-  CLI::App* cmd = app.add_subcommand("detect", "Run an obstacle detector on a scenario or a TUM RGB-D folder and evaluate it");
+  CLI::App* cmd = app.add_subcommand(
+      "detect", "Run an obstacle detector on a scenario or a TUM RGB-D folder and evaluate it");
   cmd->add_option(
          "input", args->input,
          "Scenario YAML, 'default', or a TUM RGB-D or stereo folder (recorded or rendered)")
       ->required();
-  cmd->add_option("--detector,-d", args->detector, "Detector name (default: the scenario's device.detector)");
+  cmd->add_option("--detector,-d", args->detector,
+                  "Detector name (default: the scenario's device.detector)");
   cmd->add_option("--options", args->options_file, "YAML file with the detector's options");
   cmd->add_option("--calib", args->calib,
                   "Stereo calibration YAML (as `disparity --calib` reads) that rectifies raw "
@@ -167,7 +175,8 @@ void AddDetectCommand(CLI::App& app) {
       ->check(FiniteRange(0.0, 1e6));
   cmd->add_option("--seed", args->seed, "Seed for the sensor noise")
       ->check(FiniteRange(int64_t(0), int64_t(1) << 53));
-  cmd->add_flag("--clean", args->clean, "Detect on the true depth (an ideal sensor) instead of the Kinect's");
+  cmd->add_flag("--clean", args->clean,
+                "Detect on the true depth (an ideal sensor) instead of the Kinect's");
   cmd->add_option("--out,-o", args->out, "Output folder")->required();
   cmd->add_option("--jobs,-j", args->jobs, "Threads (latency figures are honest at 1)")
       ->check(FiniteRange(1, 1024));

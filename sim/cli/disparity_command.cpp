@@ -18,8 +18,8 @@
 #include "scenes/input_error.h"
 #include "sensors/image_file.h"
 #include "sim/cli/cli_checks.h"
-#include "sim/report/image_previews.h"
 #include "sim/output/output_dir.h"
+#include "sim/report/image_previews.h"
 #include "sim/version.h"
 
 namespace etasim {

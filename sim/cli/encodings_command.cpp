@@ -9,9 +9,9 @@
 #include "scenes/run_limits.h"
 #include "scenes/scenario_loader.h"
 #include "sim/cli/cli_checks.h"
-#include "sim/study/encoding_comparison.h"
-#include "sim/output/output_dir.h"
 #include "sim/cli/progress.h"
+#include "sim/output/output_dir.h"
+#include "sim/study/encoding_comparison.h"
 #include "trials/encoding.h"
 #include "trials/trial_summary.h"
 

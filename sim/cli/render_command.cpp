@@ -16,11 +16,11 @@
 #include "scenes/scenario_loader.h"
 #include "sensors/tum_dataset.h"
 #include "sim/cli/cli_checks.h"
-#include "sim/engine/device_rig.h"
-#include "sim/report/image_previews.h"
-#include "sim/output/output_dir.h"
-#include "sim/report/pcd_export.h"
 #include "sim/cli/progress.h"
+#include "sim/engine/device_rig.h"
+#include "sim/output/output_dir.h"
+#include "sim/report/image_previews.h"
+#include "sim/report/pcd_export.h"
 #include "sim/version.h"
 #include "trials/walker_profile.h"
 
@@ -40,7 +40,8 @@ struct RenderArgs {
 };
 
 void Render(const RenderArgs& a) {
-  Scenario s = a.scenario.empty() || a.scenario == "default" ? DefaultScenario() : LoadScenario(a.scenario);
+  Scenario s =
+      a.scenario.empty() || a.scenario == "default" ? DefaultScenario() : LoadScenario(a.scenario);
   if (a.seed >= 0) s.seed = uint64_t(a.seed);
   const DeviceRig rig = MakeDeviceRig(s);
   const WalkerProfile profile = LoadWalkerProfile(s.walker.profile, s.file);
@@ -48,7 +49,9 @@ void Render(const RenderArgs& a) {
   OutputDir out(a.out);  // validated before any work, removed again if anything fails
 
   std::unique_ptr<tbb::global_control> threads;
-  if (a.jobs > 0) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a.jobs);
+  if (a.jobs > 0)
+    threads =
+        std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a.jobs);
   auto geometry = std::make_shared<SceneGeometry>(scene);
   const std::unique_ptr<Sensor> sensor = MakeSensor(rig.sensor, s.seed);
   const StraightWalk body(s, *scene, profile.preferred_speed, a.walk);
@@ -57,7 +60,9 @@ void Render(const RenderArgs& a) {
   Progress progress("render", size_t(a.frames), a.quiet);
   // Five previews spread over the run (all frames when there are fewer).
   std::set<int> previews;
-  for (int i = 0; i < 5; ++i) previews.insert(a.frames <= 5 ? std::min(i, a.frames - 1) : int(std::lround(i * (a.frames - 1) / 4.0)));
+  for (int i = 0; i < 5; ++i)
+    previews.insert(a.frames <= 5 ? std::min(i, a.frames - 1)
+                                  : int(std::lround(i * (a.frames - 1) / 4.0)));
 
   // Frames are independent (noise is keyed by frame index), so they render in parallel, each
   // thread with its own top-level scene over the shared BVHs.
@@ -66,7 +71,8 @@ void Render(const RenderArgs& a) {
     if (!caster) caster = std::make_unique<RayCaster>(geometry);
     const double t = a.start + k / rig.rate;
     caster->SetTime(t);
-    const Frame f = sensor->Capture(*caster, body.Camera(rig.mount, t), body.X_WB(t), t, uint64_t(k));
+    const Frame f =
+        sensor->Capture(*caster, body.Camera(rig.mount, t), body.X_WB(t), t, uint64_t(k));
     writer.Write(f);
     const bool has_depth = !f.observed.depth.empty();  // a stereo pair has none: no cloud either
     if (!a.no_pcd && has_depth)
@@ -121,7 +127,8 @@ void Render(const RenderArgs& a) {
   WriteFileAtomic(out.Path("metadata.json"), meta.dump(2) + "\n");
   out.Commit();
   if (!a.quiet)
-    std::fprintf(stderr, "render: %d frames of '%s' written to %s\n", a.frames, s.name.c_str(), out.final_path().c_str());
+    std::fprintf(stderr, "render: %d frames of '%s' written to %s\n", a.frames, s.name.c_str(),
+                 out.final_path().c_str());
 }
 
 }  // namespace
@@ -131,12 +138,14 @@ void AddRenderCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("render",
                                      "Render the device's frames with ground truth as a TUM RGB-D "
                                      "folder (a stereo device: left/, right/, disparity_truth/)");
-  cmd->add_option("scenario", args->scenario, "Scenario YAML (default or 'default': the built-in default scenario)");
+  cmd->add_option("scenario", args->scenario,
+                  "Scenario YAML (default or 'default': the built-in default scenario)");
   cmd->add_option("--frames,-n", args->frames, "Number of frames, at the device rate")
       ->check(FiniteRange(1, kMaxRenderFrames));
   cmd->add_option("--seed", args->seed, "Seed for all noise (default: the scenario's)")
       ->check(FiniteRange(int64_t(0), int64_t(1) << 53));
-  cmd->add_flag("--walk", args->walk, "Walk from walker.start towards walker.goal at the profile's speed");
+  cmd->add_flag("--walk", args->walk,
+                "Walk from walker.start towards walker.goal at the profile's speed");
   cmd->add_option("--start", args->start, "Time of the first frame, s")
       ->check(FiniteRange(0.0, 1e6));
   cmd->add_option("--out,-o", args->out, "Output folder (replaced atomically)")->required();

@@ -13,11 +13,11 @@
 #include "detectors/evaluation.h"
 #include "scenes/asset_paths.h"
 #include "scenes/run_limits.h"
-#include "sim/study/calibrate_file.h"
 #include "sim/cli/cli_checks.h"
+#include "sim/cli/progress.h"
 #include "sim/cli/reproduce_lighting_command.h"
 #include "sim/output/output_dir.h"
-#include "sim/cli/progress.h"
+#include "sim/study/calibrate_file.h"
 #include "sim/study/reproduce_runs.h"
 #include "sim/study/reproduce_seed001_stairs.h"
 #include "sim/study/reproduce_seed002_table6.h"
@@ -49,20 +49,25 @@ void Reproduce(const ReproduceDetectionOptions& a) {
   std::optional<OutputFile> json;  // checked before the run, not after it
   if (!a.json.empty()) json.emplace(a.json, "--json");
   std::unique_ptr<tbb::global_control> threads;
-  if (a.jobs > 0) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a.jobs);
-  const auto set1 = ScenariosIn("scenarios/seed000_dataset1"), set2 = ScenariosIn("scenarios/seed000_dataset2");
+  if (a.jobs > 0)
+    threads =
+        std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a.jobs);
+  const auto set1 = ScenariosIn("scenarios/seed000_dataset1"),
+             set2 = ScenariosIn("scenarios/seed000_dataset2");
   const auto situations = ScenariosIn("scenarios/seed004_table1");
   const size_t total = kDetectors.size() * (set1.size() + set2.size()) * size_t(a.frames) +
-                      kTable1Columns.size() * situations.size() * size_t(a.situation_frames) +
-                      Seed002Table6Frames(a) + Seed001StairFrames(a) + Seed003DecisionFrames(a);
+                       kTable1Columns.size() * situations.size() * size_t(a.situation_frames) +
+                       Seed002Table6Frames(a) + Seed001StairFrames(a) + Seed003DecisionFrames(a);
   Progress bar("reproduce", total, a.quiet);
   ProgressCounter progress(bar.Callback(), total);
   nlohmann::json j = {{"etasim_version", kEtasimVersion}, {"frames_per_scenario", a.frames}};
 
   // Seed 000 Table 3: pixel and object level P/R/F per dataset and overall.
-  std::map<std::string, std::map<std::string, EvaluationSummary>> table3;  // set -> detector -> summary
+  std::map<std::string, std::map<std::string, EvaluationSummary>>
+      table3;  // set -> detector -> summary
   for (const auto& det : kDetectors) {
-    const auto e1 = RunSet(set1, det, a.frames, true, progress), e2 = RunSet(set2, det, a.frames, true, progress);
+    const auto e1 = RunSet(set1, det, a.frames, true, progress),
+               e2 = RunSet(set2, det, a.frames, true, progress);
     std::vector<FrameEvaluation> all = e1;
     all.insert(all.end(), e2.begin(), e2.end());
     table3["Overall"][det] = Summarise(all);
@@ -88,47 +93,67 @@ void Reproduce(const ReproduceDetectionOptions& a) {
         ++classes[x.warning.cls];
         if (x.warning.cls != Warning::Class::kNone) dist.push_back(x.warning.distance);
       }
-      const auto mode = std::max_element(classes.begin(), classes.end(), [](auto& p, auto& q) { return p.second < q.second; })->first;
+      const auto mode = std::max_element(classes.begin(), classes.end(), [](auto& p, auto& q) {
+                          return p.second < q.second;
+                        })->first;
       char text[96];
       if (mode == Warning::Class::kNone || dist.empty()) {
         std::snprintf(text, sizeof text, "*");
       } else {
         std::nth_element(dist.begin(), dist.begin() + dist.size() / 2, dist.end());
-        std::snprintf(text, sizeof text, "%s %.0f cm", std::string(ToString(mode)).c_str(), 100 * dist[dist.size() / 2]);
+        std::snprintf(text, sizeof text, "%s %.0f cm", std::string(ToString(mode)).c_str(),
+                      100 * dist[dist.size() / 2]);
       }
       row.reported[det] = text;
       if (row.actual.empty()) {
         const FrameEvaluation& e = evals.front();
-        if (e.truth == Situation::kBarrierFree) row.actual = "*";
-        else if (e.distance) std::snprintf(text, sizeof text, "%.0f cm", 100 * e.distance->truth), row.actual = text;
-        else row.actual = std::string(ToString(e.truth));
+        if (e.truth == Situation::kBarrierFree)
+          row.actual = "*";
+        else if (e.distance)
+          std::snprintf(text, sizeof text, "%.0f cm", 100 * e.distance->truth), row.actual = text;
+        else
+          row.actual = std::string(ToString(e.truth));
       }
     }
     rows.push_back(row);
   }
 
   auto pct = [](double x) { return 100.0 * x; };
-  std::printf("\nSeed 000 Table 3 (reproduced): obstacle detection, Kinect v1 model, %d frames per scenario\n", a.frames);
+  std::printf(
+      "\nSeed 000 Table 3 (reproduced): obstacle detection, Kinect v1 model, %d frames per "
+      "scenario\n",
+      a.frames);
   std::printf("%-9s %-20s %21s   %21s\n", "", "", "Pixel level", "Object level");
   std::printf("%-9s %-20s %6s %6s %6s   %6s %6s %6s\n", "", "", "P", "R", "F", "P", "R", "F");
   for (const char* set : {"Overall", "Dataset1", "Dataset2"}) {
     for (const auto& det : kDetectors) {
       const auto& s = table3[set][det];
-      std::printf("%-9s %-20s %6.1f %6.1f %6.1f   %6.1f %6.1f %6.1f\n", det == kDetectors.front() ? set : "",
-                  det == "plane_segmentation" ? "Our (plane_seg.)" : "[24] (ransac)", pct(s.pixel.precision()),
-                  pct(s.pixel.recall()), pct(s.pixel.f()), pct(s.object.precision()), pct(s.object.recall()), pct(s.object.f()));
+      std::printf("%-9s %-20s %6.1f %6.1f %6.1f   %6.1f %6.1f %6.1f\n",
+                  det == kDetectors.front() ? set : "",
+                  det == "plane_segmentation" ? "Our (plane_seg.)" : "[24] (ransac)",
+                  pct(s.pixel.precision()), pct(s.pixel.recall()), pct(s.pixel.f()),
+                  pct(s.object.precision()), pct(s.object.recall()), pct(s.object.f()));
       j["table3"][set][det] = s.ToJson();
     }
   }
-  std::printf("Seed 000's own: Overall Our 76.9 80 78.4 | 63.5 73.4 68.1; [24] 81.9 73.7 77.6 | 61.9 66.9 64.3\n");
-  std::printf("                Dataset1 Our 68.3 73.6 70.9 | 51.7 56.2 53.8; [24] 69.9 66.9 68.3 | 46.8 54.9 50.6\n");
-  std::printf("                Dataset2 Our 85.6 85.9 85.8 | 75 92.5 82.8;   [24] 94.9 80.3 87 | 81.8 80.1 81\n");
-  std::printf("\nSeed 004 Table I (reproduced): walker-mounted Kinect, %d frames per situation\n", a.situation_frames);
+  std::printf(
+      "Seed 000's own: Overall Our 76.9 80 78.4 | 63.5 73.4 68.1; [24] 81.9 73.7 77.6 | 61.9 66.9 "
+      "64.3\n");
+  std::printf(
+      "                Dataset1 Our 68.3 73.6 70.9 | 51.7 56.2 53.8; [24] 69.9 66.9 68.3 | 46.8 "
+      "54.9 50.6\n");
+  std::printf(
+      "                Dataset2 Our 85.6 85.9 85.8 | 75 92.5 82.8;   [24] 94.9 80.3 87 | 81.8 80.1 "
+      "81\n");
+  std::printf("\nSeed 004 Table I (reproduced): walker-mounted Kinect, %d frames per situation\n",
+              a.situation_frames);
   std::printf("%-18s", "Obstacle type");
   for (const auto& c : kTable1Columns) std::printf(" %-22s", c.label.c_str());
   std::printf(" %-8s %s\n", "Actual", "seed 004 (approach 1 / 2 / actual)");
-  const std::map<std::string, std::string> seed = {{"none", "* / * / *"}, {"wall", "130 / 120 / 128 cm"},
-                                                   {"drop", "+ / + / +"}, {"stairwell_bottom", "129 / 119 / 125 cm"},
+  const std::map<std::string, std::string> seed = {{"none", "* / * / *"},
+                                                   {"wall", "130 / 120 / 128 cm"},
+                                                   {"drop", "+ / + / +"},
+                                                   {"stairwell_bottom", "129 / 119 / 125 cm"},
                                                    {"item", "187 / 172 / 182 cm"}};
   for (const auto& r : rows) {
     std::printf("%-18s", r.name.c_str());
@@ -139,9 +164,12 @@ void Reproduce(const ReproduceDetectionOptions& a) {
   }
   // Like for like (detectors/README.md, seed 004 walker): the seed's figures are depth values
   // along its tilted optical axis, ours the horizontal distance from the sensor.
-  std::printf("Seed 004's errors: approach 1 (walker_depth_column) +2..+5 cm, approach 2 (walker_pointcloud) -6..-10 cm;\n"
-              "its figures are depths along the tilted optical axis (the camera_z columns), the others horizontal\n"
-              "distances from the sensor; Actual is the horizontal distance from the sensor.\n");
+  std::printf(
+      "Seed 004's errors: approach 1 (walker_depth_column) +2..+5 cm, approach 2 "
+      "(walker_pointcloud) -6..-10 cm;\n"
+      "its figures are depths along the tilted optical axis (the camera_z columns), the others "
+      "horizontal\n"
+      "distances from the sensor; Actual is the horizontal distance from the sensor.\n");
   std::fflush(stdout);
   // The tables that run every detector on its seed's own device.
   std::string text;
@@ -155,13 +183,15 @@ void Reproduce(const ReproduceDetectionOptions& a) {
 }  // namespace
 
 void AddReproduceCommand(CLI::App& app) {
-  CLI::App* rep = app.add_subcommand("reproduce", "Reproduce the seeds' result tables from built-in scene sets");
+  CLI::App* rep = app.add_subcommand("reproduce",
+                                     "Reproduce the seeds' result tables from built-in scene sets");
   rep->require_subcommand(1);
   auto args = std::make_shared<ReproduceDetectionOptions>();
-  CLI::App* det = rep->add_subcommand("detection",
-                                      "Seed 000 Table 3 (P/R/F per dataset, both detectors), seed 004 Table I, seed 002 Table 6 "
-                                      "(situation confusion of every detector), seed 001 section 4.2.2 (stairs) and seed 003's "
-                                      "decisions");
+  CLI::App* det = rep->add_subcommand(
+      "detection",
+      "Seed 000 Table 3 (P/R/F per dataset, both detectors), seed 004 Table I, seed 002 Table 6 "
+      "(situation confusion of every detector), seed 001 section 4.2.2 (stairs) and seed 003's "
+      "decisions");
   det->add_option("--frames", args->frames,
                   "Frames per scenario of the seed 000 sets (5 scenarios each)")
       ->check(FiniteRange(1, 10000));
@@ -170,8 +200,9 @@ void AddReproduceCommand(CLI::App& app) {
   det->add_option("--table6-frames", args->table6_frames,
                   "Frames per seed 002 Table 6 scene and detector (8 scenes, 7 detectors)")
       ->check(FiniteRange(1, 10000));
-  det->add_option("--stair-frames", args->stair_frames,
-                  "Frames spread over each stair scene's walk, per stair detector (seed 001 section 4.2.2)")
+  det->add_option(
+         "--stair-frames", args->stair_frames,
+         "Frames spread over each stair scene's walk, per stair detector (seed 001 section 4.2.2)")
       ->check(FiniteRange(1, 10000));
   det->add_option("--decision-frames", args->decision_frames, "Frames per seed 003 decision scene")
       ->check(FiniteRange(1, 10000));
@@ -189,9 +220,10 @@ void AddReproduceCommand(CLI::App& app) {
     bool quiet = false;
   };
   auto targs = std::make_shared<TrialsArgs>();
-  CLI::App* tr = rep->add_subcommand("trials",
-                                     "Seed 003 section V (belt vs cane, 0/2/5 obstacles), seed 004 Table II (smart walker vs "
-                                     "walker and cane) and seed 002 section 3.9 (cane vs cane + voice) with simulated walkers");
+  CLI::App* tr = rep->add_subcommand(
+      "trials",
+      "Seed 003 section V (belt vs cane, 0/2/5 obstacles), seed 004 Table II (smart walker vs "
+      "walker and cane) and seed 002 section 3.9 (cane vs cane + voice) with simulated walkers");
   tr->add_option("--walkers,-n", targs->o.walkers, "Walkers per condition (default 10)")
       ->check(FiniteRange(1, kMaxWalkers));
   tr->add_option("--only", targs->o.only, "Run only these experiments: seed003, seed004, seed002");
@@ -210,7 +242,8 @@ void AddReproduceCommand(CLI::App& app) {
     if (!targs->json.empty()) json.emplace(targs->json, "--json");
     std::unique_ptr<tbb::global_control> threads;
     if (targs->jobs > 0)
-      threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, targs->jobs);
+      threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                      targs->jobs);
     std::string text;
     nlohmann::json j;
     {

@@ -11,8 +11,8 @@
 #include "scenes/run_limits.h"
 #include "scenes/scenario_loader.h"
 #include "sim/cli/cli_checks.h"
-#include "sim/output/output_dir.h"
 #include "sim/cli/progress.h"
+#include "sim/output/output_dir.h"
 #include "sim/report/trial_outputs.h"
 #include "trials/trial_summary.h"
 
@@ -42,10 +42,12 @@ void PrintTable(const nlohmann::json& r, const TrialSummary& summary) {
   auto row = [&](const char* label, const MeanInterval& m, const char* unit) {
     std::printf("  %-20s %8.2f   [%6.2f, %6.2f] %s\n", label, m.mean, m.lo, m.hi, unit);
   };
-  std::printf("%s, %d walkers (%s), device %s\n", r["scenario"].get<std::string>().c_str(), r["walkers"].get<int>(),
-              r["profile"].get<std::string>().c_str(),
-              r["device"].is_null() ? "none" : (r["device"]["detector"].get<std::string>() + " + " +
-                                                r["device"]["encoding"].get<std::string>()).c_str());
+  std::printf("%s, %d walkers (%s), device %s\n", r["scenario"].get<std::string>().c_str(),
+              r["walkers"].get<int>(), r["profile"].get<std::string>().c_str(),
+              r["device"].is_null() ? "none"
+                                    : (r["device"]["detector"].get<std::string>() + " + " +
+                                       r["device"]["encoding"].get<std::string>())
+                                          .c_str());
   std::printf("  %-20s %8s   %-16s\n", "metric", "mean", "95% interval");
   row("collisions", s.collisions, "per walker");
   row("  of them head", s.head_collisions, "per walker");
@@ -61,8 +63,8 @@ void PrintTable(const nlohmann::json& r, const TrialSummary& summary) {
                 100 * p.p, 100 * p.lo, 100 * p.hi);
   }
   for (const auto& why : NotReachedLines(s)) std::printf("    %s\n", why.c_str());
-  std::printf("  realtime factor %.1f x per walker (one core), wall %.1f s\n", r["timing"]["realtime_factor"].get<double>(),
-              r["timing"]["wall_s"].get<double>());
+  std::printf("  realtime factor %.1f x per walker (one core), wall %.1f s\n",
+              r["timing"]["realtime_factor"].get<double>(), r["timing"]["wall_s"].get<double>());
 }
 
 void Trial(const TrialArgs& a) {
@@ -79,17 +81,21 @@ void Trial(const TrialArgs& a) {
     char* end = nullptr;
     const double v = std::strtod(a.compute_time.c_str(), &end);
     if (end == a.compute_time.c_str() || *end != '\0' || !(v >= 0 && v <= 10))
-      ThrowInputError("--compute-time", 0, a.compute_time, "a time in s from 0 to 10, or 'measured'");
+      ThrowInputError("--compute-time", 0, a.compute_time,
+                      "a time in s from 0 to 10, or 'measured'");
     ov.compute_time = v;
   }
   ov.no_device = a.no_device;
   ov.no_cane = a.no_cane;
   ov.full_resolution = a.vga;
-  Scenario s = a.scenario.empty() || a.scenario == "default" ? DefaultScenario() : LoadScenario(a.scenario);
+  Scenario s =
+      a.scenario.empty() || a.scenario == "default" ? DefaultScenario() : LoadScenario(a.scenario);
   const TrialPlan plan = MakeTrialPlan(std::move(s), ov);
   OutputDir out(a.out);
   std::unique_ptr<tbb::global_control> threads;
-  if (a.jobs > 0) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a.jobs);
+  if (a.jobs > 0)
+    threads =
+        std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a.jobs);
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<TrialOutcome> outcomes;
   {
@@ -103,7 +109,8 @@ void Trial(const TrialArgs& a) {
     std::vector<TrialRecord> records;
     for (const auto& o : outcomes) records.push_back(o.record);
     PrintTable(results, TrialSummary::Of(records));
-    std::fprintf(stderr, "trial: %d walkers -> %s (report.html)\n", plan.walkers, out.final_path().c_str());
+    std::fprintf(stderr, "trial: %d walkers -> %s (report.html)\n", plan.walkers,
+                 out.final_path().c_str());
   }
 }
 
@@ -111,24 +118,36 @@ void Trial(const TrialArgs& a) {
 
 void AddTrialCommand(CLI::App& app) {
   auto args = std::make_shared<TrialArgs>();
-  CLI::App* cmd = app.add_subcommand("trial", "Closed-loop trials: simulated walkers wearing the device walk the scenario");
-  cmd->add_option("scenario", args->scenario, "Scenario YAML (default: the built-in default scenario)");
+  CLI::App* cmd = app.add_subcommand(
+      "trial", "Closed-loop trials: simulated walkers wearing the device walk the scenario");
+  cmd->add_option("scenario", args->scenario,
+                  "Scenario YAML (default: the built-in default scenario)");
   cmd->add_option("--walkers,-n", args->walkers, "Walkers (default: the scenario's walker.count)")
       ->check(FiniteRange(1, kMaxWalkers));
-  cmd->add_option("--profile", args->profile, "Walker profile (assets/walkers): sighted, vi_cane_only, trained_vi_user, novice_vi_user");
-  cmd->add_flag("--no-device", args->no_device, "Walk without the device (the profile's own senses only)");
-  cmd->add_flag("--no-cane", args->no_cane, "The walker carries no white cane, whatever the profile says");
-  cmd->add_option("--device", args->device,
-                  "Device preset (assets/devices: " + JoinNames(DevicePresetNames()) + ") or its YAML file: sensor, "
-                  "mount, detector and encoding of a seed's system, replacing the scenario's device");
-  cmd->add_option("--encoding", args->encoding, "Encoding: a built-in name (assets/encodings) or a YAML file");
+  cmd->add_option(
+      "--profile", args->profile,
+      "Walker profile (assets/walkers): sighted, vi_cane_only, trained_vi_user, novice_vi_user");
+  cmd->add_flag("--no-device", args->no_device,
+                "Walk without the device (the profile's own senses only)");
+  cmd->add_flag("--no-cane", args->no_cane,
+                "The walker carries no white cane, whatever the profile says");
+  cmd->add_option(
+      "--device", args->device,
+      "Device preset (assets/devices: " + JoinNames(DevicePresetNames()) +
+          ") or its YAML file: sensor, "
+          "mount, detector and encoding of a seed's system, replacing the scenario's device");
+  cmd->add_option("--encoding", args->encoding,
+                  "Encoding: a built-in name (assets/encodings) or a YAML file");
   cmd->add_option("--detector", args->detector, "Detector name");
   cmd->add_option("--seed", args->seed, "Seed of the trial")
       ->check(FiniteRange(int64_t(0), int64_t(1) << 53));
   cmd->add_option("--compute-time", args->compute_time,
-                  "Detector compute time on the device, s (default 0.2: a laptop at 5 Hz; 1.0: a Raspberry Pi at 1 Hz), "
-                  "or 'measured': the detector's own time on this machine, frame by frame (then not reproducible)");
-  cmd->add_flag("--vga", args->vga, "Render 640x480 frames instead of the Kinect's 320x240 mode (4x slower)");
+                  "Detector compute time on the device, s (default 0.2: a laptop at 5 Hz; 1.0: a "
+                  "Raspberry Pi at 1 Hz), "
+                  "or 'measured': the detector's own time on this machine, frame by frame (then "
+                  "not reproducible)");
+  cmd->add_flag("--vga", args->vga,
+                "Render 640x480 frames instead of the Kinect's 320x240 mode (4x slower)");
   cmd->add_option("--jobs,-j", args->jobs, "Threads (results do not depend on it)")
       ->check(FiniteRange(1, 1024));
   cmd->add_option("--out,-o", args->out, "Output folder")->required();

@@ -29,7 +29,10 @@ DeviceRig MakeDeviceRig(const Scenario& s) {
 }
 
 StraightWalk::StraightWalk(const Scenario& s, const Scene& scene, double speed, bool walking)
-    : start_(s.walker.start[0], s.walker.start[1]), speed_(speed), walking_(walking), floor_(scene.floor) {
+    : start_(s.walker.start[0], s.walker.start[1]),
+      speed_(speed),
+      walking_(walking),
+      floor_(scene.floor) {
   const Eigen::Vector2d goal(s.walker.goal[0], s.walker.goal[1]);
   length_ = (goal - start_).norm();
   dir_ = (goal - start_) / length_;

@@ -58,7 +58,8 @@ class ScenarioSource final : public FrameSource {
       // An ideal depth camera: the true depth wherever the real one could measure at all.
       f.observed.depth = f.truth.depth.clone();
       for (float& z : cv::Mat_<float>(f.observed.depth))
-        if (!(z >= MinRange(rig_.sensor) && z <= MaxRange(rig_.sensor))) z = std::numeric_limits<float>::quiet_NaN();
+        if (!(z >= MinRange(rig_.sensor) && z <= MaxRange(rig_.sensor)))
+          z = std::numeric_limits<float>::quiet_NaN();
     }
     return {std::move(f.observed), std::move(f.truth)};
   }
@@ -84,7 +85,8 @@ class ScenarioSource final : public FrameSource {
 
 class TumSource final : public FrameSource {
  public:
-  TumSource(const std::string& folder, const FrameSourceOptions& o) : folder_(folder), reader_(folder), o_(o) {
+  TumSource(const std::string& folder, const FrameSourceOptions& o)
+      : folder_(folder), reader_(folder), o_(o) {
     // Intrinsics and mounting from an etasim metadata.json when there is one; else the Kinect
     // v1 defaults (the TUM benchmark's Kinects are close to them).
     std::ifstream meta(folder + "/metadata.json");
@@ -100,7 +102,8 @@ class TumSource final : public FrameSource {
           raw_ = j.at("sensor").at("options").value("raw", false);
         }
       } catch (const std::exception& e) {
-        ThrowInputError(folder + "/metadata.json", 0, "sensor", std::string("unreadable: ") + e.what());
+        ThrowInputError(folder + "/metadata.json", 0, "sensor",
+                        std::string("unreadable: ") + e.what());
       }
       CheckTumMetadata(K_, mount_.sensor_height, folder + "/metadata.json");
     } else if (reader_.stereo()) {
@@ -129,7 +132,8 @@ class TumSource final : public FrameSource {
       try {
         for (const auto& i : nlohmann::json::parse(inst)) {
           const auto cls = ClassFromName(i.at("class").get<std::string>());
-          scene_.instances.push_back({cls.value_or(SemanticClass::kObstacle), i.at("name"), i.at("moving")});
+          scene_.instances.push_back(
+              {cls.value_or(SemanticClass::kObstacle), i.at("name"), i.at("moving")});
         }
         has_scene_ = true;
       } catch (const std::exception& e) {
@@ -171,10 +175,12 @@ std::unique_ptr<FrameSource> OpenScenarioSource(Scenario scenario, const FrameSo
   return std::make_unique<ScenarioSource>(std::move(scenario), o);
 }
 
-std::unique_ptr<FrameSource> OpenFrameSource(const std::string& input, const FrameSourceOptions& o) {
+std::unique_ptr<FrameSource> OpenFrameSource(const std::string& input,
+                                             const FrameSourceOptions& o) {
   std::error_code ec;
   if (fs::is_directory(input, ec)) return std::make_unique<TumSource>(input, o);
-  return std::make_unique<ScenarioSource>(input.empty() || input == "default" ? DefaultScenario() : LoadScenario(input), o);
+  return std::make_unique<ScenarioSource>(
+      input.empty() || input == "default" ? DefaultScenario() : LoadScenario(input), o);
 }
 
 }  // namespace etasim

@@ -20,11 +20,11 @@ struct SourceFrame {
 };
 
 struct FrameSourceOptions {
-  int frames = 20;           ///< scenario: frames at the device rate
-  double start = 0.0;        ///< scenario: time of the first frame, s
-  bool walk = false;         ///< scenario: walk towards the goal
+  int frames = 20;     ///< scenario: frames at the device rate
+  double start = 0.0;  ///< scenario: time of the first frame, s
+  bool walk = false;   ///< scenario: walk towards the goal
   std::optional<uint64_t> seed;
-  bool clean = false;        ///< observe the true depth (within the sensor's range) instead
+  bool clean = false;  ///< observe the true depth (within the sensor's range) instead
   /// A stereo calibration file (detectors/stereo_calibration.h) that rectifies raw pairs,
   /// instead of the device's own (a scenario: calibrated at setup; a folder: its
   /// stereo_calibration.yml).
@@ -46,8 +46,10 @@ class FrameSource {
 };
 
 /// A TUM folder (has depth.txt) or a scenario file ("default" for the built-in one).
-std::unique_ptr<FrameSource> OpenFrameSource(const std::string& input, const FrameSourceOptions& options);
+std::unique_ptr<FrameSource> OpenFrameSource(const std::string& input,
+                                             const FrameSourceOptions& options);
 /// Frames rendered from an already loaded scenario.
-std::unique_ptr<FrameSource> OpenScenarioSource(Scenario scenario, const FrameSourceOptions& options);
+std::unique_ptr<FrameSource> OpenScenarioSource(Scenario scenario,
+                                                const FrameSourceOptions& options);
 
 }  // namespace etasim

@@ -35,7 +35,8 @@ constexpr double kSampleEvery = 0.1;  // s between path samples
 WalkerProfile DrawIndividual(const WalkerProfile& p, uint64_t seed) {
   const CounterRng r(seed, HashString("individual"), 0);
   WalkerProfile w = p;
-  w.preferred_speed = std::clamp(p.preferred_speed + p.speed_sd * r.Gaussian(0), 0.5 * p.preferred_speed, 1.5 * p.preferred_speed);
+  w.preferred_speed = std::clamp(p.preferred_speed + p.speed_sd * r.Gaussian(0),
+                                 0.5 * p.preferred_speed, 1.5 * p.preferred_speed);
   w.reaction_time = std::max(0.1, p.reaction_time + p.reaction_sd * r.Gaussian(1));
   w.stairs_speed = std::min(p.stairs_speed, w.preferred_speed);
   return w;
@@ -75,7 +76,8 @@ class Encoder {
       const bool change = code != active_code_;
       const bool urgent = e_.Urgency(w) > e_.Urgency(active_warning_);
       if (code.empty() || !change) return std::nullopt;
-      if (pol.interrupt == UpdatePolicy::Interrupt::kOnChange || (pol.interrupt == UpdatePolicy::Interrupt::kOnMoreUrgent && urgent))
+      if (pol.interrupt == UpdatePolicy::Interrupt::kOnChange ||
+          (pol.interrupt == UpdatePolicy::Interrupt::kOnMoreUrgent && urgent))
         return Start(w, code, t);
       return std::nullopt;
     }
@@ -91,7 +93,8 @@ class Encoder {
     last_end_ = end_;
     auto done = std::make_pair(current_, start_);
     const std::string code = e_.CodeOf(wanted_);
-    if (!code.empty() && e_.policy().repeat && code == last_code_ && t >= last_end_ + e_.policy().gap)
+    if (!code.empty() && e_.policy().repeat && code == last_code_ &&
+        t >= last_end_ + e_.policy().gap)
       *restarted = Start(wanted_, code, t);
     return done;
   }
@@ -103,7 +106,8 @@ class Encoder {
     // perception model's too-close effect sees a gap up to the cut code's intended end.
     if (active_) last_end_ = end_;
     current_ = e_.Encode(w);
-    active_ = true, active_code_ = code, active_warning_ = w, start_ = t, end_ = t + current_.duration;
+    active_ = true, active_code_ = code, active_warning_ = w, start_ = t,
+    end_ = t + current_.duration;
     last_code_ = code;
     return current_;
   }
@@ -117,10 +121,13 @@ class Encoder {
 
 }  // namespace
 
-WalkerSeeds SeedsOf(uint64_t seed, const std::string& scenario_sha, const std::string& device, int index) {
+WalkerSeeds SeedsOf(uint64_t seed, const std::string& scenario_sha, const std::string& device,
+                    int index) {
   WalkerSeeds w;
-  w.person = HashWords(seed, HashString(scenario_sha.c_str()), HashString("person"), uint64_t(index));
-  w.device = HashWords(seed, HashString(scenario_sha.c_str()), HashString(device.c_str()), uint64_t(index));
+  w.person =
+      HashWords(seed, HashString(scenario_sha.c_str()), HashString("person"), uint64_t(index));
+  w.device = HashWords(seed, HashString(scenario_sha.c_str()), HashString(device.c_str()),
+                       uint64_t(index));
   return w;
 }
 
@@ -131,7 +138,8 @@ DeviceMounting MountingOf(const TrialSetup& s) {
 
 std::unique_ptr<Detector> MakeTrialDetector(const TrialSetup& s) {
   std::optional<YamlMap> opts;
-  if (s.detector_options) opts.emplace(s.detector_options, s.detector_file, "device.detector_options");
+  if (s.detector_options)
+    opts.emplace(s.detector_options, s.detector_file, "device.detector_options");
   return MakeDetector(s.detector, opts ? &*opts : nullptr, MountingOf(s), s.detector_file);
 }
 
@@ -147,7 +155,8 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
   const WalkerProfile ind = DrawIndividual(s.profile, seeds.person);
   rec.preferred_speed = ind.preferred_speed;
   const Scenario& sc = *s.scenario;
-  const Eigen::Vector2d start(sc.walker.start[0], sc.walker.start[1]), goal(sc.walker.goal[0], sc.walker.goal[1]);
+  const Eigen::Vector2d start(sc.walker.start[0], sc.walker.start[1]),
+      goal(sc.walker.goal[0], sc.walker.goal[1]);
   const double straight = (goal - start).norm();
   const double limit = s.time_limit > 0 ? s.time_limit : 3 * straight / ind.preferred_speed + 30;
 
@@ -191,19 +200,22 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
       if (pending && t >= pending->first - 1e-9) {
         if (auto st = encoder->OnWarning(pending->second.warning, t)) {
           ++rec.metrics.warnings_sent;
-          rec.events.push_back({t, TrialEvent::Type::kWarningSent, agent.position().x(), agent.position().y(), 0, st->code});
+          rec.events.push_back({t, TrialEvent::Type::kWarningSent, agent.position().x(),
+                                agent.position().y(), 0, st->code});
         }
         pending.reset();
       }
       // 2. The sensor: a frame whenever the pipeline is free (a frame finished now frees it now).
       if (!pending && t >= next_capture - 1e-9) {
-        const MountedCamera cam = MountCamera(s.mount, agent.X_WB(), agent.gait_phase(), agent.stride_hz());
+        const MountedCamera cam =
+            MountCamera(s.mount, agent.X_WB(), agent.gait_phase(), agent.stride_hz());
         const Frame f = sensor->Capture(caster, cam, agent.X_WB(), t, frame++);
         Detections d = detector->Detect(f.observed);
         out.detection.push_back(Evaluate(d, f.truth, *s.scene, f.observed.intrinsics));
         out.depth.Add(CountValidDepth(f, s.sensor));
         if (int(rec.snapshots.size()) < s.snapshots && !(d.warning == last_snapshot_warning)) {
-          rec.snapshots.push_back({t, SnapshotOf(f.observed), d, MinRange(s.sensor), MaxRange(s.sensor), d.warning});
+          rec.snapshots.push_back(
+              {t, SnapshotOf(f.observed), d, MinRange(s.sensor), MaxRange(s.sensor), d.warning});
           last_snapshot_warning = d.warning;
         }
         const double latency = s.measured_compute_time ? d.total_ms / 1000 : s.compute_time;
@@ -218,15 +230,17 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
         const auto& [stimulus, started] = *finished;
         load.Delivered(t);
         const uint64_t counter = perceive_counter++;
-        const auto pc = perception->Perceive(stimulus, started, previous_end, perception_stream, counter,
-                                             load.At(t, agent.speed() / ind.preferred_speed));
+        const auto pc =
+            perception->Perceive(stimulus, started, previous_end, perception_stream, counter,
+                                 load.At(t, agent.speed() / ind.preferred_speed));
         if (pc.perceived) {
           ++rec.metrics.warnings_perceived;
-          rec.events.push_back({pc.t, TrialEvent::Type::kWarningPerceived, agent.position().x(), agent.position().y(), 0, pc.code});
+          rec.events.push_back({pc.t, TrialEvent::Type::kWarningPerceived, agent.position().x(),
+                                agent.position().y(), 0, pc.code});
           if (pc.misread) {
             ++rec.metrics.warnings_misread;
-            rec.events.push_back({pc.t, TrialEvent::Type::kMisread, agent.position().x(), agent.position().y(), 0,
-                                  stimulus.code + "->" + pc.code});
+            rec.events.push_back({pc.t, TrialEvent::Type::kMisread, agent.position().x(),
+                                  agent.position().y(), 0, stimulus.code + "->" + pc.code});
           }
           Percept p;
           p.meaning = pc.meaning;
@@ -234,17 +248,20 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
           p.knows_distance = s.encoding->ConveysDistance();
           p.knows_direction = s.encoding->ConveysDirection();
           // Where a percept becomes an action: trust decides whether, and how soon.
-          const auto heed = trust.OnWarning(p.meaning, agent.position().y(), perception_stream, counter);
+          const auto heed =
+              trust.OnWarning(p.meaning, agent.position().y(), perception_stream, counter);
           p.t += heed.delay;
           if (heed.act)
             due.emplace(p.t, p);
           else if (heed.fresh)
-            rec.events.push_back({pc.t, TrialEvent::Type::kWarningIgnored, agent.position().x(), agent.position().y(), 0, pc.code});
+            rec.events.push_back({pc.t, TrialEvent::Type::kWarningIgnored, agent.position().x(),
+                                  agent.position().y(), 0, pc.code});
         }
       }
       if (restarted) {
         ++rec.metrics.warnings_sent;
-        rec.events.push_back({t, TrialEvent::Type::kWarningSent, agent.position().x(), agent.position().y(), 0, restarted->code});
+        rec.events.push_back({t, TrialEvent::Type::kWarningSent, agent.position().x(),
+                              agent.position().y(), 0, restarted->code});
       }
     }
     // The person's own senses.
@@ -256,7 +273,8 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
         if (touch.felt) {
           pc->t = t + kCaneFeelTime;
           due.emplace(pc->t, *pc);
-          trust.Update(agent.position().y(), TrustModel::IsNews(*s.scene, pc->instance));  // found by the cane
+          trust.Update(agent.position().y(),
+                       TrustModel::IsNews(*s.scene, pc->instance));  // found by the cane
           // One event per thing felt, not one per sweep.
           if (touch.first)
             rec.events.push_back({t, TrialEvent::Type::kCaneContact, agent.position().x(),
@@ -274,9 +292,11 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
     }
     // A warning episode is confirmed by what the walker finds, or a false alarm once past it.
     if (trust.open()) {
-      const bool found = trust.Found(probe, *s.scene, agent.position(), agent.heading(), agent.floor_height());
+      const bool found =
+          trust.Found(probe, *s.scene, agent.position(), agent.heading(), agent.floor_height());
       if (trust.Update(agent.position().y(), found) == TrustModel::Resolution::kFalseAlarm)
-        rec.events.push_back({t, TrialEvent::Type::kFalseAlarm, agent.position().x(), agent.position().y(), 0,
+        rec.events.push_back({t, TrialEvent::Type::kFalseAlarm, agent.position().x(),
+                              agent.position().y(), 0,
                               "trust " + std::to_string(trust.trust()).substr(0, 4)});
     }
     while (!due.empty() && due.begin()->first <= t + 1e-9) {
@@ -293,8 +313,9 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
       if (c.clearance < 0 && touched.insert(id).second) {
         ++rec.metrics.collisions;
         rec.metrics.head_collisions += c.head;
-        rec.events.push_back({t, TrialEvent::Type::kCollision, agent.position().x(), agent.position().y(), int(id),
-                              std::string(ClassName(s.scene->instances.at(id).cls)) + (c.head ? " (head)" : "")});
+        rec.events.push_back(
+            {t, TrialEvent::Type::kCollision, agent.position().x(), agent.position().y(), int(id),
+             std::string(ClassName(s.scene->instances.at(id).cls)) + (c.head ? " (head)" : "")});
         // A bump is felt at once: stop, then step around it.
         Percept bump;
         bump.t = t;
@@ -309,12 +330,15 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
     }
     if (t >= next_sample) {
       next_sample = t + kSampleEvery;
-      rec.path.push_back({t, agent.position().x(), agent.position().y(), agent.heading(), agent.speed()});
+      rec.path.push_back(
+          {t, agent.position().x(), agent.position().y(), agent.heading(), agent.speed()});
     }
   }
   for (const auto& [id, c] : clearance)
     if (c < kNearMiss && !touched.count(id)) ++rec.metrics.near_misses;
-  if (!agent.done()) rec.events.push_back({t, TrialEvent::Type::kTimeout, agent.position().x(), agent.position().y(), 0, ""});
+  if (!agent.done())
+    rec.events.push_back(
+        {t, TrialEvent::Type::kTimeout, agent.position().x(), agent.position().y(), 0, ""});
   TrialMetrics& m = rec.metrics;
   m.time = t;
   m.falls = agent.fallen();
@@ -327,7 +351,8 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
   m.walking_speed = t > 0 ? std::max(0.0, progress) / t : 0;
   m.ppws = 100 * m.walking_speed / ind.preferred_speed;
   m.path_efficiency = m.distance > 0 ? std::min(1.0, std::max(0.0, progress) / m.distance) : 0;
-  std::stable_sort(rec.events.begin(), rec.events.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
+  std::stable_sort(rec.events.begin(), rec.events.end(),
+                   [](const auto& a, const auto& b) { return a.t < b.t; });
   out.simulated_s = t;
   out.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return out;

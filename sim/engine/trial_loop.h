@@ -18,8 +18,8 @@
 #include "scenes/scenario.h"
 #include "scenes/scene.h"
 #include "sensors/body_mount.h"
-#include "sensors/sensor_registry.h"
 #include "sensors/ray_caster.h"
+#include "sensors/sensor_registry.h"
 #include "sim/engine/valid_depth.h"
 #include "trials/encoding.h"
 #include "trials/perception.h"
@@ -33,10 +33,10 @@ struct TrialSetup {
   std::shared_ptr<const Scene> scene;
   std::shared_ptr<const SceneGeometry> geometry;
   WalkerProfile profile;
-  bool device = true;              ///< wear the device (false: the profile's own senses only)
-  SensorOptions sensor;            ///< the sensor as the trial runs it (QVGA Kinect by default)
+  bool device = true;    ///< wear the device (false: the profile's own senses only)
+  SensorOptions sensor;  ///< the sensor as the trial runs it (QVGA Kinect by default)
   BodyMountOptions mount;
-  double rate = 10;                ///< Hz the sensor streams at
+  double rate = 10;  ///< Hz the sensor streams at
   /** s from a frame's capture to its warning: the detector's compute time on the device
       (seed 000: 4-5 Hz on a laptop, 0.2 s; a Raspberry Pi at 1 Hz, 1.0 s). The pipeline takes
       the next frame only when free. */
@@ -46,20 +46,20 @@ struct TrialSetup {
       machine's speed and load (its bytes are no longer a function of the seed alone). */
   bool measured_compute_time = false;
   std::string detector = "plane_segmentation";
-  YAML::Node detector_options;     ///< may be null
-  std::string detector_file;       ///< for messages
+  YAML::Node detector_options;  ///< may be null
+  std::string detector_file;    ///< for messages
   std::shared_ptr<const Encoding> encoding;
   PerceptionOptions perception;
-  double dt = 0.05;                ///< s world step
-  double time_limit = 0;           ///< s; 0 = 3 x the straight walk at the profile's speed + 30 s
-  int snapshots = 0;               ///< sensor frames to keep for the report
+  double dt = 0.05;       ///< s world step
+  double time_limit = 0;  ///< s; 0 = 3 x the straight walk at the profile's speed + 30 s
+  int snapshots = 0;      ///< sensor frames to keep for the report
 };
 
 struct TrialOutcome {
   TrialRecord record;
   std::vector<FrameEvaluation> detection;  ///< one per processed frame
-  DepthCount depth;                        ///< valid depth over those frames (sim/engine/valid_depth.h)
-  double simulated_s = 0, compute_s = 0;   ///< simulated time, and wall time spent on it
+  DepthCount depth;  ///< valid depth over those frames (sim/engine/valid_depth.h)
+  double simulated_s = 0, compute_s = 0;  ///< simulated time, and wall time spent on it
 };
 
 /// The random streams of one walker's trial (docs/ARCHITECTURE.md §8). `person` (their speed,
@@ -70,7 +70,8 @@ struct TrialOutcome {
 struct WalkerSeeds {
   uint64_t person = 0, device = 0;
 };
-WalkerSeeds SeedsOf(uint64_t seed, const std::string& scenario_sha, const std::string& device, int index);
+WalkerSeeds SeedsOf(uint64_t seed, const std::string& scenario_sha, const std::string& device,
+                    int index);
 
 /// Individual `index` of the trial: draws the person from the profile and runs the loop. Pure
 /// function of (setup, index, seeds) apart from compute_s.

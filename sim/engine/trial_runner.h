@@ -24,7 +24,7 @@ struct TrialOverrides {
   bool no_cane = false;  ///< the walker carries no white cane, whatever the profile says
   std::optional<double> compute_time;
   bool measured_compute_time = false;  ///< the detector's own time on this machine
-  bool full_resolution = false;  ///< VGA frames instead of the Kinect's QVGA mode
+  bool full_resolution = false;        ///< VGA frames instead of the Kinect's QVGA mode
 };
 
 struct TrialPlan {
@@ -32,7 +32,7 @@ struct TrialPlan {
   TrialSetup setup;
   int walkers = 20;
   uint64_t seed = 1;
-  std::string device_name;  ///< "kinect_v1+plane_segmentation+tongue_matrix" or "none"
+  std::string device_name;    ///< "kinect_v1+plane_segmentation+tongue_matrix" or "none"
   std::string device_preset;  ///< its preset's name, when --device chose it
 };
 
@@ -45,6 +45,7 @@ TrialPlan MakeTrialPlan(Scenario scenario, const TrialOverrides& overrides);
 std::vector<TrialOutcome> RunTrials(const TrialPlan& plan, const ProgressCallback& progress = {});
 
 /// The results.json document of a finished trial; `wall_s` is the run's wall time.
-nlohmann::json ResultsJson(const TrialPlan& plan, const std::vector<TrialOutcome>& outcomes, double wall_s);
+nlohmann::json ResultsJson(const TrialPlan& plan, const std::vector<TrialOutcome>& outcomes,
+                           double wall_s);
 
 }  // namespace etasim

@@ -126,8 +126,8 @@ std::vector<fs::path> Children(const fs::path& folder) {
   return out;
 }
 
-// Temporaries of `final` left by runs that are gone (sim/output/temporary_paths.h). Only folders that
-// carry the marker are touched: a staging folder is removed whole (it holds only what a run
+// Temporaries of `final` left by runs that are gone (sim/output/temporary_paths.h). Only folders
+// that carry the marker are touched: a staging folder is removed whole (it holds only what a run
 // staged); an earlier output moved aside is put back when nothing took its place, else cleared
 // of what etasim wrote in it.
 void RemoveStaleFolders(const fs::path& final) {

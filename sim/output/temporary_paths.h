@@ -1,7 +1,8 @@
 #pragma once
 // Temporary paths of an output (a staging folder, a file's temporary, an earlier output moved
 // aside) and how they are removed on every way a run can end:
-//  - normal exit and exceptions: the owners (OutputDir, OutputFile in sim/output/output_dir.h) remove
+//  - normal exit and exceptions: the owners (OutputDir, OutputFile in sim/output/output_dir.h)
+//  remove
 //    them in their destructors;
 //  - SIGINT, SIGTERM, SIGHUP: a handler removes every registered path with raw system calls
 //    (openat, getdents64, unlinkat: no allocation, no locks, async-signal-safe), then lets the

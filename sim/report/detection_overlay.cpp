@@ -22,7 +22,8 @@ cv::Mat DetectionOverlay(const SensorFrame& f, const Detections& d, double near_
   cv::Mat grey;
   cv::cvtColor(base, grey, cv::COLOR_BGR2GRAY);
   cv::cvtColor(grey, base, cv::COLOR_GRAY2BGR);
-  const cv::Vec3b tint[] = {{0, 0, 0}, {255, 120, 0}, {0, 0, 230}, {160, 160, 160}, {0, 220, 255}, {255, 0, 255}, {0, 200, 0}};
+  const cv::Vec3b tint[] = {{0, 0, 0},     {255, 120, 0}, {0, 0, 230}, {160, 160, 160},
+                            {0, 220, 255}, {255, 0, 255}, {0, 200, 0}};
   // Labels come at the detector's block size: an odd-sized depth image has a last row or column
   // they do not cover, which stays untinted.
   const bool labelled = !d.labels.empty() && d.labels.type() == CV_8UC1;
@@ -40,17 +41,21 @@ cv::Mat DetectionOverlay(const SensorFrame& f, const Detections& d, double near_
     const cv::Scalar c = o.moving ? cv::Scalar(255, 0, 255) : cv::Scalar(0, 255, 255);
     cv::rectangle(base, o.rect, c, 2);
     std::snprintf(text, sizeof text, "%s %.2f m", o.moving ? "moving" : "obstacle", o.distance);
-    cv::putText(base, text, {o.rect.x, std::max(12, o.rect.y - 4)}, cv::FONT_HERSHEY_SIMPLEX, 0.45, c, 1, cv::LINE_AA);
+    cv::putText(base, text, {o.rect.x, std::max(12, o.rect.y - 4)}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                c, 1, cv::LINE_AA);
   }
   const Warning& w = d.warning;
   if (w.cls == Warning::Class::kNone)
     std::snprintf(text, sizeof text, "t=%.2f  warning: none", d.timestamp);
   else
-    std::snprintf(text, sizeof text, "t=%.2f  warning: %s %s %s %.2f m", d.timestamp, std::string(ToString(w.cls)).c_str(),
-                  std::string(ToString(w.direction)).c_str(), std::string(ToString(w.level)).c_str(), w.distance);
+    std::snprintf(text, sizeof text, "t=%.2f  warning: %s %s %s %.2f m", d.timestamp,
+                  std::string(ToString(w.cls)).c_str(), std::string(ToString(w.direction)).c_str(),
+                  std::string(ToString(w.level)).c_str(), w.distance);
   cv::rectangle(base, {0, 0, base.cols, 26}, {0, 0, 0}, cv::FILLED);
   cv::putText(base, text, {6, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.55, {255, 255, 255}, 1, cv::LINE_AA);
-  if (!d.ground_found) cv::putText(base, "no ground", {6, 44}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 255}, 1, cv::LINE_AA);
+  if (!d.ground_found)
+    cv::putText(base, "no ground", {6, 44}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 255}, 1,
+                cv::LINE_AA);
   return base;
 }
 

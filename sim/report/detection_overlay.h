@@ -9,6 +9,7 @@
 
 namespace etasim {
 
-cv::Mat DetectionOverlay(const SensorFrame& frame, const Detections& d, double near_m, double far_m);
+cv::Mat DetectionOverlay(const SensorFrame& frame, const Detections& d, double near_m,
+                         double far_m);
 
 }  // namespace etasim

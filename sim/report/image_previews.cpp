@@ -17,7 +17,8 @@ cv::Mat ColorizeDepth(const cv::Mat& depth, double near_m, double far_m) {
       const float z = depth.at<float>(v, u);
       const bool bad = !std::isfinite(z);
       invalid.at<uint8_t>(v, u) = bad;
-      gray.at<uint8_t>(v, u) = bad ? 0 : cv::saturate_cast<uint8_t>(255.0 * (z - near_m) / (far_m - near_m));
+      gray.at<uint8_t>(v, u) =
+          bad ? 0 : cv::saturate_cast<uint8_t>(255.0 * (z - near_m) / (far_m - near_m));
     }
   cv::Mat color;
   cv::applyColorMap(gray, color, cv::COLORMAP_TURBO);
@@ -63,7 +64,9 @@ cv::Mat Overview(const Frame& f, double near_m, double far_m) {
   std::snprintf(t, sizeof t, "t = %.2f s", f.observed.timestamp);
   cv::Mat top, bottom, all;
   cv::hconcat(Captioned(f.observed.rgb, std::string("RGB  ") + t, s),
-              Captioned(ColorizeDepth(f.observed.depth, near_m, far_m), "Kinect depth (black: no reading)", s), top);
+              Captioned(ColorizeDepth(f.observed.depth, near_m, far_m),
+                        "Kinect depth (black: no reading)", s),
+              top);
   cv::hconcat(Captioned(ColorizeClasses(f.truth.cls), "ground-truth classes", s),
               Captioned(ViewIr(f.observed.ir), "IR (speckle + sunlight)", s), bottom);
   cv::vconcat(top, bottom, all);

@@ -30,7 +30,8 @@ void WriteFramePcd(const SensorFrame& f, const std::string& path) {
         p.b = c[0], p.g = c[1], p.r = c[2];
       }
     }
-  if (pcl::io::savePCDFileBinary(path, cloud) != 0) throw std::runtime_error("cannot write " + path);
+  if (pcl::io::savePCDFileBinary(path, cloud) != 0)
+    throw std::runtime_error("cannot write " + path);
 }
 
 }  // namespace etasim

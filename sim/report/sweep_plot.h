@@ -1,8 +1,8 @@
 #pragma once
 // A PNG line plot over one swept condition: what `etasim reproduce lighting` draws per sweep
 // (sim/study/lighting_comparison.h, fractions 0..1) and `etasim sweep` per metric and parameter
-// (sim/study/sweep_outputs.h, with each mean's 95 % interval as a band). The x axis is categorical (one
-// tick per condition, labelled), placed at the given positions so a numeric sweep keeps its
+// (sim/study/sweep_outputs.h, with each mean's 95 % interval as a band). The x axis is categorical
+// (one tick per condition, labelled), placed at the given positions so a numeric sweep keeps its
 // spacing.
 
 #include <opencv2/core.hpp>

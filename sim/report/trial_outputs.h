@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "sim/engine/trial_runner.h"
 #include "sim/output/output_dir.h"
 #include "sim/report/trial_report.h"
-#include "sim/engine/trial_runner.h"
 
 namespace etasim {
 
@@ -16,7 +16,7 @@ ReportScene ReportSceneOf(const Scenario& s, const Scene& scene);
 ActuatorPicture ActuatorPictureOf(const Encoding& e, int max_codes = 8);
 
 /// Writes the three files into `out` and returns the results document.
-nlohmann::json WriteTrialOutputs(const TrialPlan& plan, const std::vector<TrialOutcome>& outcomes, double wall_s,
-                                 const OutputDir& out);
+nlohmann::json WriteTrialOutputs(const TrialPlan& plan, const std::vector<TrialOutcome>& outcomes,
+                                 double wall_s, const OutputDir& out);
 
 }  // namespace etasim

@@ -10,9 +10,9 @@
 #include <string_view>
 
 #include "scenes/semantic_class.h"
+#include "sim/output/output_dir.h"
 #include "sim/report/detection_overlay.h"
 #include "sim/report/html_text.h"
-#include "sim/output/output_dir.h"
 #include "trials/trial_summary.h"
 
 namespace etasim {
@@ -58,7 +58,6 @@ constexpr double kHeadHeight = 1.0;      // m: obstacles whose bottom is higher 
 std::string C(double v) {
   return Printf("%.1f", std::isfinite(v) ? v : 0.0);
 }
-
 
 std::string JsonScalar(const nlohmann::json& j) {
   if (j.is_string()) return Esc(j.get<std::string>());

@@ -2,8 +2,8 @@
 
 #include "scenes/input_error.h"
 #include "scenes/yaml_reader.h"
-#include "sim/study/calibrate_figures.h"
 #include "sim/report/html_text.h"
+#include "sim/study/calibrate_figures.h"
 
 namespace etasim {
 namespace {

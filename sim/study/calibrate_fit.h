@@ -1,7 +1,7 @@
 #pragma once
 // `etasim calibrate`: fits the walker model's free parameters (trials/free_parameters.h) on
-// fit sets of seed figures (sim/study/calibrate_figures.h). The loss is the sum over the fit figures
-// of ((prediction - the seed's figure) / its scale)^2, the predictions from the same arms
+// fit sets of seed figures (sim/study/calibrate_figures.h). The loss is the sum over the fit
+// figures of ((prediction - the seed's figure) / its scale)^2, the predictions from the same arms
 // `reproduce trials` runs (sim/study/trial_replication.h). The walkers' seeds do not depend on the
 // parameters (common random numbers), so two evaluations differ only by the parameters, and a
 // deterministic Nelder-Mead (sim/study/nelder_mead.h) searches each parameter's declared range.

@@ -66,9 +66,9 @@ const std::vector<DetectorBenchSpec>& DetectorBenchSpecs() {
 const DetectorBenchSpec& DetectorBenchSpecOf(const std::string& detector) {
   for (const auto& s : DetectorBenchSpecs())
     if (detector == s.detector) return s;
-  throw std::logic_error(
-      "detector '" + detector +
-      "' has no benchmark: add its seed's scenario, resolution and time to sim/study/detector_bench.cpp");
+  throw std::logic_error("detector '" + detector +
+                         "' has no benchmark: add its seed's scenario, resolution and time to "
+                         "sim/study/detector_bench.cpp");
 }
 
 nlohmann::json BenchDetectors(const DetectorBenchOptions& o) {

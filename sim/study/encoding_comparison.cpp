@@ -7,8 +7,8 @@
 
 #include "scenes/device_preset.h"
 #include "scenes/input_error.h"
-#include "sim/report/html_text.h"
 #include "sim/engine/trial_runner.h"
+#include "sim/report/html_text.h"
 #include "trials/encoding.h"
 #include "trials/perception.h"
 #include "trials/trial_summary.h"

@@ -13,7 +13,6 @@
 
 namespace etasim {
 
-
 struct EncodingComparisonOptions {
   /** The arms; at least one. Each is an encoding (built-in name or YAML file), "none" (walk
       without a device), or a whole device preset (scenes/device_preset.h): a built-in preset

@@ -1,6 +1,6 @@
 #pragma once
-// The bench commands' timer (sim/cli/bench_command.cpp, sim/study/detector_bench.cpp): several stages
-// timed round-robin (stage 1, 2, ..., n, then again) so that slow phases of a shared machine
+// The bench commands' timer (sim/cli/bench_command.cpp, sim/study/detector_bench.cpp): several
+// stages timed round-robin (stage 1, 2, ..., n, then again) so that slow phases of a shared machine
 // hit every stage alike; reports the median and the minimum of each, ms.
 
 #include <algorithm>

@@ -142,11 +142,10 @@ nlohmann::json ScoreJson(const SensorScore& s) {
           {"false_alarms", s.false_alarms}};
 }
 
-
 }  // namespace
 
 cv::Mat LightingPlot(const std::vector<LightingCondition>& sweep, const std::string& title,
-               const std::string& x_label) {
+                     const std::string& x_label) {
   SweepPlot p;
   p.title = title, p.x_label = x_label, p.y_label = "fraction";
   for (const auto& c : sweep) p.x.push_back(c.value), p.x_ticks.push_back(c.label);

@@ -106,8 +106,9 @@ std::vector<FrameEvaluation> RunSet(const std::vector<std::string>& files,
     FrameSourceOptions o;
     o.frames = frames, o.walk = walk;
     std::vector<Detections> dets(static_cast<size_t>(frames));
-    const auto evals = RunScenario(LoadScenario(file), detector, o, progress,
-                                   [&](const RunFrame& f) { dets[f.index] = f.detections; }, options);
+    const auto evals = RunScenario(
+        LoadScenario(file), detector, o, progress,
+        [&](const RunFrame& f) { dets[f.index] = f.detections; }, options);
     out.insert(out.end(), evals.begin(), evals.end());
     if (detections) detections->insert(detections->end(), dets.begin(), dets.end());
   }

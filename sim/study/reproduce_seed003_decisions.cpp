@@ -84,8 +84,8 @@ size_t Seed003DecisionFrames(const ReproduceDetectionOptions& o) {
   return ScenariosIn(kSet).size() * size_t(o.decision_frames);
 }
 
-nlohmann::json ReproduceSeed003Decisions(const ReproduceDetectionOptions& o, ProgressCounter& progress,
-                                         std::string& text) {
+nlohmann::json ReproduceSeed003Decisions(const ReproduceDetectionOptions& o,
+                                         ProgressCounter& progress, std::string& text) {
   const auto files = ScenariosIn(kSet);
   const WornDetector& worn = WornDetectorOf(kDetector);
   Appendf(

@@ -14,7 +14,7 @@ namespace etasim {
 /// Frames the table renders (for the progress bar).
 size_t Seed003DecisionFrames(const ReproduceDetectionOptions& o);
 /// Runs the table, appends its printed form to `text`, returns it as JSON.
-nlohmann::json ReproduceSeed003Decisions(const ReproduceDetectionOptions& o, ProgressCounter& progress,
-                                         std::string& text);
+nlohmann::json ReproduceSeed003Decisions(const ReproduceDetectionOptions& o,
+                                         ProgressCounter& progress, std::string& text);
 
 }  // namespace etasim

@@ -2,8 +2,8 @@
 // A suite's report.html (issue 14): one row per case with pass or fail, its figures, its checks
 // against their bounds, the paper's figures beside ours where the suite gives them, and a link
 // to the case's own trial report (cases/NN_ID/report.html, written by sim/study/suite_runner.cpp);
-// under the table, plots (sim/report/interval_plot.h) of collisions and walking speed per case, of each
-// checked figure against its bound and of each paper figure against ours. The plots are
+// under the table, plots (sim/report/interval_plot.h) of collisions and walking speed per case, of
+// each checked figure against its bound and of each paper figure against ours. The plots are
 // embedded as data URIs (the page needs no network and no other file but the case reports) and
 // also returned as PNG files for papers.
 

@@ -22,14 +22,14 @@
 
 #include "scenes/input_error.h"
 #include "scenes/scenario_loader.h"
+#include "sim/engine/trial_runner.h"
 #include "sim/output/output_dir.h"
 #include "sim/output/output_path.h"
+#include "sim/report/trial_outputs.h"
+#include "sim/report/trial_report.h"
 #include "sim/study/suite_report.h"
 #include "sim/study/suite_results.h"
 #include "sim/study/suite_trial_line.h"
-#include "sim/report/trial_outputs.h"
-#include "sim/report/trial_report.h"
-#include "sim/engine/trial_runner.h"
 
 namespace etasim {
 namespace fs = std::filesystem;
@@ -167,8 +167,8 @@ TrialPlan PlanOfCase(const nlohmann::json& c) {
 
 using Plans = std::map<int, std::unique_ptr<TrialPlan>>;
 
-// A case's trial report (sim/report/trial_report.h) from its trial lines: the map, paths (the lines'
-// one-second tracks), events, speeds and per-walker table; no sensor frames (not logged).
+// A case's trial report (sim/report/trial_report.h) from its trial lines: the map, paths (the
+// lines' one-second tracks), events, speeds and per-walker table; no sensor frames (not logged).
 std::string CaseReport(const nlohmann::json& result, const TrialPlan& plan,
                        const std::string& suite, std::vector<TrialRecord> records) {
   ReportInput in;
@@ -371,8 +371,8 @@ int RunSuite(const SuiteSpec& spec, const SuiteRunOptions& o) {
   {
     TrialLog log(dir / kTrials);
     ProgressCounter progress(o.progress, pending.size());
-    // As RunTrials (sim/engine/trial_runner.cpp): with as many trials as threads, each trial keeps one
-    // thread, its frames in that core's cache.
+    // As RunTrials (sim/engine/trial_runner.cpp): with as many trials as threads, each trial keeps
+    // one thread, its frames in that core's cache.
     const bool one_thread_each = int(pending.size()) >= tbb::this_task_arena::max_concurrency();
     tbb::parallel_for(size_t(0), pending.size(), [&](size_t i) {
       const auto [c, w] = pending[i];

@@ -7,7 +7,8 @@
 //  - DIR/trials.jsonl is append-only: one line per finished trial, written whole and fsynced
 //    (sim/study/suite_trial_line.h). --resume skips the trials it holds and drops a torn last line.
 //  - DIR/suite.json says what was run; a resume or a merge of another suite is refused.
-//  - results.json, junit.xml and report.html (sim/study/suite_results.h) are computed from the lines
+//  - results.json, junit.xml and report.html (sim/study/suite_results.h) are computed from the
+//  lines
 //    alone and written atomically: by an unsharded run at its end, or by `etasim merge`.
 
 #include <string>

@@ -8,8 +8,8 @@
 #include <numeric>
 #include <opencv2/imgcodecs.hpp>
 
-#include "sim/report/html_text.h"
 #include "sim/output/output_dir.h"
+#include "sim/report/html_text.h"
 #include "sim/report/sweep_plot.h"
 #include "sim/version.h"
 

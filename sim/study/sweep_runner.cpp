@@ -11,9 +11,9 @@
 #include "scenes/input_error.h"
 #include "scenes/run_limits.h"
 #include "scenes/scenario_loader.h"
+#include "sim/engine/trial_runner.h"
 #include "sim/study/device_metrics.h"
 #include "sim/study/scenario_edit.h"
-#include "sim/engine/trial_runner.h"
 
 namespace etasim {
 namespace {

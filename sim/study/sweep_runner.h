@@ -1,14 +1,16 @@
 #pragma once
 // `etasim sweep`: the trial of a scenario at every point of a grid of scenario keys
-// (sim/study/sweep_grid.h). Each point's scenario is the base scenario's YAML with the point's values
-// set (sim/study/scenario_edit.h) and read by the normal strict loader, so a bad path or value is the
-// loader's own message, prefixed with the --param that gave it. Everything is checked before the
-// first walker runs: the grid's size, every value of every --param on its own (loaded and made
-// into a trial plan), every point's scenario, and the total of trials (scenes/run_limits.h).
+// (sim/study/sweep_grid.h). Each point's scenario is the base scenario's YAML with the point's
+// values set (sim/study/scenario_edit.h) and read by the normal strict loader, so a bad path or
+// value is the loader's own message, prefixed with the --param that gave it. Everything is checked
+// before the first walker runs: the grid's size, every value of every --param on its own (loaded
+// and made into a trial plan), every point's scenario, and the total of trials
+// (scenes/run_limits.h).
 //
 // Every point's walkers are the same people: the seeds hash the base scenario, not the edited
-// text (sim/engine/trial_loop.h SeedsOf), so the curves compare like with like (common random numbers),
-// and a point's figures depend only on the scenario, its values and the seed, never on --jobs.
+// text (sim/engine/trial_loop.h SeedsOf), so the curves compare like with like (common random
+// numbers), and a point's figures depend only on the scenario, its values and the seed, never on
+// --jobs.
 
 #include <optional>
 #include <string>

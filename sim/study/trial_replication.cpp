@@ -8,9 +8,9 @@
 #include "scenes/input_error.h"
 #include "scenes/scenario_loader.h"
 #include "scenes/semantic_class.h"
-#include "sim/study/calibrate_figures.h"
-#include "sim/report/html_text.h"
 #include "sim/engine/trial_runner.h"
+#include "sim/report/html_text.h"
+#include "sim/study/calibrate_figures.h"
 #include "trials/free_parameters.h"
 #include "trials/trial_summary.h"
 

@@ -15,13 +15,12 @@
 
 namespace etasim {
 
-
 struct TrialReplicationOptions {
-  int walkers = 10;  ///< per condition
-  std::vector<std::string>
-      only;               ///< experiment ids to run (ExperimentIds()); empty = all
-  /// Free parameter values laid over the profiles (`--calibration FILE`, sim/study/calibrate_file.h;
-  /// `etasim calibrate` while it fits); empty = the profiles' own values.
+  int walkers = 10;               ///< per condition
+  std::vector<std::string> only;  ///< experiment ids to run (ExperimentIds()); empty = all
+  /// Free parameter values laid over the profiles (`--calibration FILE`,
+  /// sim/study/calibrate_file.h; `etasim calibrate` while it fits); empty = the profiles' own
+  /// values.
   ProfileValues calibration;
   void Validate() const;  ///< InputError naming the bad value
   static std::vector<std::string> ExperimentIds();
@@ -42,7 +41,7 @@ nlohmann::json RunReplicationArm(const std::string& id, const TrialReplicationOp
 /// derived figures the seed reports (avoidance rate, time in m:ss, paired differences) and the
 /// seed's own numbers; "arms" every arm's summary by id; "figures" each figure set's paper
 /// figures against the predictions (FiguresJson). `text` receives the tables as printed.
-nlohmann::json ReplicateTrials(const TrialReplicationOptions& options, const ProgressCallback& progress,
-                               std::string* text);
+nlohmann::json ReplicateTrials(const TrialReplicationOptions& options,
+                               const ProgressCallback& progress, std::string* text);
 
 }  // namespace etasim

@@ -33,14 +33,16 @@ struct Fixture {
 void BM_RawCast(benchmark::State& state) {
   auto& f = Fixture::Get();
   std::vector<float> depth;
-  for (auto _ : state) RunRawCast(f.caster, f.sensor.rays(), f.X_WC, f.sensor.geometry_options().projector_C, depth);
+  for (auto _ : state)
+    RunRawCast(f.caster, f.sensor.rays(), f.X_WC, f.sensor.geometry_options().projector_C, depth);
 }
 BENCHMARK(BM_RawCast)->Unit(benchmark::kMillisecond);
 
 void BM_GeometryPass(benchmark::State& state) {
   auto& f = Fixture::Get();
   GeometryPassOptions o = f.sensor.geometry_options();
-  o.shadows = state.range(0) ? GeometryPassOptions::Shadows::kRays : GeometryPassOptions::Shadows::kEpipolar;
+  o.shadows = state.range(0) ? GeometryPassOptions::Shadows::kRays
+                             : GeometryPassOptions::Shadows::kEpipolar;
   GeometryBuffer g;
   for (auto _ : state) RunGeometryPass(f.caster, f.sensor.rays(), f.X_WC, o, g);
 }
@@ -50,7 +52,9 @@ void BM_DepthModel(benchmark::State& state) {
   auto& f = Fixture::Get();
   const CounterRng rng = f.sensor.StreamFor(0, "kinect_v1/depth");
   cv::Mat depth;
-  for (auto _ : state) ApplyKinectDepthModel(f.g, f.scene->materials, std::get<KinectOptions>(f.rig.sensor), rng, depth);
+  for (auto _ : state)
+    ApplyKinectDepthModel(f.g, f.scene->materials, std::get<KinectOptions>(f.rig.sensor), rng,
+                          depth);
 }
 BENCHMARK(BM_DepthModel)->Unit(benchmark::kMillisecond);
 

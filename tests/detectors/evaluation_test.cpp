@@ -30,7 +30,8 @@ struct World {
   Scene scene;
   std::vector<Prim> prims;
   InstanceId Add(const Vector3d& lo, const Vector3d& hi, SemanticClass cls) {
-    const InstanceId id = scene.AddInstance(cls, std::string(ClassName(cls)) + "_" + std::to_string(prims.size()));
+    const InstanceId id =
+        scene.AddInstance(cls, std::string(ClassName(cls)) + "_" + std::to_string(prims.size()));
     prims.push_back({lo, hi, id, cls});
     return id;
   }
@@ -39,7 +40,9 @@ struct World {
     return Add({-5, -2, z - 0.1}, {5, y_end, z}, SemanticClass::kFloor);
   }
   /// A wall across the way, its face at y.
-  InstanceId Wall(double y, double z = 0) { return Add({-5, y, z - 0.1}, {5, y + 0.2, z + 3}, SemanticClass::kWall); }
+  InstanceId Wall(double y, double z = 0) {
+    return Add({-5, y, z - 0.1}, {5, y + 0.2, z + 3}, SemanticClass::kWall);
+  }
 };
 
 const PinholeIntrinsics kK{};
@@ -90,8 +93,9 @@ GroundTruth Cast(const World& world, const Eigen::Isometry3d& X_WC,
       gt.depth.at<float>(v, u) = hit ? float(best) : float(kNaN);
       gt.instance.at<uint16_t>(v, u) = hit ? hit->id : 0;
       gt.cls.at<uint8_t>(v, u) = hit ? static_cast<uint8_t>(hit->cls) : 0;
-      gt.normal.at<cv::Vec3f>(v, u) = hit ? cv::Vec3f(float(n_C.x()), float(n_C.y()), float(n_C.z()))
-                                          : cv::Vec3f(float(kNaN), float(kNaN), float(kNaN));
+      gt.normal.at<cv::Vec3f>(v, u) =
+          hit ? cv::Vec3f(float(n_C.x()), float(n_C.y()), float(n_C.z()))
+              : cv::Vec3f(float(kNaN), float(kNaN), float(kNaN));
     }
   return gt;
 }
@@ -146,7 +150,8 @@ struct BoxWorld {
   }
 };
 
-EvaluationSummary SummaryOf(const std::vector<FrameEvaluation>& frames, EvaluationOptions options = {}) {
+EvaluationSummary SummaryOf(const std::vector<FrameEvaluation>& frames,
+                            EvaluationOptions options = {}) {
   EvaluationAccumulator acc(options);
   for (const FrameEvaluation& f : frames) acc.Add(f);
   return acc.Summary();
@@ -188,7 +193,9 @@ TEST(Evaluation, DetectionShiftedByHalfItsWidthIsAnObjectMissButAPartialPixelHit
   Detections d = Perfect(gt, bw.box, 1.82);
   const int dx = d.obstacles[0].rect.width / 2;
   cv::Mat shifted(gt.instance.size(), CV_8U, cv::Scalar(0));
-  d.obstacles[0].mask(cv::Rect(0, 0, kK.width - dx, kK.height)).copyTo(shifted(cv::Rect(dx, 0, kK.width - dx, kK.height)));
+  d.obstacles[0]
+      .mask(cv::Rect(0, 0, kK.width - dx, kK.height))
+      .copyTo(shifted(cv::Rect(dx, 0, kK.width - dx, kK.height)));
   d.obstacles[0].mask = shifted;
   d.obstacles[0].rect.x += dx;
   d.labels.setTo(kLabelGround);
@@ -281,7 +288,8 @@ TEST(Evaluation, ObstaclesBeyondMaxRangeAreNotGroundTruth) {
 
 TEST(Evaluation, SmallVisiblePartsAreNotObjectsButTheirPixelsCount) {
   World w = Room(3.5);
-  const InstanceId sign = w.Add({-0.03, 3.0, 0.40}, {0.03, 3.05, 0.46}, SemanticClass::kSign);  // ~6 cm square
+  const InstanceId sign =
+      w.Add({-0.03, 3.0, 0.40}, {0.03, 3.05, 0.46}, SemanticClass::kSign);  // ~6 cm square
   const GroundTruth gt = Cast(w, Camera());
   const int px = cv::countNonZero(MaskOf(gt, sign));
   ASSERT_GT(px, 50);
@@ -307,14 +315,15 @@ World Stairs(bool up, double z0) {
   }
   if (!up) {
     w.Add({-1, 1.5, z0 - 0.04}, {1, 1.525, z0}, SemanticClass::kStairs);  // top nosing at the edge
-    w.Add({-5, 3.0, z0 - 3}, {5, 10, z0 - 0.85}, SemanticClass::kFloor);   // landing below
+    w.Add({-5, 3.0, z0 - 3}, {5, 10, z0 - 0.85}, SemanticClass::kFloor);  // landing below
   }
   return w;
 }
 
 TEST(Evaluation, ConfusionMatrixPutsHandMadeFramesInTheirCells) {
   std::vector<FrameEvaluation> frames;
-  auto add = [&](const World& w, const Detections& d, double floor_z, Situation truth, Situation predicted) {
+  auto add = [&](const World& w, const Detections& d, double floor_z, Situation truth,
+                 Situation predicted) {
     Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
     X_WB.translation().z() = floor_z;
     const GroundTruth gt = Cast(w, X_WB * Camera(), X_WB);
@@ -397,15 +406,16 @@ TEST(Evaluation, DistanceErrorOfAWarnedObstacleAtAKnownPlace) {
 
   // A wall 1.30 m ahead reported blocked at 1.28 (seed 004 Table I: 128 cm).
   const World wall = Room(1.3);
-  frames.push_back(Evaluate(Warn(Warning::Class::kBlocked, 1.28), Cast(wall, Camera()), wall.scene, kK));
+  frames.push_back(
+      Evaluate(Warn(Warning::Class::kBlocked, 1.28), Cast(wall, Camera()), wall.scene, kK));
   ASSERT_TRUE(frames[1].distance.has_value());
   EXPECT_NEAR(frames[1].distance->error, -0.02, 1e-4);
 
   // Stairs down 1.5 m ahead reported at 1.70: 0.20 off. (Pitched down 20 deg: at 10 deg the
   // image starts 1.57 m ahead and the nearest stairs pixel in it is a tread 2.38 m ahead.)
   const World down = Stairs(false, 0.0);
-  frames.push_back(
-      Evaluate(Warn(Warning::Class::kStairsDown, 1.70), Cast(down, Camera(1.0, -0.35)), down.scene, kK));
+  frames.push_back(Evaluate(Warn(Warning::Class::kStairsDown, 1.70), Cast(down, Camera(1.0, -0.35)),
+                            down.scene, kK));
   ASSERT_TRUE(frames[2].distance.has_value());
   EXPECT_NEAR(frames[2].distance->truth, 1.5, 0.01);
   EXPECT_NEAR(frames[2].distance->error, 0.20, 0.01);
@@ -548,8 +558,8 @@ TEST(Evaluation, PerfectDetectorOnARenderedKinectFrame) {
       const float z = f.observed.depth.at<float>(v, u);
       if (!std::isfinite(z)) continue;
       const Eigen::Vector3d p = f.truth.X_WC * K.Unproject(u, v, z);
-      const bool in = p.x() > lo.x() - m && p.x() < hi.x() + m && p.y() > lo.y() - m && p.y() < hi.y() + m &&
-                      p.z() > lo.z() + m && p.z() < hi.z() + m;
+      const bool in = p.x() > lo.x() - m && p.x() < hi.x() + m && p.y() > lo.y() - m &&
+                      p.y() < hi.y() + m && p.z() > lo.z() + m && p.z() < hi.z() + m;
       d.labels.at<uint8_t>(v, u) = in ? kLabelObstacle : kLabelGround;
       if (!in) continue;
       o.mask.at<uint8_t>(v, u) = 255;
@@ -557,7 +567,8 @@ TEST(Evaluation, PerfectDetectorOnARenderedKinectFrame) {
     }
   o.rect = cv::boundingRect(o.mask);
   d.obstacles.push_back(o);
-  d.warning = {Warning::Class::kStationary, Warning::Direction::kFront, Warning::Level::kMedium, o.distance};
+  d.warning = {Warning::Class::kStationary, Warning::Direction::kFront, Warning::Level::kMedium,
+               o.distance};
 
   const FrameEvaluation fe = Evaluate(d, f.truth, *scene, K);
   const EvaluationSummary s = SummaryOf({fe});
@@ -574,7 +585,6 @@ TEST(Evaluation, PerfectDetectorOnARenderedKinectFrame) {
   EXPECT_EQ(fe.truth, Situation::kObstacle);
   EXPECT_EQ(fe.predicted, Situation::kObstacle);
 }
-
 
 // False alarms (EvaluationSummary::false_alarm_rate): warnings of something ahead in frames
 // whose truth is barrier free. A free corridor (floor, side walls, a far end wall beyond
@@ -596,7 +606,8 @@ std::vector<GroundTruth> FreeCorridorFrames() {
 
 TEST(Evaluation, FalseAlarmRateIsZeroForADetectorThatNeverWarns) {
   std::vector<FrameEvaluation> frames;
-  for (const GroundTruth& gt : FreeCorridorFrames()) frames.push_back(Evaluate(Detections{}, gt, Scene{}, kK));
+  for (const GroundTruth& gt : FreeCorridorFrames())
+    frames.push_back(Evaluate(Detections{}, gt, Scene{}, kK));
   const EvaluationSummary s = SummaryOf(frames);
   EXPECT_EQ(s.free_frames, 5);
   EXPECT_EQ(s.false_alarms, 0);
@@ -609,7 +620,8 @@ TEST(Evaluation, FalseAlarmRateIsOneForADetectorThatAlwaysWarnsOnAFreeCorridor) 
   const C kinds[] = {C::kStationary, C::kMoving, C::kBlocked, C::kStairsDown, C::kDrop};
   std::vector<FrameEvaluation> frames;
   int k = 0;
-  for (const GroundTruth& gt : FreeCorridorFrames()) frames.push_back(Evaluate(Warn(kinds[k++], 1.5), gt, Scene{}, kK));
+  for (const GroundTruth& gt : FreeCorridorFrames())
+    frames.push_back(Evaluate(Warn(kinds[k++], 1.5), gt, Scene{}, kK));
   const EvaluationSummary s = SummaryOf(frames);
   EXPECT_EQ(s.free_frames, 5);
   EXPECT_EQ(s.false_alarms, 5);

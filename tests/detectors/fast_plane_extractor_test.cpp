@@ -1,5 +1,7 @@
 // FastPlaneExtractor (etasim's cell-based plane path) against analytic truth, against the PCL
 // reference path on rendered Kinect frames, and against the PCL path's speed.
+#include "detectors/fast_plane_extractor.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -14,7 +16,6 @@
 #include <string>
 #include <vector>
 
-#include "detectors/fast_plane_extractor.h"
 #include "detectors/organized_cloud.h"
 #include "scenes/scenario_loader.h"
 #include "sim/engine/device_rig.h"
@@ -25,7 +26,9 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-double Sigma(double z) { return 0.0012 + 0.0019 * (z - 0.4) * (z - 0.4); }
+double Sigma(double z) {
+  return 0.0012 + 0.0019 * (z - 0.4) * (z - 0.4);
+}
 
 // ---------------------------------------------------------------------------------------------
 // Analytic scenes in a level body frame B (x right, y down, z forward, camera at the origin).
@@ -42,7 +45,8 @@ struct SyntheticScene {
   int planes = 0;
   int AddPlane(const Eigen::Vector3d& n, double d) {
     const double inf = std::numeric_limits<double>::infinity();
-    faces.push_back({n, d, Eigen::Vector3d::Constant(-inf), Eigen::Vector3d::Constant(inf), planes});
+    faces.push_back(
+        {n, d, Eigen::Vector3d::Constant(-inf), Eigen::Vector3d::Constant(inf), planes});
     return planes++;
   }
   /// Axis-aligned box: six faces, each its own truth plane.
@@ -82,8 +86,8 @@ SyntheticScene FloorAndPillar() {
 }
 
 struct Truth {
-  cv::Mat depth;   ///< CV_32F, NaN = none
-  cv::Mat plane;   ///< CV_32S truth plane id, -1 = none
+  cv::Mat depth;                        ///< CV_32F, NaN = none
+  cv::Mat plane;                        ///< CV_32S truth plane id, -1 = none
   std::vector<Eigen::Vector4f> planes;  ///< truth planes in the camera frame, oriented
   std::vector<int> visible;             ///< pixels of each truth plane
   PinholeIntrinsics K;
@@ -91,11 +95,14 @@ struct Truth {
 
 /// Ray-casts the scene from a camera pitched down by `pitch_deg`; depth beyond `max_range`
 /// (m, along the optical axis) is NaN, as a Kinect reports nothing there.
-Truth Render(const SyntheticScene& scene, double pitch_deg, double max_range = 5.0, int downsample = 2) {
+Truth Render(const SyntheticScene& scene, double pitch_deg, double max_range = 5.0,
+             int downsample = 2) {
   Truth t;
   t.K = PinholeIntrinsics{}.Downsampled(downsample);
-  const Eigen::Matrix3d R_BC = Eigen::AngleAxisd(-pitch_deg * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  t.depth = cv::Mat(t.K.height, t.K.width, CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
+  const Eigen::Matrix3d R_BC =
+      Eigen::AngleAxisd(-pitch_deg * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  t.depth =
+      cv::Mat(t.K.height, t.K.width, CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
   t.plane = cv::Mat(t.K.height, t.K.width, CV_32S, cv::Scalar(-1));
   t.visible.assign(size_t(scene.planes), 0);
   for (int p = 0; p < scene.planes; ++p) {
@@ -117,7 +124,8 @@ Truth Render(const SyntheticScene& scene, double pitch_deg, double max_range = 5
         const double s = -f.d / den;
         if (!(s > 0 && s < best)) continue;
         const Eigen::Vector3d x = s * r;
-        if ((x.array() < f.lo.array() - 1e-9).any() || (x.array() > f.hi.array() + 1e-9).any()) continue;
+        if ((x.array() < f.lo.array() - 1e-9).any() || (x.array() > f.hi.array() + 1e-9).any())
+          continue;
         best = s, plane = f.plane;
       }
       if (plane < 0 || best > max_range) continue;
@@ -146,18 +154,21 @@ cv::Mat AddNoise(const Truth& t, double holes, uint32_t seed) {
 }
 
 double AngleDeg(const Eigen::Vector4f& a, const Eigen::Vector4f& b) {
-  const double c = std::clamp(double(a.head<3>().normalized().dot(b.head<3>().normalized())), -1.0, 1.0);
+  const double c =
+      std::clamp(double(a.head<3>().normalized().dot(b.head<3>().normalized())), -1.0, 1.0);
   return std::acos(c) / kDeg;
 }
 
 struct Check {
   double angle_deg, offset_m;  ///< tolerances
   double min_coverage, max_wrong;
-  int large = 1500;  ///< truth planes with at least this many visible pixels must be found (320x240)
+  int large =
+      1500;  ///< truth planes with at least this many visible pixels must be found (320x240)
 };
 
 /// Matches found planes to truth planes and checks coverage and mislabelled pixels.
-void ExpectPlanesMatchTruth(const Truth& t, const PlaneExtraction& e, const Check& c, const std::string& what) {
+void ExpectPlanesMatchTruth(const Truth& t, const PlaneExtraction& e, const Check& c,
+                            const std::string& what) {
   SCOPED_TRACE(what);
   ASSERT_EQ(e.labels.type(), CV_32S);
   ASSERT_EQ(e.labels.size(), t.plane.size());
@@ -177,13 +188,15 @@ void ExpectPlanesMatchTruth(const Truth& t, const PlaneExtraction& e, const Chec
     for (size_t p = 0; p < t.planes.size(); ++p) {
       const double a = AngleDeg(e.planes[k].coefficients, t.planes[p]);
       const double o = std::fabs(e.planes[k].coefficients[3] - t.planes[p][3]);
-      if (a <= c.angle_deg && o <= c.offset_m && (truth_of[k] < 0 || hits[k][p] > hits[k][size_t(truth_of[k])]))
+      if (a <= c.angle_deg && o <= c.offset_m &&
+          (truth_of[k] < 0 || hits[k][p] > hits[k][size_t(truth_of[k])]))
         truth_of[k] = int(p);
       if (a + 100 * o < best_angle + 100 * best_offset) best_angle = a, best_offset = o;
     }
-    EXPECT_GE(truth_of[k], 0) << "found plane " << k << " (" << e.planes[k].coefficients.transpose() << ", "
-                              << e.planes[k].inliers << " inliers) matches no truth plane; nearest is "
-                              << best_angle << " deg / " << best_offset << " m off";
+    EXPECT_GE(truth_of[k], 0) << "found plane " << k << " (" << e.planes[k].coefficients.transpose()
+                              << ", " << e.planes[k].inliers
+                              << " inliers) matches no truth plane; nearest is " << best_angle
+                              << " deg / " << best_offset << " m off";
   }
   int wrong = 0;
   const int total = t.plane.rows * t.plane.cols;
@@ -191,7 +204,8 @@ void ExpectPlanesMatchTruth(const Truth& t, const PlaneExtraction& e, const Chec
     const int l = e.labels.ptr<int>()[i];
     if (l >= 0 && t.plane.ptr<int>()[i] != truth_of[size_t(l)]) ++wrong;
   }
-  EXPECT_LT(wrong, c.max_wrong * total) << wrong << " of " << total << " pixels labelled to the wrong plane";
+  EXPECT_LT(wrong, c.max_wrong * total)
+      << wrong << " of " << total << " pixels labelled to the wrong plane";
   int large = 0, found_large = 0;
   for (size_t p = 0; p < t.planes.size(); ++p) {
     if (t.visible[p] < c.large) continue;
@@ -199,13 +213,14 @@ void ExpectPlanesMatchTruth(const Truth& t, const PlaneExtraction& e, const Chec
     int matches = 0, covered = 0;
     for (size_t k = 0; k < e.planes.size(); ++k)
       if (truth_of[k] == int(p)) ++matches, covered += hits[k][p];
-    EXPECT_EQ(matches, 1) << "truth plane " << p << " (" << t.planes[p].transpose() << ", " << t.visible[p]
-                          << " px) found " << matches << " times";
+    EXPECT_EQ(matches, 1) << "truth plane " << p << " (" << t.planes[p].transpose() << ", "
+                          << t.visible[p] << " px) found " << matches << " times";
     found_large += matches == 1;
     const double coverage = double(covered) / t.visible[p];
-    EXPECT_GE(coverage, c.min_coverage) << "truth plane " << p << ": labels cover " << covered << " of "
-                                        << t.visible[p] << " visible pixels";
-    std::printf("[ %s ] truth plane %zu: %d px visible, coverage %.4f\n", what.c_str(), p, t.visible[p], coverage);
+    EXPECT_GE(coverage, c.min_coverage) << "truth plane " << p << ": labels cover " << covered
+                                        << " of " << t.visible[p] << " visible pixels";
+    std::printf("[ %s ] truth plane %zu: %d px visible, coverage %.4f\n", what.c_str(), p,
+                t.visible[p], coverage);
   }
   EXPECT_EQ(found_large, large) << "large planes found";
   EXPECT_GT(large, 0);
@@ -222,7 +237,9 @@ struct Case {
   int planes;  ///< expected large truth planes
 };
 
-const Case kCases[] = {{"floor", Floor, 1}, {"floor+wall", FloorAndWall, 2}, {"floor+box", FloorAndBox, 3},
+const Case kCases[] = {{"floor", Floor, 1},
+                       {"floor+wall", FloorAndWall, 2},
+                       {"floor+box", FloorAndBox, 3},
                        {"floor+pillar", FloorAndPillar, 2}};
 
 TEST(FastPlaneExtractor, CleanSyntheticPlanesExactAndPixelAccurate) {
@@ -244,7 +261,8 @@ TEST(FastPlaneExtractor, FloorCutByAPillarIsOnePlane) {
       if (t.plane.at<int>(v, u) == 0) (u < t.K.width / 2 ? left : right)++;
   ASSERT_GT(left, 3000);
   ASSERT_GT(right, 3000);
-  for (int v = 0; v < t.plane.rows; ++v) ASSERT_NE(t.plane.at<int>(v, int(t.K.cx)), 0) << "row " << v;
+  for (int v = 0; v < t.plane.rows; ++v)
+    ASSERT_NE(t.plane.at<int>(v, int(t.K.cx)), 0) << "row " << v;
   const PlaneExtraction e = RunFast(t.depth, t.K);
   int floors = 0;
   for (const auto& p : e.planes) floors += AngleDeg(p.coefficients, t.planes[0]) < 1.0;
@@ -276,8 +294,9 @@ TEST(FastPlaneExtractor, FullResolutionWithLargerCells) {
   ExpectPlanesMatchTruth(t, e, {1.0, 0.01, 0.95, 0.01, 4 * 1500}, "floor+box 640x480");
   const auto t0 = std::chrono::steady_clock::now();
   (void)fast.Extract(*cloud);
-  std::printf("  640x480, cells of 20 px: %.3f ms\n",
-              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  std::printf(
+      "  640x480, cells of 20 px: %.3f ms\n",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
 }
 
 TEST(FastPlaneExtractor, FillsTheResultContract) {
@@ -300,7 +319,8 @@ TEST(FastPlaneExtractor, FillsTheResultContract) {
     EXPECT_GE(p.inliers, PlaneExtractionOptions{}.min_inliers);
     EXPECT_NEAR(p.coefficients.head<3>().norm(), 1.0, 1e-5);
     EXPECT_GT(p.coefficients[3], 0) << "oriented towards the origin";
-    EXPECT_NEAR(p.coefficients.head<3>().dot(p.centroid) + p.coefficients[3], 0.0, 1e-3) << "centroid on the plane";
+    EXPECT_NEAR(p.coefficients.head<3>().dot(p.centroid) + p.coefficients[3], 0.0, 1e-3)
+        << "centroid on the plane";
   }
   std::vector<std::string> stages;
   for (const auto& [name, ms] : e.timings_ms) {
@@ -356,7 +376,8 @@ class FastPlaneOnRenderedFrames : public ::testing::Test {
     uint64_t index = 0;
     for (double t : kTimes) {
       caster.SetTime(t);
-      const Frame f = KinectV1(std::get<KinectOptions>(rig.sensor), 7).Capture(caster, body.Camera(rig.mount, t), body.X_WB(t), t, index++);
+      const Frame f = KinectV1(std::get<KinectOptions>(rig.sensor), 7)
+                          .Capture(caster, body.Camera(rig.mount, t), body.X_WB(t), t, index++);
       cv::Mat depth = DownsampleDepth(f.observed.depth, 2);
       FillIsolatedHoles(depth);
       clouds_.push_back(ToOrganizedCloud(depth, f.observed.intrinsics.Downsampled(2)));
@@ -368,7 +389,7 @@ class FastPlaneOnRenderedFrames : public ::testing::Test {
 };
 
 struct Counterpart {
-  bool found = false;           ///< some plane within 2 degrees and 2 cm
+  bool found = false;                      ///< some plane within 2 degrees and 2 cm
   double angle_deg = 1e9, offset_m = 1e9;  ///< of the closest such plane, else of the nearest
 };
 
@@ -379,7 +400,8 @@ Counterpart FindCounterpart(const PlaneRegion& p, const std::vector<PlaneRegion>
     const double d = std::fabs(p.coefficients[3] - o.coefficients[3]);
     const bool ok = a <= 2.0 && d <= 0.02;
     // Prefer planes within the tolerance, then the closest in the combined sense (1 deg ~ 1 cm).
-    if ((ok && !best.found) || (ok == best.found && a + 100 * d < best.angle_deg + 100 * best.offset_m))
+    if ((ok && !best.found) ||
+        (ok == best.found && a + 100 * d < best.angle_deg + 100 * best.offset_m))
       best = {ok, a, d};
   }
   return best;
@@ -388,9 +410,10 @@ Counterpart FindCounterpart(const PlaneRegion& p, const std::vector<PlaneRegion>
 void PrintPlanes(const char* who, const PlaneExtraction& e) {
   for (size_t k = 0; k < e.planes.size(); ++k) {
     const auto& p = e.planes[k];
-    std::printf("    %s %2zu: n = (%+.4f %+.4f %+.4f) d = %.4f inliers %5d centroid (%+.2f %+.2f %+.2f)\n", who, k,
-                p.coefficients[0], p.coefficients[1], p.coefficients[2], p.coefficients[3], p.inliers, p.centroid.x(),
-                p.centroid.y(), p.centroid.z());
+    std::printf(
+        "    %s %2zu: n = (%+.4f %+.4f %+.4f) d = %.4f inliers %5d centroid (%+.2f %+.2f %+.2f)\n",
+        who, k, p.coefficients[0], p.coefficients[1], p.coefficients[2], p.coefficients[3],
+        p.inliers, p.centroid.x(), p.centroid.y(), p.centroid.z());
   }
 }
 
@@ -404,7 +427,8 @@ TEST_F(FastPlaneOnRenderedFrames, LargePlanesAgreeWithPclPath) {
     SCOPED_TRACE("frame at t = " + std::to_string(kTimes[f]));
     const PlaneExtraction ref = pcl_path.Extract(*clouds_[f]);
     const PlaneExtraction fast = fast_path.Extract(*clouds_[f]);
-    std::printf("  t = %.1f s: PCL %zu planes, fast %zu planes\n", kTimes[f], ref.planes.size(), fast.planes.size());
+    std::printf("  t = %.1f s: PCL %zu planes, fast %zu planes\n", kTimes[f], ref.planes.size(),
+                fast.planes.size());
     PrintPlanes("pcl ", ref);
     PrintPlanes("fast", fast);
     int large_ref = 0;
@@ -417,14 +441,14 @@ TEST_F(FastPlaneOnRenderedFrames, LargePlanesAgreeWithPclPath) {
         ++compared;
         max_angle = std::max(max_angle, n.angle_deg), max_offset = std::max(max_offset, n.offset_m);
         EXPECT_TRUE(n.found) << who << " plane (" << p.coefficients.transpose() << ", " << p.inliers
-                             << " inliers) has no counterpart within 2 deg / 2 cm; nearest is " << n.angle_deg
-                             << " deg / " << n.offset_m << " m off";
+                             << " inliers) has no counterpart within 2 deg / 2 cm; nearest is "
+                             << n.angle_deg << " deg / " << n.offset_m << " m off";
       }
     }
     EXPECT_GT(large_ref, 0) << "the PCL reference finds no large plane (the floor) on this frame";
   }
-  std::printf("  agreement over %d large planes: max angle %.3f deg, max offset %.4f m\n", compared, max_angle,
-              max_offset);
+  std::printf("  agreement over %d large planes: max angle %.3f deg, max offset %.4f m\n", compared,
+              max_angle, max_offset);
 }
 
 double Median(std::vector<double> v) {
@@ -438,7 +462,8 @@ double MedianMs(F&& run, int reps) {
   for (int i = 0; i < reps; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     run();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   return Median(ms);
 }
@@ -454,16 +479,18 @@ TEST_F(FastPlaneOnRenderedFrames, FastPathIsAtLeastThreeTimesFasterThanPcl) {
     (void)pcl_path.Extract(cloud);
     pcl_ms.push_back(MedianMs([&] { sink += pcl_path.Extract(cloud).planes.size(); }, 5));
     fast_ms.push_back(MedianMs([&] { sink += fast_path.Extract(cloud).planes.size(); }, 11));
-    std::printf("  t = %4.1f s (%ux%u): PCL %.2f ms, fast %.3f ms (%.1fx)\n", kTimes[f], cloud.width, cloud.height,
-                pcl_ms.back(), fast_ms.back(), pcl_ms.back() / fast_ms.back());
+    std::printf("  t = %4.1f s (%ux%u): PCL %.2f ms, fast %.3f ms (%.1fx)\n", kTimes[f],
+                cloud.width, cloud.height, pcl_ms.back(), fast_ms.back(),
+                pcl_ms.back() / fast_ms.back());
     const PlaneExtraction e = fast_path.Extract(cloud);
     std::printf("      fast stages:");
     for (const auto& [name, ms] : e.timings_ms) std::printf(" %s %.3f ms", name.c_str(), ms);
     std::printf("\n");
   }
   const double p = Median(pcl_ms), q = Median(fast_ms);
-  std::printf("  median over frames: PCL %.2f ms, fast %.3f ms, %.1fx faster (%zu); 2 ms target %s\n", p, q, p / q,
-              sink, q <= 2.0 ? "met" : "NOT met");
+  std::printf(
+      "  median over frames: PCL %.2f ms, fast %.3f ms, %.1fx faster (%zu); 2 ms target %s\n", p, q,
+      p / q, sink, q <= 2.0 ? "met" : "NOT met");
   EXPECT_GE(p / q, 3.0);
 }
 

@@ -18,7 +18,8 @@ namespace {
 
 std::vector<std::string> BuiltInScenes() {
   std::vector<std::string> out = {"default"};
-  for (const char* dir : {"scenarios/seed000_dataset1", "scenarios/seed000_dataset2", "scenarios/seed004_table1"})
+  for (const char* dir :
+       {"scenarios/seed000_dataset1", "scenarios/seed000_dataset2", "scenarios/seed004_table1"})
     for (const auto& e : std::filesystem::directory_iterator(AssetPath(dir)))
       if (e.path().extension() == ".yaml") out.push_back(e.path().string());
   std::sort(out.begin(), out.end());
@@ -64,9 +65,10 @@ TEST_P(PlanePaths, FastAndPclFindTheSameGroundWallsAndWarnings) {
     SCOPED_TRACE("frame " + std::to_string(k));
     const SourceFrame f = src->Get(k);
     const Detections a = fast.Detect(f.observed), b = pcl.Detect(f.observed);
-    EXPECT_TRUE(a.warning == b.warning) << "fast " << ToString(a.warning.cls) << " " << ToString(a.warning.direction) << " "
-                                        << a.warning.distance << ", pcl " << ToString(b.warning.cls) << " "
-                                        << ToString(b.warning.direction) << " " << b.warning.distance;
+    EXPECT_TRUE(a.warning == b.warning)
+        << "fast " << ToString(a.warning.cls) << " " << ToString(a.warning.direction) << " "
+        << a.warning.distance << ", pcl " << ToString(b.warning.cls) << " "
+        << ToString(b.warning.direction) << " " << b.warning.distance;
     if (a.warning.cls != Warning::Class::kNone && a.warning == b.warning) {
       EXPECT_NEAR(a.warning.distance, b.warning.distance, 0.05);
     }
@@ -77,26 +79,30 @@ TEST_P(PlanePaths, FastAndPclFindTheSameGroundWallsAndWarnings) {
       for (const auto& p : x->planes) {
         // Planes of at least 2 500 points (seed 000's ground minimum at this resolution); below
         // that, narrow strips of edge-mixed pixels can pass as planes on one path only.
-        if (p.kind != DetectedPlane::Kind::kGround && p.kind != DetectedPlane::Kind::kWall) continue;
+        if (p.kind != DetectedPlane::Kind::kGround && p.kind != DetectedPlane::Kind::kWall)
+          continue;
         if (p.inliers < 2500) continue;
         bool twin = false;
         for (const auto& q : y->planes)
           if (p.normal_G.dot(q.normal_G) > std::cos(max_angle) &&
               std::abs(p.coefficients_C[3] - q.coefficients_C[3]) < 0.02)
             twin = true;
-        EXPECT_TRUE(twin) << "a " << (p.kind == DetectedPlane::Kind::kGround ? "ground" : "wall") << " plane with "
-                          << p.inliers << " points, height " << p.height << ", has no twin";
+        EXPECT_TRUE(twin) << "a " << (p.kind == DetectedPlane::Kind::kGround ? "ground" : "wall")
+                          << " plane with " << p.inliers << " points, height " << p.height
+                          << ", has no twin";
       }
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(BuiltInScenes, PlanePaths, ::testing::ValuesIn(BuiltInScenes()), [](const auto& info) {
-  std::string n = std::filesystem::path(info.param).stem().string();
-  if (info.param != "default") n = std::filesystem::path(info.param).parent_path().filename().string() + "_" + n;
-  for (char& c : n)
-    if (!isalnum(static_cast<unsigned char>(c))) c = '_';
-  return n;
-});
+INSTANTIATE_TEST_SUITE_P(
+    BuiltInScenes, PlanePaths, ::testing::ValuesIn(BuiltInScenes()), [](const auto& info) {
+      std::string n = std::filesystem::path(info.param).stem().string();
+      if (info.param != "default")
+        n = std::filesystem::path(info.param).parent_path().filename().string() + "_" + n;
+      for (char& c : n)
+        if (!isalnum(static_cast<unsigned char>(c))) c = '_';
+      return n;
+    });
 
 }  // namespace
 }  // namespace etasim

@@ -4,11 +4,11 @@
 #include <numbers>
 
 #include "detectors/evaluation.h"
+#include "detectors/plane_segmentation.h"
 #include "scenes/input_error.h"
 #include "scenes/scenario_loader.h"
 #include "scenes/yaml_reader.h"
 #include "sim/engine/frame_source.h"
-#include "detectors/plane_segmentation.h"
 #include "test_support.h"
 
 namespace etasim {
@@ -143,16 +143,21 @@ TEST(DetectorFactory, ReadingAndValidationShareOneRange) {
   o.ground_angle = 59 * std::numbers::pi / 180;
   EXPECT_NO_THROW(o.Validate());
   // Written back as the user writes it: degrees under the _deg key.
-  EXPECT_NEAR(PlaneSegmentationOptions::Table().Write(o)["ground_angle_deg"].get<double>(), 59.0, 1e-9);
-  EXPECT_TRUE(Contains(PlaneSegmentationOptions::Table().Markdown(), "| `ground_angle_deg` | 9.99811 | deg | allowed > 0 and <= 60 |"));
+  EXPECT_NEAR(PlaneSegmentationOptions::Table().Write(o)["ground_angle_deg"].get<double>(), 59.0,
+              1e-9);
+  EXPECT_TRUE(Contains(PlaneSegmentationOptions::Table().Markdown(),
+                       "| `ground_angle_deg` | 9.99811 | deg | allowed > 0 and <= 60 |"));
 }
 
 TEST(DetectorFactory, ADetectorIsRefusedOnASensorWithoutItsChannels) {
   DeviceMounting stereo_only{1.0, SensorChannels{.stereo = true}, "stereo_camera"};
-  EXPECT_TRUE(Contains(InputErrorOf([&] { MakeDetector("plane_segmentation", nullptr, stereo_only, "s.yaml", 7); }),
-                       "s.yaml:7: detector: 'plane_segmentation' needs depth but the sensor 'stereo_camera' delivers "
-                       "stereo pair"));
-  for (const auto& e : DetectorRegistry()) EXPECT_NE(MakeDetector(e.name, nullptr, {}), nullptr) << e.name;
+  EXPECT_TRUE(Contains(
+      InputErrorOf([&] { MakeDetector("plane_segmentation", nullptr, stereo_only, "s.yaml", 7); }),
+      "s.yaml:7: detector: 'plane_segmentation' needs depth but the sensor 'stereo_camera' "
+      "delivers "
+      "stereo pair"));
+  for (const auto& e : DetectorRegistry())
+    EXPECT_NE(MakeDetector(e.name, nullptr, {}), nullptr) << e.name;
 }
 
 }  // namespace

@@ -81,7 +81,8 @@ TEST(Fusion, NearestWinsAndAFallOutranksATie) {
   d.drop = DetectedDrop{1.62, 0.5};
   EXPECT_EQ(FuseWarning(d, {}).cls, Warning::Class::kDrop) << "within 5 cm: the fall wins";
   d.drop = DetectedDrop{5.0, 0.5};
-  EXPECT_EQ(FuseWarning(d, {}).cls, Warning::Class::kStationary) << "beyond far_max nothing is said";
+  EXPECT_EQ(FuseWarning(d, {}).cls, Warning::Class::kStationary)
+      << "beyond far_max nothing is said";
   EXPECT_EQ(FuseWarning(Detections{}, {}).cls, Warning::Class::kNone);
 }
 

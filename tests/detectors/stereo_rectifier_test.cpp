@@ -101,7 +101,8 @@ TEST(StereoRectifier, CheckerboardRigIsTheCamerasTrueGeometry) {
   const SyntheticStereoRig rig = CheckerboardRigOf(o);
   const StereoCamera camera(o, 1);
   const Eigen::Isometry3d X_LR = camera.RightPose(Eigen::Isometry3d::Identity());
-  for (const Eigen::Vector3d& p_L : {Eigen::Vector3d(0.3, -0.2, 1.5), Eigen::Vector3d(-1, 0.5, 4)}) {
+  for (const Eigen::Vector3d& p_L :
+       {Eigen::Vector3d(0.3, -0.2, 1.5), Eigen::Vector3d(-1, 0.5, 4)}) {
     const Eigen::Vector3d p_R = X_LR.inverse() * p_L;
     const cv::Vec3d cv_R = rig.R() * cv::Vec3d(p_L.x(), p_L.y(), p_L.z()) + rig.T();
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(cv_R[k], p_R[k], 1e-12) << k;

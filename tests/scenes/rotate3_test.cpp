@@ -1,13 +1,13 @@
 // Rotate3 must give Eigen's product to the bit: the sensors and the detector switched to it
 // without changing a byte of their output.
 
+#include "scenes/rotate3.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cstring>
 #include <random>
-
-#include "scenes/rotate3.h"
 
 namespace etasim {
 namespace {
@@ -19,7 +19,9 @@ TEST(Rotate3, SameFloatsAsEigensProduct) {
   for (int k = 0; k < 20000; ++k) {
     Eigen::Matrix3f R;
     for (int i = 0; i < 9; ++i) R(i / 3, i % 3) = any(gen);
-    if (k % 2) R = Eigen::AngleAxisf(any(gen), Eigen::Vector3f(any(gen), any(gen), any(gen)).normalized()).toRotationMatrix();
+    if (k % 2)
+      R = Eigen::AngleAxisf(any(gen), Eigen::Vector3f(any(gen), any(gen), any(gen)).normalized())
+              .toRotationMatrix();
     const Eigen::Vector3f v(any(gen), any(gen), any(gen));
     const Eigen::Vector3f eigen = (R * v).eval(), ours = Rotate3(R, v);
     differing += std::memcmp(eigen.data(), ours.data(), sizeof(float) * 3) != 0;

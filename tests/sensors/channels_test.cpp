@@ -21,7 +21,8 @@ std::shared_ptr<Scene> PersonWalkingAway(InstanceId* id, double speed = 1.0) {
   spec.speed = speed;
   spec.start = 1.0;
   *id = scene->AddInstance(SemanticClass::kPerson, "person_0", true);
-  const MaterialId skin = *scene->materials.Find("skin"), shirt = *scene->materials.Find("cotton_blue");
+  const MaterialId skin = *scene->materials.Find("skin"),
+                   shirt = *scene->materials.Find("cotton_blue");
   scene->actors.push_back(std::make_unique<Person>(*id, spec, scene->floor, skin, shirt, shirt));
   return scene;
 }
@@ -67,7 +68,8 @@ TEST(Accelerometer, ReadsGravityInTheCameraFrameAtRest) {
   EXPECT_NEAR(level.observed.accel.z(), 0.0, 0.15);
   const Frame down = test::Capture(scene, test::CameraLookingForward(1.0, -20 * kDeg));
   EXPECT_NEAR(down.observed.accel.y(), 9.81 * std::cos(20 * kDeg), 0.15);
-  EXPECT_NEAR(down.observed.accel.z(), 9.81 * std::sin(20 * kDeg), 0.15) << "looking down: gravity has +z";
+  EXPECT_NEAR(down.observed.accel.z(), 9.81 * std::sin(20 * kDeg), 0.15)
+      << "looking down: gravity has +z";
 }
 
 TEST(Accelerometer, GaitShakesTheSensor) {
@@ -87,8 +89,8 @@ TEST(Accelerometer, GaitShakesTheSensor) {
 }
 
 TEST(BodyMount, PitchLooksDownAndMountsHaveTheirHeights) {
-  for (auto kind : {BodyMountOptions::Kind::kBelt, BodyMountOptions::Kind::kChest, BodyMountOptions::Kind::kHead,
-                    BodyMountOptions::Kind::kWalker}) {
+  for (auto kind : {BodyMountOptions::Kind::kBelt, BodyMountOptions::Kind::kChest,
+                    BodyMountOptions::Kind::kHead, BodyMountOptions::Kind::kWalker}) {
     const BodyMountOptions m = BodyMountOptions::ForKind(kind);
     EXPECT_NO_THROW(m.Validate());
     const Eigen::Isometry3d X = MountPose(m);
@@ -107,14 +109,17 @@ TEST(Rgb, SunlitFloorIsBrighterThanShadedFloor) {
   test::AddBox(*scene, {-10, -1, -0.1f}, {10, 30, 0}, SemanticClass::kFloor, "vinyl_grey");
   // A 0.5 m wall out of view on the left; with the sun low from the left (40 deg) its shadow
   // covers the floor from x = -0.95 to -0.36 m.
-  test::AddBox(*scene, {-1.0f, 0.0f, 0}, {-0.95f, 10.0f, 0.5f}, SemanticClass::kWall, "paint_white");
+  test::AddBox(*scene, {-1.0f, 0.0f, 0}, {-0.95f, 10.0f, 0.5f}, SemanticClass::kWall,
+               "paint_white");
   scene->sun.irradiance = 800;
   scene->sun.to_sun = Eigen::Vector3d(-std::cos(0.7), 0, std::sin(0.7));
   const Eigen::Isometry3d X_WC = test::CameraLookingForward(1.0, -0.5);
   const Frame f = test::Capture(scene, X_WC);
   ASSERT_EQ(f.observed.rgb.type(), CV_8UC3);
   // Rows 400-440 see the floor ~1 m ahead: column 40 is at x = -0.64 m (shade), 600 at +0.64.
-  const auto lum = [&](int c) { return cv::mean(f.observed.rgb(cv::Rect(c - 10, 400, 20, 40)))[1]; };
+  const auto lum = [&](int c) {
+    return cv::mean(f.observed.rgb(cv::Rect(c - 10, 400, 20, 40)))[1];
+  };
   EXPECT_GT(lum(600), lum(40) + 20);
 }
 

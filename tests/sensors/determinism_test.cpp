@@ -13,7 +13,8 @@ namespace etasim {
 namespace {
 
 bool SameBytes(const cv::Mat& a, const cv::Mat& b) {
-  return a.size == b.size && a.type() == b.type() && std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
+  return a.size == b.size && a.type() == b.type() &&
+         std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
 }
 
 struct DefaultRig {
@@ -29,7 +30,8 @@ struct DefaultRig {
       const double t = 3.0 + frame * 0.1;
       caster.SetTime(t);
       const StraightWalk body(s, *scene, 0.8, true);
-      f = KinectV1(std::get<KinectOptions>(rig.sensor), seed).Capture(caster, body.Camera(rig.mount, t), body.X_WB(t), t, frame);
+      f = KinectV1(std::get<KinectOptions>(rig.sensor), seed)
+              .Capture(caster, body.Camera(rig.mount, t), body.X_WB(t), t, frame);
     });
     return f;
   }
@@ -66,7 +68,8 @@ TEST(Determinism, FramesDoNotDependOnRenderOrder) {
   const Frame f2_last = r.Render(7, 2, 2);
   EXPECT_TRUE(SameBytes(f2_first.observed.depth, f2_last.observed.depth));
   const Frame f1 = r.Render(7, 1, 2);
-  EXPECT_FALSE(SameBytes(f1.observed.depth, f2_last.observed.depth)) << "each frame has its own noise";
+  EXPECT_FALSE(SameBytes(f1.observed.depth, f2_last.observed.depth))
+      << "each frame has its own noise";
 }
 
 }  // namespace

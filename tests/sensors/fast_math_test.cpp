@@ -1,5 +1,7 @@
 // The per-pixel maths: RoundNearestEven is std::nearbyint exactly; FastAcos within its bound.
 
+#include "sensors/fast_math.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,20 +9,23 @@
 #include <limits>
 #include <random>
 
-#include "sensors/fast_math.h"
-
 namespace etasim {
 namespace {
 
-bool SameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool SameBits(float a, float b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 TEST(RoundNearestEven, IsNearbyintOnTiesEdgesAndRandomValues) {
-  for (float x : {0.5f, 1.5f, 2.5f, -0.5f, -1.5f, -2.5f, 0.49999997f, 1e-30f, -1e-30f, 4194303.5f, -4194303.5f,
-                  4194304.0f, 8388609.0f, 1e30f, -1e30f, 0.0f, -0.0f})
+  for (float x : {0.5f, 1.5f, 2.5f, -0.5f, -1.5f, -2.5f, 0.49999997f, 1e-30f, -1e-30f, 4194303.5f,
+                  -4194303.5f, 4194304.0f, 8388609.0f, 1e30f, -1e30f, 0.0f, -0.0f})
     // The same float; only a zero result may come out as +0 where nearbyint gives -0.
-    EXPECT_TRUE(SameBits(RoundNearestEven(x), std::nearbyint(x)) || (std::nearbyint(x) == 0 && RoundNearestEven(x) == 0)) << x;
+    EXPECT_TRUE(SameBits(RoundNearestEven(x), std::nearbyint(x)) ||
+                (std::nearbyint(x) == 0 && RoundNearestEven(x) == 0))
+        << x;
   EXPECT_TRUE(std::isnan(RoundNearestEven(std::numeric_limits<float>::quiet_NaN())));
-  EXPECT_EQ(RoundNearestEven(std::numeric_limits<float>::infinity()), std::numeric_limits<float>::infinity());
+  EXPECT_EQ(RoundNearestEven(std::numeric_limits<float>::infinity()),
+            std::numeric_limits<float>::infinity());
   std::mt19937 gen(3);
   std::uniform_real_distribution<float> disparity(-50.0f, 800.0f);  // 1/8 px steps of a disparity
   int differing = 0;

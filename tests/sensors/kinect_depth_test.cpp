@@ -42,7 +42,8 @@ TEST_P(WallAt, MedianWithinOneQuantisationStepAndNoiseAsNguyen2012) {
   const double step = z * z / (o.subpixel_steps * o.intrinsics.fx * o.baseline);
   std::vector<double> all;
   for (uint64_t frame = 0; frame < 4; ++frame) {
-    const Frame f = test::Capture(test::WallScene(z), test::CameraLookingForward(1.0), 7, 0.0, frame);
+    const Frame f =
+        test::Capture(test::WallScene(z), test::CameraLookingForward(1.0), 7, 0.0, frame);
     const auto v = Patch(f.observed.depth, 60);
     EXPECT_GT(v.size(), 0.98 * 121 * 121) << "a white wall in range is fully valid";
     all.insert(all.end(), v.begin(), v.end());
@@ -59,7 +60,10 @@ TEST(KinectDepth, NoiseGrowsWithDistanceAsNguyen2012) {
   auto sigma_at = [](double z) {
     std::vector<double> all;
     for (uint64_t frame = 0; frame < 4; ++frame) {
-      const auto v = Patch(test::Capture(test::WallScene(z), test::CameraLookingForward(1.0), 3, 0.0, frame).observed.depth, 60);
+      const auto v =
+          Patch(test::Capture(test::WallScene(z), test::CameraLookingForward(1.0), 3, 0.0, frame)
+                    .observed.depth,
+                60);
       all.insert(all.end(), v.begin(), v.end());
     }
     return StdDev(all);

@@ -21,8 +21,9 @@ double ValidFraction(const cv::Mat& depth, const cv::Mat& mask) {
 TEST(ProjectorShadow, BoxBeforeWallLeavesABandOnItsLeftOnly) {
   const double z1 = 1.5, z2 = 3.0;
   auto scene = test::WallScene(z2);
-  const InstanceId box = test::AddBox(*scene, {-0.2f, float(z1), 0.5f}, {0.2f, float(z1) + 0.3f, 1.5f},
-                                      SemanticClass::kBox, "cardboard");
+  const InstanceId box =
+      test::AddBox(*scene, {-0.2f, float(z1), 0.5f}, {0.2f, float(z1) + 0.3f, 1.5f},
+                   SemanticClass::kBox, "cardboard");
   const Frame f = test::Capture(scene, test::CameraLookingForward(1.0), 5);
   const KinectOptions o;
   const double expected = o.intrinsics.fx * o.baseline * (1 / z1 - 1 / z2);  // 14.5 px
@@ -37,7 +38,8 @@ TEST(ProjectorShadow, BoxBeforeWallLeavesABandOnItsLeftOnly) {
     for (int c = right + 1; c < 640 && invalid(c); ++c) ++band_right;
     EXPECT_NEAR(band_left, expected, 0.3 * expected) << "row " << row;
     EXPECT_LE(band_right, 3) << "row " << row;
-    EXPECT_NEAR(f.truth.depth.at<float>(row, left - 5), z2, 1e-3) << "truth sees the wall in the shadow";
+    EXPECT_NEAR(f.truth.depth.at<float>(row, left - 5), z2, 1e-3)
+        << "truth sees the wall in the shadow";
   }
 }
 
@@ -109,8 +111,14 @@ TEST(Dropout, OutOfRangeSurfacesReturnNothing) {
 
 TEST(Dropout, BlackSurfacesReturnTooLittleSignal) {
   const cv::Mat all = cv::Mat::ones(480, 640, CV_8U);
-  const double white = ValidFraction(test::Capture(test::WallScene(2.5, "paint_white"), test::CameraLookingForward(1.0)).observed.depth, all);
-  const double black = ValidFraction(test::Capture(test::WallScene(2.5, "black_velvet"), test::CameraLookingForward(1.0)).observed.depth, all);
+  const double white = ValidFraction(
+      test::Capture(test::WallScene(2.5, "paint_white"), test::CameraLookingForward(1.0))
+          .observed.depth,
+      all);
+  const double black = ValidFraction(
+      test::Capture(test::WallScene(2.5, "black_velvet"), test::CameraLookingForward(1.0))
+          .observed.depth,
+      all);
   EXPECT_GT(white, 0.95);
   EXPECT_LT(black, 0.05);
 }

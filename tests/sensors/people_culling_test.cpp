@@ -10,11 +10,13 @@ namespace {
 
 // Renders with and without culling; returns the pixels showing the person (to show the test
 // looked at one) and expects every array to be identical.
-int CompareCulling(const std::shared_ptr<Scene>& scene, InstanceId person, double t, const Eigen::Isometry3d& X_WC) {
+int CompareCulling(const std::shared_ptr<Scene>& scene, InstanceId person, double t,
+                   const Eigen::Isometry3d& X_WC) {
   RayCaster caster(std::make_shared<SceneGeometry>(scene));
   caster.SetTime(t);
   const test::BufferPair r = test::RenderTwice(
-      caster, X_WC, [](GeometryPassOptions& o) { o.cull_people = false; }, [](GeometryPassOptions& o) { o.cull_people = true; });
+      caster, X_WC, [](GeometryPassOptions& o) { o.cull_people = false; },
+      [](GeometryPassOptions& o) { o.cull_people = true; });
   test::ExpectSameBuffers(r, "with culling");
   int shown = 0;
   for (InstanceId id : r.reference.instance) shown += id == person;
@@ -37,10 +39,12 @@ TEST(PeopleCulling, APersonBesideOrBehindTheCameraIsRenderedAsWithoutCulling) {
   // At t = 0 the person stands right of a camera 0.4 m to its left, turned towards it: its box
   // reaches behind the camera plane while its front is in view at the edge of the image.
   const Eigen::Isometry3d beside = Eigen::Translation3d(-0.4, -0.55, 0) *
-                                   Eigen::AngleAxisd(-0.6, Eigen::Vector3d::UnitZ()) * test::CameraLookingForward(1.0);
+                                   Eigen::AngleAxisd(-0.6, Eigen::Vector3d::UnitZ()) *
+                                   test::CameraLookingForward(1.0);
   EXPECT_GT(CompareCulling(scene, person, 0.0, beside), 200);
   // Turned away (the person entirely behind), and looking along the path as it walks off.
-  const Eigen::Isometry3d away = Eigen::AngleAxisd(3.1416, Eigen::Vector3d::UnitZ()) * test::CameraLookingForward(1.0);
+  const Eigen::Isometry3d away =
+      Eigen::AngleAxisd(3.1416, Eigen::Vector3d::UnitZ()) * test::CameraLookingForward(1.0);
   EXPECT_EQ(CompareCulling(scene, person, 2.0, away), 0);
   EXPECT_GT(CompareCulling(scene, person, 1.5, test::CameraLookingForward(1.0)), 100);
 }

@@ -9,7 +9,8 @@
 namespace etasim {
 namespace {
 
-double Disagreement(const std::shared_ptr<Scene>& scene, const Eigen::Isometry3d& X_WC, double t, int* shadowed) {
+double Disagreement(const std::shared_ptr<Scene>& scene, const Eigen::Isometry3d& X_WC, double t,
+                    int* shadowed) {
   RayCaster caster(std::make_shared<SceneGeometry>(scene));
   caster.SetTime(t);
   const test::BufferPair r = test::RenderTwice(
@@ -42,7 +43,8 @@ TEST(ProjectorShadows, EpipolarScanAgreesWithShadowRaysOnTheDefaultScenario) {
   for (double t : {0.0, 8.0}) {
     const StraightWalk body(s, *scene, 0.8, true);
     int shadowed = 0;
-    EXPECT_LT(Disagreement(scene, body.Camera(rig.mount, t).X_WC, t, &shadowed), 0.005) << "t = " << t;
+    EXPECT_LT(Disagreement(scene, body.Camera(rig.mount, t).X_WC, t, &shadowed), 0.005)
+        << "t = " << t;
     EXPECT_GT(shadowed, 100) << "t = " << t;
   }
 }
@@ -63,7 +65,8 @@ TEST(SunSampling, AdaptiveSamplingAgreesWithOneRayPerPixel) {
     caster.SetTime(t);
     const Eigen::Isometry3d X_WC = StraightWalk(s, *scene, 0.8, true).Camera(rig.mount, t).X_WC;
     const test::BufferPair r = test::RenderTwice(
-        caster, X_WC, [](GeometryPassOptions& o) { o.adaptive_sun = false; }, [](GeometryPassOptions& o) { o.adaptive_sun = true; });
+        caster, X_WC, [](GeometryPassOptions& o) { o.adaptive_sun = false; },
+        [](GeometryPassOptions& o) { o.adaptive_sun = true; });
     const GeometryBuffer &a = r.reference, &b = r.candidate;
     int lit = 0, differ = 0;
     for (size_t p = 0; p < a.size(); ++p) {

@@ -81,12 +81,14 @@ TEST(RayCaster, TheNearerOfAPersonAndAWallWinsInRaysAndPackets) {
       valid[i] = -1;
       rh.ray.org_x[i] = 0.01f * (i - 8), rh.ray.org_y[i] = 0, rh.ray.org_z[i] = 1.2f;
       rh.ray.dir_x[i] = 0, rh.ray.dir_y[i] = 1, rh.ray.dir_z[i] = 0;
-      rh.ray.tnear[i] = 0, rh.ray.tfar[i] = 100, rh.ray.mask[i] = kMaskAll, rh.ray.flags[i] = 0, rh.ray.time[i] = 0;
+      rh.ray.tnear[i] = 0, rh.ray.tfar[i] = 100, rh.ray.mask[i] = kMaskAll, rh.ray.flags[i] = 0,
+      rh.ray.time[i] = 0;
       rh.ray.id[i] = unsigned(i);
       rh.hit.geomID[i] = rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
       shadow.org_x[i] = rh.ray.org_x[i], shadow.org_y[i] = 0, shadow.org_z[i] = 1.2f;
       shadow.dir_x[i] = 0, shadow.dir_y[i] = 1, shadow.dir_z[i] = 0;
-      shadow.tnear[i] = 0, shadow.tfar[i] = i < 8 ? 2.5f : 100.0f, shadow.mask[i] = kMaskOpaque, shadow.flags[i] = 0;
+      shadow.tnear[i] = 0, shadow.tfar[i] = i < 8 ? 2.5f : 100.0f, shadow.mask[i] = kMaskOpaque,
+      shadow.flags[i] = 0;
       shadow.time[i] = 0, shadow.id[i] = unsigned(i);
     }
     caster.Intersect16(valid, rh);

@@ -250,7 +250,8 @@ TEST(Cli, IsaPathFromTheEnvironment) {
   else
     unsetenv("ETASIM_ISA");
   EXPECT_EQ(bad_rc, 2);
-  EXPECT_TRUE(Contains(bad, "ETASIM_ISA: 'avx3' is not an ISA path (allowed: native, avx512, avx2"));
+  EXPECT_TRUE(
+      Contains(bad, "ETASIM_ISA: 'avx3' is not an ISA path (allowed: native, avx512, avx2"));
   EXPECT_TRUE(IsOneLine(bad)) << bad;
   EXPECT_EQ(sse2_rc, 0);
   EXPECT_TRUE(Contains(sse2, "isa path sse2"));

@@ -1,4 +1,5 @@
-// `etasim detect` and `etasim reproduce` as a user runs them (`bench detect`: bench_detect_test.cpp).
+// `etasim detect` and `etasim reproduce` as a user runs them (`bench detect`:
+// bench_detect_test.cpp).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -25,7 +26,9 @@ std::vector<nlohmann::json> ReadJsonl(const std::string& path) {
 TEST(DetectCli, ScenarioRunWritesDetectionsEvaluationAndOverlays) {
   const std::string dir = test::TempDir("detect") + "/out";
   std::string out;
-  ASSERT_EQ(test::RunEtasim("detect default --walk --frames 6 --start 14 --out " + dir + " -q", &out), 0) << out;
+  ASSERT_EQ(
+      test::RunEtasim("detect default --walk --frames 6 --start 14 --out " + dir + " -q", &out), 0)
+      << out;
   const auto lines = ReadJsonl(dir + "/detections.jsonl");
   ASSERT_EQ(lines.size(), 6u);
   for (const auto& j : lines) {
@@ -36,7 +39,8 @@ TEST(DetectCli, ScenarioRunWritesDetectionsEvaluationAndOverlays) {
   EXPECT_EQ(lines[0]["warning"]["class"], "stationary") << lines[0].dump();
   std::ifstream e(dir + "/evaluation.json");
   const auto ev = nlohmann::json::parse(e);
-  for (const char* k : {"pixel", "object", "distance_error_m", "confusion", "latency_ms", "frames"}) EXPECT_TRUE(ev.contains(k)) << k;
+  for (const char* k : {"pixel", "object", "distance_error_m", "confusion", "latency_ms", "frames"})
+    EXPECT_TRUE(ev.contains(k)) << k;
   EXPECT_EQ(ev["frames"], 6);
   EXPECT_GT(ev["pixel"]["f"].get<double>(), 0.5);
   EXPECT_TRUE(fs::exists(dir + "/overlays/0000.png"));
@@ -45,7 +49,10 @@ TEST(DetectCli, ScenarioRunWritesDetectionsEvaluationAndOverlays) {
 TEST(DetectCli, TumFolderRunsWithAndWithoutGroundTruth) {
   const std::string base = test::TempDir("detect_tum");
   std::string out;
-  ASSERT_EQ(test::RunEtasim("render default --frames 3 --start 14 --no-pcd -q --out " + base + "/tum", &out), 0) << out;
+  ASSERT_EQ(test::RunEtasim(
+                "render default --frames 3 --start 14 --no-pcd -q --out " + base + "/tum", &out),
+            0)
+      << out;
   ASSERT_EQ(test::RunEtasim("detect " + base + "/tum --out " + base + "/a -q", &out), 0) << out;
   EXPECT_EQ(ReadJsonl(base + "/a/detections.jsonl").size(), 3u);
   EXPECT_TRUE(fs::exists(base + "/a/evaluation.json")) << "a rendered folder has truth/";
@@ -110,15 +117,22 @@ TEST(DetectCli, BadDetectorNamesAndOptionsExitTwoListingWhatIsAllowed) {
   const std::string dir = test::TempDir("detect_bad");
   std::string out;
   EXPECT_EQ(test::RunEtasim("detect default --detector yolo --out " + dir + "/x", &out), 2);
-  EXPECT_NE(out.find("'yolo' is not a detector (allowed: plane_segmentation, ransac_vlaminck"), std::string::npos) << out;
+  EXPECT_NE(out.find("'yolo' is not a detector (allowed: plane_segmentation, ransac_vlaminck"),
+            std::string::npos)
+      << out;
   EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
   EXPECT_FALSE(fs::exists(dir + "/x"));
   std::ofstream(dir + "/opts.yaml") << "planes: fast\nclusterdistance: 0.1\n";
-  EXPECT_EQ(test::RunEtasim("detect default --options " + dir + "/opts.yaml --out " + dir + "/y", &out), 2);
+  EXPECT_EQ(
+      test::RunEtasim("detect default --options " + dir + "/opts.yaml --out " + dir + "/y", &out),
+      2);
   EXPECT_NE(out.find("opts.yaml:2: clusterdistance: unknown key"), std::string::npos) << out;
-  std::ofstream(dir + "/bad.yaml") << "device: {detector: plane_segmentation, detector_options: {downsample: 0}}\n";
+  std::ofstream(dir + "/bad.yaml")
+      << "device: {detector: plane_segmentation, detector_options: {downsample: 0}}\n";
   EXPECT_EQ(test::RunEtasim("detect " + dir + "/bad.yaml --out " + dir + "/z", &out), 2);
-  EXPECT_NE(out.find("device.detector_options.downsample: '0' is out of range (allowed 1..8)"), std::string::npos) << out;
+  EXPECT_NE(out.find("device.detector_options.downsample: '0' is out of range (allowed 1..8)"),
+            std::string::npos)
+      << out;
 }
 
 }  // namespace

@@ -30,12 +30,15 @@ std::string Slurp(const std::string& path) {
 TEST(TrialCli, WritesResultsTrialsAndReportAndPrintsTheTable) {
   const std::string dir = test::TempDir("trial") + "/out";
   std::string out;
-  ASSERT_EQ(test::RunEtasim("trial " + Data("cane_sign_box.yaml") + " --walkers 2 --out " + dir, &out), 0) << out;
+  ASSERT_EQ(
+      test::RunEtasim("trial " + Data("cane_sign_box.yaml") + " --walkers 2 --out " + dir, &out), 0)
+      << out;
   for (const char* label : {"collisions", "of them head", "falls", "near misses", "walking speed",
                             "PPWS", "reached goal", "turned back", "timed out", "realtime factor"})
     EXPECT_NE(out.find(label), std::string::npos) << label << "\n" << out;
   const auto r = nlohmann::json::parse(Slurp(dir + "/results.json"));
-  for (const char* k : {"scenario", "scenario_sha256", "seed", "walkers", "profile", "device", "summary", "detection", "timing"})
+  for (const char* k : {"scenario", "scenario_sha256", "seed", "walkers", "profile", "device",
+                        "summary", "detection", "timing"})
     EXPECT_TRUE(r.contains(k)) << k;
   EXPECT_EQ(r["walkers"], 2);
   const auto& c = r["summary"]["collisions"];
@@ -87,7 +90,8 @@ TEST(TrialCli, SameSeedSameTrialsBytesAtOneAndTwoJobs) {
 // The default trial's records are the same bytes on the AVX-512 path and on the path of a CPU
 // without AVX-512 (scenes/isa_path.h): each run is a child with ETASIM_ISA set.
 TEST(TrialCli, SameTrialsBytesOnTheAvx512AndAvx2Paths) {
-  if (CpuIsa() < IsaPath::kAvx512) GTEST_SKIP() << "this CPU has no AVX-512: only its own path runs";
+  if (CpuIsa() < IsaPath::kAvx512)
+    GTEST_SKIP() << "this CPU has no AVX-512: only its own path runs";
   const std::string base = test::TempDir("trial_isa");
   const char* saved = std::getenv("ETASIM_ISA");
   const std::string restore = saved ? saved : "";
@@ -97,10 +101,14 @@ TEST(TrialCli, SameTrialsBytesOnTheAvx512AndAvx2Paths) {
   const int native = test::RunEtasim(args + "--out " + base + "/avx512", &out);
   setenv("ETASIM_ISA", "avx2", 1);
   const int baseline = test::RunEtasim(args + "--out " + base + "/avx2", &out);
-  if (saved) setenv("ETASIM_ISA", restore.c_str(), 1); else unsetenv("ETASIM_ISA");
+  if (saved)
+    setenv("ETASIM_ISA", restore.c_str(), 1);
+  else
+    unsetenv("ETASIM_ISA");
   ASSERT_EQ(native, 0);
   ASSERT_EQ(baseline, 0) << out;
-  const std::string a = Slurp(base + "/avx512/trials.jsonl"), b = Slurp(base + "/avx2/trials.jsonl");
+  const std::string a = Slurp(base + "/avx512/trials.jsonl"),
+                    b = Slurp(base + "/avx2/trials.jsonl");
   ASSERT_FALSE(a.empty());
   EXPECT_EQ(a, b);
 }
@@ -113,17 +121,22 @@ class TrialBadInput : public ::testing::TestWithParam<BadTrial> {};
 
 TEST_P(TrialBadInput, ExitsTwoWithOneLineAndWritesNothing) {
   const std::string base = test::TempDir("trial_bad_" + GetParam().name);
-  std::ofstream(base + "/broken_encoding.yaml") << "name: broken\nmodality: vibrotactile\nactuators: [\n";
-  std::ofstream(base + "/goal_in_box.yaml") << "name: goal-in-box\nworld:\n  corridor: {length: 10, width: 2}\n"
-                                               "  obstacles: [{kind: box, size: [0.6, 0.6, 0.8], at: [0.0, 6.0]}]\n"
-                                               "walker: {start: [0.0, 0.5], goal: [0.0, 6.0]}\n";
-  std::ofstream(base + "/goal_behind.yaml") << "name: goal-behind\nworld: {corridor: {length: 10, width: 2}}\n"
-                                               "walker: {start: [0.0, 5.0], goal: [0.0, 1.0]}\n";
-  std::ofstream(base + "/goal_outside.yaml") << "name: goal-outside\nworld: {corridor: {length: 10, width: 2}}\n"
-                                                "walker: {start: [0.0, 0.5], goal: [3.0, 5.0]}\n";
-  std::ofstream(base + "/start_in_box.yaml") << "name: start-in-box\nworld:\n  corridor: {length: 10, width: 2}\n"
-                                                "  obstacles: [{kind: box, size: [0.6, 0.6, 0.8], at: [0.0, 6.0]}]\n"
-                                                "walker: {start: [0.0, 6.0], goal: [0.0, 9.0]}\n";
+  std::ofstream(base + "/broken_encoding.yaml")
+      << "name: broken\nmodality: vibrotactile\nactuators: [\n";
+  std::ofstream(base + "/goal_in_box.yaml")
+      << "name: goal-in-box\nworld:\n  corridor: {length: 10, width: 2}\n"
+         "  obstacles: [{kind: box, size: [0.6, 0.6, 0.8], at: [0.0, 6.0]}]\n"
+         "walker: {start: [0.0, 0.5], goal: [0.0, 6.0]}\n";
+  std::ofstream(base + "/goal_behind.yaml")
+      << "name: goal-behind\nworld: {corridor: {length: 10, width: 2}}\n"
+         "walker: {start: [0.0, 5.0], goal: [0.0, 1.0]}\n";
+  std::ofstream(base + "/goal_outside.yaml")
+      << "name: goal-outside\nworld: {corridor: {length: 10, width: 2}}\n"
+         "walker: {start: [0.0, 0.5], goal: [3.0, 5.0]}\n";
+  std::ofstream(base + "/start_in_box.yaml")
+      << "name: start-in-box\nworld:\n  corridor: {length: 10, width: 2}\n"
+         "  obstacles: [{kind: box, size: [0.6, 0.6, 0.8], at: [0.0, 6.0]}]\n"
+         "walker: {start: [0.0, 6.0], goal: [0.0, 9.0]}\n";
   std::string args = GetParam().args;
   for (size_t at; (at = args.find("$D")) != std::string::npos;) args.replace(at, 2, base);
   std::string out;
