@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -62,6 +63,43 @@ Eigen::Vector3f FloorNormal(const std::vector<Eigen::Vector3f>& p, const Eigen::
   return n.dot(up) >= 0 ? n : Eigen::Vector3f(-n);
 }
 
+// The ground plane among `p` by RANSAC (seed 002 section 2.6: "RANSAC plane fitting is used to
+// determine the ground plane in the 3D space"): its inliers. At the top of a flight down the
+// ground pixels hold two floors, the landing and the floor below it, and one least-squares plane
+// through both tilts by some 20 deg. Candidates more than `max_tilt` from the accelerometer's
+// `up` are not floors; a candidate `height` below the sensor (the floor the user stands on, the
+// mount's height) within `height_tol` is preferred to a larger floor at another level.
+// Deterministic (fixed seed).
+std::vector<Eigen::Vector3f> FloorInliers(const std::vector<Eigen::Vector3f>& p,
+                                          const Eigen::Vector3f& up, float inlier, float max_tilt,
+                                          float height, float height_tol) {
+  std::mt19937 rng(1);
+  std::uniform_int_distribution<size_t> pick(0, p.size() - 1);
+  const float cos_tilt = std::cos(max_tilt);
+  size_t best = 0;
+  bool best_own = false;  // at the user's own floor's height
+  Eigen::Vector3f best_n = up;
+  float best_d = height;
+  for (int it = 0; it < 100; ++it) {
+    const Eigen::Vector3f &a = p[pick(rng)], &b = p[pick(rng)], &c = p[pick(rng)];
+    Eigen::Vector3f n = (b - a).cross(c - a);
+    if (n.norm() < 1e-9f) continue;
+    n.normalize();
+    if (n.dot(up) < 0) n = -n;
+    if (n.dot(up) < cos_tilt) continue;
+    const float d = -n.dot(a);  // the plane's height below the sensor
+    const bool own = std::abs(d - height) <= height_tol;
+    size_t count = 0;
+    for (const auto& q : p) count += std::abs(n.dot(q) + d) <= inlier;
+    if ((own && !best_own) || (own == best_own && count > best))
+      best = count, best_own = own, best_n = n, best_d = d;
+  }
+  std::vector<Eigen::Vector3f> in;
+  for (const auto& q : p)
+    if (std::abs(best_n.dot(q) + best_d) <= inlier) in.push_back(q);
+  return in;
+}
+
 }  // namespace
 
 const OptionTable<VDisparityRegionGrowthOptions>& VDisparityRegionGrowthOptions::Table() {
@@ -84,6 +122,10 @@ const OptionTable<VDisparityRegionGrowthOptions>& VDisparityRegionGrowthOptions:
           .Integer("ground_rise", &O::ground_rise, "levels", Range::Between(0, 255),
                    "rise of the ground over the window (eq. 5)")
           .Number("max_range", &O::max_range, "m", {0, 20, true}, "only what is nearer is labelled")
+          .Number("descent_depth", &O::descent_depth, "m", {0, 2, true},
+                  "this far below the floor: a flight down or a drop, not an obstacle")
+          .Number("floor_inlier_distance", &O::floor_inlier_distance, "m", {0, 1, true},
+                  "RANSAC inlier distance of the ground plane")
           .Angle("stair_line_angle_deg", &O::stair_line_angle, {0, 45, true},
                  "stair edge: largest angle from horizontal")
           .Integer("stair_line_length", &O::stair_line_length, "px", Range::Between(2, 4000),
@@ -318,11 +360,27 @@ Detections VDisparityRegionGrowth::Detect(const SensorFrame& f, VDisparityStages
         if (ground.at<uint8_t>(v, u)) g.push_back(point(u, v));
     d.ground_found = g.size() >= size_t(std::max(1.0, 200 * area / 16));
     if (d.ground_found) {
-      uf = UserFrame::FromAccelerometer(-FloorNormal(g, uf.up_C).cast<double>());
-      d.up_C = uf.up_C;
+      // A floor within 10 deg of the accelerometer's up (the gait's sway tilts that by about 4,
+      // sensors/body_mount.cpp).
+      constexpr float kMaxTilt = 0.1745f;
+      const auto floor = FloorInliers(g, uf.up_C, float(o.floor_inlier_distance), kMaxTilt,
+                                      float(sensor_height_), float(o.descent_depth));
+      // The floor's own up where its inliers reach far enough ahead to show its tilt (a strip
+      // of landing before a nosing does not: least squares then tilts it towards the camera).
+      std::vector<double> ahead;
+      for (const auto& p : floor) ahead.push_back(uf.ToG(p).z());
+      std::sort(ahead.begin(), ahead.end());
+      if (floor.size() >= 3 && ahead[ahead.size() * 95 / 100] - ahead[ahead.size() / 20] >= 0.5) {
+        const Eigen::Vector3f n = FloorNormal(floor, uf.up_C);
+        if (n.dot(uf.up_C) >= std::cos(kMaxTilt))
+          uf = UserFrame::FromAccelerometer(-9.81 * n.cast<double>()), d.up_C = uf.up_C;
+      }
       std::vector<double> h;
-      for (const auto& p : g) h.push_back(-uf.Up(p));
-      ground_height = Median(h);
+      for (const auto& p : floor) h.push_back(-uf.Up(p));
+      // A floor a step or more below the one the user stands on (the mount's height above it
+      // is known) is the floor past a drop: the user's own is out of view below the image.
+      if (const double seen = Median(h); seen < sensor_height_ + o.descent_depth)
+        ground_height = seen;
     }
   }
   struct Flight {
@@ -331,21 +389,72 @@ Detections VDisparityRegionGrowth::Detect(const SensorFrame& f, VDisparityStages
   };
   std::vector<Flight> flights;
   std::vector<size_t> obstacle_ids;  // region of each of d.obstacles
+  // What lies a step or more below the floor the user stands on is not in the way: it is a
+  // tread of a flight down or the floor past a drop, seen over the edge (seed 002 Table 6 calls
+  // no descending flight an obstacle; section 3.2: an obstacle "affects the path of a user").
+  // Heights are above the user's floor, m; `below` marks the labelled and ground pixels (within
+  // range) a step below it, `on_floor` the labelled ones under the floor's plane (section 2.6)
+  // by less than a step (a nosing's pixels mix the floor and the tread below).
+  cv::Mat below = cv::Mat::zeros(H, W, CV_8U), on_floor = cv::Mat::zeros(H, W, CV_8U);
+  cv::Mat height_of(H, W, CV_32F, cv::Scalar(0));
+  int below_front = 0;  // of them in the front sector
+  double descent_at = std::numeric_limits<double>::infinity();
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u) {
+      const bool labelled = labels.at<int>(v, u) != 0;
+      if (!labelled && !(ground.at<uint8_t>(v, u) && closed.at<uint8_t>(v, u) < range_level))
+        continue;
+      const Eigen::Vector3f p = point(u, v), g = uf.ToG(p);
+      const double height = ground_height + uf.Up(p);
+      height_of.at<float>(v, u) = float(height);
+      if (height < -o.floor_inlier_distance && height >= -o.descent_depth && labelled)
+        on_floor.at<uint8_t>(v, u) = 255;
+      if (height >= -o.descent_depth) continue;
+      below.at<uint8_t>(v, u) = 255;
+      if (std::abs(g.x()) > o.warning.front_half_width) continue;
+      // The ray to it passed over the floor's edge before it crossed the floor's plane: the
+      // edge is no farther than that crossing (the nosing hides the first tread's near part; at
+      // the nosing the image's bottom row already looks past it).
+      ++below_front;
+      descent_at = std::min(
+          descent_at, ground_height / (ground_height - height) * double(std::hypot(g.x(), g.z())));
+    }
+  if (below_front < min_pixels) descent_at = std::numeric_limits<double>::infinity();
   for (size_t id = 1; id < sizes.size(); ++id) {
     auto& idx = members[id];
     if (idx.empty()) continue;
+    // The region's pixels not under the floor's plane make the obstacle; a region with too few
+    // of them is the treads below the floor (joined to the side walls that go down
+    // beside a flight into one image-wide region).
     std::vector<Eigen::Vector3f> pts;
     pts.reserve(idx.size());
+    std::vector<int> standing;
+    standing.reserve(idx.size());
     cv::Mat mask = cv::Mat::zeros(H, W, CV_8U);
-    for (int i : idx) pts.push_back(point(i % W, i / W)), mask.ptr<uint8_t>()[i] = 255;
+    int in_front = 0, below_count = 0;
+    for (int i : idx) {
+      if (height_of.ptr<float>()[i] < -o.floor_inlier_distance) {
+        below_count += below.ptr<uint8_t>()[i] != 0;
+        continue;
+      }
+      const Eigen::Vector3f p = point(i % W, i / W);
+      pts.push_back(p), standing.push_back(i), mask.ptr<uint8_t>()[i] = 255;
+      in_front += std::abs(uf.ToG(p).x()) <= o.warning.front_half_width;
+    }
+    if (int(standing.size()) < min_pixels) {
+      label_of[id] = below_count > 0 ? kLabelStairs : kLabelGround;
+      continue;
+    }
+    idx = std::move(standing);
     DetectedObstacle ob = MakeObstacle(pts, uf, mask, false);
     ob.bottom_height = BottomHeight(ob, ground_height, H);
-    // A region reaching the top of the image beside the front sector is a side wall: what of
-    // it lies in the sector (Kinect noise and the gait's sway on a wall a hand's width from the
-    // shoulder) is smaller than an object.
-    int in_front = 0;
-    for (const auto& p : pts) in_front += std::abs(uf.ToG(p).x()) <= o.warning.front_half_width;
-    if (ob.rect.y <= 1 && in_front < min_pixels) {
+    // A region whose part in the front sector is smaller than an object (Kinect noise and the
+    // gait's sway on a wall a hand's width from the shoulder) and that reaches the top of the
+    // image, or lies on both sides of the sector (the two walls beside a flight down, joined
+    // by its treads), is the side walls.
+    const double hw = o.warning.front_half_width;
+    if (in_front < min_pixels &&
+        (ob.rect.y <= 1 || (ob.box_min.x() < -hw && ob.box_max.x() > hw))) {
       label_of[id] = kLabelWall;
       continue;
     }
@@ -381,6 +490,10 @@ Detections VDisparityRegionGrowth::Detect(const SensorFrame& f, VDisparityStages
     obstacle_ids.push_back(id);
     d.obstacles.push_back(std::move(ob));
   }
+  // The flight down ahead: at its nearest tread seen (the nosing hides the near part of the
+  // first), unless the Hough line of its edge (step 3) is nearer.
+  if (std::isfinite(descent_at) && (!d.stairs || descent_at < d.stairs->distance))
+    d.stairs = DetectedStairs{false, descent_at, std::max(1, down_lines), 0.0};
   // The lowest steps of a rising flight are often regions of their own (their treads fall
   // under TH1 and are removed with the ground; seed 002 section 3.7 counts such blocks as
   // obstacles): a region nearer than the flight, overlapping it sideways, no higher than the
@@ -416,7 +529,9 @@ Detections VDisparityRegionGrowth::Detect(const SensorFrame& f, VDisparityStages
   for (int i = 0; i < W * H; ++i) {
     uint8_t& l = d.labels.ptr<uint8_t>()[i];
     if (const int id = labels.ptr<int>()[i])
-      l = label_of[size_t(id)];
+      l = below.ptr<uint8_t>()[i]      ? uint8_t(kLabelStairs)
+          : on_floor.ptr<uint8_t>()[i] ? uint8_t(kLabelGround)
+                                       : label_of[size_t(id)];
     else if (ground.ptr<uint8_t>()[i])
       l = kLabelGround;
     if (possible.ptr<uint8_t>()[i] && d.stairs && !d.stairs->up) l = kLabelStairs;

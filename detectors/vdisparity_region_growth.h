@@ -35,6 +35,16 @@ struct VDisparityRegionGrowthOptions {
   int ground_rise = 2;
   /** Only what is nearer than this is labelled, m (section 2.7: 3 m). */
   double max_range = 3.0;
+  /** Region pixels at least this far below the floor the user stands on are a tread of a
+      flight down or the floor past a drop, not an obstacle (seed 002 Table 6: no descending
+      flight is called an obstacle; section 3.2: an obstacle "affects the path of a user").
+      Where they lie ahead they are reported as stairs down at the nearest. m: 0.10 is below
+      the lowest riser of a flight (0.15 m on seed 002's path) and above the floor's height
+      noise within 3 m (the Kinect's depth noise at a grazing ray). */
+  double descent_depth = 0.10;
+  /** RANSAC inlier distance of the ground plane in 3D (seed 002 section 2.6), m: half the
+      descent_depth, so that a landing and the floor a flight below it are two planes. */
+  double floor_inlier_distance = 0.05;
   /** Descending stairs: the Hough line of possible points (section 2.5) is at most this far
       from horizontal, rad, and at least this long (px at 640 wide), with this many votes. */
   double stair_line_angle = 0.2618;

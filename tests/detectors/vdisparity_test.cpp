@@ -11,6 +11,7 @@
 #include "detectors/vdisparity_region_growth.h"
 #include "scenes/scenario_loader.h"
 #include "scenes/yaml_reader.h"
+#include "sensors/kinect_options.h"
 #include "sim/engine/frame_source.h"
 #include "test_support.h"
 
@@ -287,6 +288,80 @@ TEST(DetectorSpeed, DISABLED_VDisparityAndPathFinderAtVga) {
   std::cout << "stereo_path_finder 640x480: min " << best << " ms (SGBM stand-in), decision "
             << decision << " ms\n";
 }
+
+}  // namespace
+}  // namespace etasim
+
+namespace etasim {
+namespace {
+
+// Seed 002's own test path (assets/scenarios/seed002_path/stairs_and_obstacles.yaml): at the
+// top of its descending flight (five steps of 0.15 m down from the landing, top nosing at
+// y = 19.0) the chest Kinect (1.3 m, 20 deg down, 0.15 m ahead of the feet, sensors/body_mount.cpp)
+// sees the treads below the landing between the side walls that go down with them. Seed 002 Table 6
+// never calls a descending flight an obstacle (0 of 261 downstairs frames); there the walls and the
+// treads merged into one image-wide region and warned "stationary front" at every step.
+constexpr double kNosingY = 19.0, kChestForward = 0.15;
+
+Outcome AtTheTopOfTheFlight(double walker_y, const std::string& obstacle, bool clean) {
+  std::string yaml = test::ReadFile(std::string(ETASIM_SOURCE_DIR) +
+                                    "/assets/scenarios/seed002_path/stairs_and_obstacles.yaml");
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    yaml.replace(at, from.size(), to);
+  };
+  replace("start: [0.0, 0.5]", "start: [0.0, " + std::to_string(walker_y) + "]");
+  replace("detector: plane_segmentation", "detector: vdisparity_region_growth");
+  if (!obstacle.empty()) replace("  obstacles:\n", "  obstacles:\n" + obstacle);
+  return DetectOn(yaml, clean);
+}
+
+class VDispFlightDown : public ::testing::TestWithParam<bool> {};
+
+TEST_P(VDispFlightDown, TopOfTheFlightIsStairsDownNotAFrontObstacle) {
+  // The chest Kinect's bottom row reaches the landing this far ahead; nearer, the nosing is out
+  // of view and the flight is known only to begin within that reach.
+  const KinectOptions kinect;
+  const double bottom_row =
+      20 * kPi / 180 + std::atan((479 - kinect.intrinsics.cy) / kinect.intrinsics.fy);
+  const double reach = 1.3 / std::tan(bottom_row);
+  for (const double y : {16.8, 17.1, 17.3, 17.6, 17.9}) {
+    const Outcome r = AtTheTopOfTheFlight(y, "", GetParam());
+    const double nosing = kNosingY - (y + kChestForward);
+    for (const auto& o : r.d.obstacles)
+      EXPECT_NE(WarningOptions{}.DirectionOf(o.box_min.x(), o.box_max.x()),
+                Warning::Direction::kFront)
+          << "at y " << y << ": " << Describe(r.d);
+    EXPECT_NE(r.d.warning.cls, Warning::Class::kStationary)
+        << "at y " << y << ": " << Describe(r.d);
+    // Past 2 m the treads within the 3 m range (section 2.7) are thin strips, fewer pixels than
+    // an object on a Kinect (seed 002 Table 6 misses 13 of 261 flights down too).
+    if (nosing > 2.0) continue;
+    EXPECT_EQ(r.d.warning.cls, Warning::Class::kStairsDown)
+        << "at y " << y << ": " << Describe(r.d);
+    ASSERT_TRUE(r.d.stairs.has_value()) << "at y " << y;
+    EXPECT_FALSE(r.d.stairs->up);
+    EXPECT_EQ(r.d.warning.direction, Warning::Direction::kFront);
+    EXPECT_GT(r.d.warning.distance, nosing - 0.10) << "at y " << y << ": " << Describe(r.d);
+    EXPECT_LT(r.d.warning.distance, std::max(nosing, reach) + 0.10)
+        << "at y " << y << ": " << Describe(r.d);
+  }
+}
+
+TEST_P(VDispFlightDown, BoxOnTheLandingBeforeTheFlightIsStillAFrontObstacle) {
+  // A 0.5 x 0.4 x 0.8 m box on the landing, its near face 0.9 m ahead of the sensor.
+  const double y = 17.3, face = 0.9, centre = y + kChestForward + face + 0.2;
+  const Outcome r = AtTheTopOfTheFlight(
+      y, "    - {kind: box, size: [0.5, 0.4, 0.8], at: [0.0, " + std::to_string(centre) + "]}\n",
+      GetParam());
+  EXPECT_EQ(r.d.warning.cls, Warning::Class::kStationary) << Describe(r.d);
+  EXPECT_EQ(r.d.warning.direction, Warning::Direction::kFront) << Describe(r.d);
+  EXPECT_NEAR(r.d.warning.distance, face, 0.10) << Describe(r.d);
+}
+
+INSTANTIATE_TEST_SUITE_P(NoisyAndClean, VDispFlightDown, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "clean" : "kinect"; });
 
 }  // namespace
 }  // namespace etasim
