@@ -6,6 +6,14 @@
 // the floor" (section III). etasim's warnings carry the horizontal distance from the sensor
 // (detectors/warning.h), which the walker acts on; `camera_z` reports what the seed's software
 // printed, so Table I can be compared like for like (`etasim reproduce detection`).
+//
+// On a tilted camera the nearest camera z of an obstacle is where it is highest in view: the top
+// image row on a wall (short of the horizontal distance), the nosing of a flight's first riser
+// (beyond it, being low). Table I's errors have one sign per approach for wall, stairwell and
+// item, and its approaches differ by 10-15 cm on the same obstacles, which the two algorithms
+// as described do not do on one set-up (here they agree within about 1 cm); the seed gives
+// neither its camera's pitch and height nor the point its tape measured from, so its figure is
+// not reproduced by fitting them (tests/detectors/walker_detectors_test.cpp WalkerBiasShape).
 
 #include <string>
 #include <utility>

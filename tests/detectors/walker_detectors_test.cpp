@@ -12,6 +12,7 @@
 #include "detectors/walker_depth_column.h"
 #include "detectors/walker_pointcloud.h"
 #include "scenes/input_error.h"
+#include "scenes/scenario.h"
 #include "scenes/scenario_loader.h"
 #include "scenes/yaml_reader.h"
 #include "sensors/body_mount.h"
@@ -166,6 +167,62 @@ INSTANTIATE_TEST_SUITE_P(Seed004, WalkerBias,
                          ::testing::Combine(::testing::ValuesIn(kBoth),
                                             ::testing::Values(1.0, 2.0, 3.0)),
                          DetectorAndMetres);
+
+// The sign of the seed's printed error depends on the obstacle's shape, not on the approach. On
+// the walker mount's tilted camera (pitch p = 35 deg below the horizontal) both approaches
+// report the nearest camera z of what stands ahead (IV-B's "minimum distance value", IV-C's
+// "minimum z value"). A wall filling the view is nearest in z at the top image row, whose ray
+// is a_t = atan(cy / fy) above the axis: z = D cos(a_t) / cos(p - a_t), short of D. A flight's
+// first riser is nearest at its nosing, low down: z = (D - nosing) cos(p) + (h - rise) sin(p),
+// beyond D.
+// Seed 004 Table I has one sign per approach for wall, stairwell and item alike (approach 1
+// +2..+5 cm, approach 2 -6..-10 cm) and its two approaches differ by 10-15 cm on the same
+// obstacles, which the two algorithms as described cannot produce from one set-up (they differ
+// here by about 1 cm): its camera's pitch, height and the point its tape measured from are not
+// given (detectors/walker_distance.h), so Table I's errors are not reproduced by fitting them.
+class WalkerBiasShape : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(WalkerBiasShape, CameraZIsShortAtAWallAndLongAtAStairwell) {
+  const BodyMountOptions walker = BodyMountOptions::ForKind(BodyMountOptions::Kind::kWalker);
+  const double p = -walker.pitch;
+  const KinectOptions kinect;
+  const double a_t = std::atan(kinect.intrinsics.cy / kinect.intrinsics.fy);
+  struct Case {
+    const char* file;
+    double distance, predicted;
+  };
+  // assets/scenarios/seed004_table1: the end wall 1.28 m and the first riser (0.17 m, the
+  // default nosing of scenes/scenario.h over it) 1.25 m ahead of the sensor.
+  const Case cases[] = {
+      {"wall.yaml", 1.28, 1.28 * std::cos(a_t) / std::cos(p - a_t)},
+      {"stairwell_bottom.yaml", 1.25,
+       (1.25 - StairsSpec{}.nosing) * std::cos(p) + (walker.height - 0.17) * std::sin(p)}};
+  YamlMap seed_mode = YamlMap::LoadString("distance: camera_z\n", "o.yaml");
+  for (const Case& c : cases) {
+    FrameSourceOptions o;
+    o.frames = 3;
+    const auto src = OpenScenarioSource(
+        LoadScenario(std::string(ETASIM_SOURCE_DIR) + "/assets/scenarios/seed004_table1/" + c.file),
+        o);
+    auto det = MakeDetector(GetParam(), &seed_mode, src->mounting());
+    double z = 0;
+    for (size_t k = 0; k < src->size(); ++k) {
+      const Detections d = det->Detect(src->Get(k).observed);
+      ASSERT_EQ(d.warning.cls, Warning::Class::kStationary) << c.file;
+      z += d.warning.distance / double(src->size());
+    }
+    const double sigma =
+        kinect.nguyen_a + kinect.nguyen_b * std::pow(c.distance - kinect.nguyen_c, 2);
+    EXPECT_NEAR(z, c.predicted, 0.015 + 3 * sigma) << c.file;
+    if (c.predicted < c.distance)
+      EXPECT_LT(z, c.distance - 0.03) << c.file << ": short, as the geometry says";
+    else
+      EXPECT_GT(z, c.distance + 0.03) << c.file << ": long, as the geometry says";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Seed004, WalkerBiasShape, ::testing::ValuesIn(kBoth),
+                         [](const auto& info) { return std::string(info.param); });
 
 // Seed 004 Table II's empty hallway (assets/scenarios/seed004_table2/hallway_empty.yaml) seen by
 // the smart walker (walker mount, point cloud) walking along it: on the line, off it by 0.3 m,
