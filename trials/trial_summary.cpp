@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <tuple>
+
+#include "scenes/input_error.h"
 
 namespace etasim {
 namespace {
@@ -40,6 +43,15 @@ nlohmann::json ToJson(const DifferenceTest& d) {
   return {{"mean", R(d.mean)},       {"ci95", {R(d.lo), R(d.hi)}},
           {"t", RoundedOrNull(d.t)}, {"p", RoundedOrNull(d.p, 1e-6)},
           {"dof", R(d.dof, 1e-3)},   {"n", d.n}};
+}
+
+DifferenceTest Rounded(const DifferenceTest& d) {
+  DifferenceTest r = d;
+  r.mean = R(d.mean), r.lo = R(d.lo), r.hi = R(d.hi), r.dof = R(d.dof, 1e-3);
+  // Null in the JSON (RoundedOrNull): NaN here.
+  r.t = std::isfinite(d.t) ? R(d.t) : std::nan("");
+  r.p = std::isfinite(d.p) ? R(d.p, 1e-6) : std::nan("");
+  return r;
 }
 
 TrialOutcomeKind OutcomeOf(const TrialRecord& r) {
@@ -125,19 +137,11 @@ std::string ProportionText(const ProportionInterval& p) {
   return ProportionText(R(p.p), R(p.lo), R(p.hi));
 }
 
-std::string ProportionText(const nlohmann::json& completion, const char* key) {
-  if (!completion.is_object() || !completion.contains(key)) return "-";
-  const auto& p = completion[key];
-  return ProportionText(p["fraction"].get<double>(), p["ci95"][0].get<double>(),
-                        p["ci95"][1].get<double>());
-}
-
-std::string PValueText(const nlohmann::json& p) {
-  if (!p.is_number()) return "";
-  const double v = p.get<double>();
-  if (v < 0.001) return "p < 0.001";
+std::string PValueText(double p) {
+  if (!std::isfinite(p)) return "";
+  if (p < 0.001) return "p < 0.001";
   char b[32];
-  std::snprintf(b, sizeof b, "p = %.3f", v);
+  std::snprintf(b, sizeof b, "p = %.3f", p);
   return b;
 }
 
@@ -167,15 +171,6 @@ std::vector<std::string> NotReachedLines(const TrialSummary& summary) {
   std::vector<std::string> out;
   for (const auto& n : summary.not_reached)
     out.push_back(NotReachedLine(n.outcome, n.reason, n.walkers));
-  return out;
-}
-
-std::vector<std::string> NotReachedLines(const nlohmann::json& summary) {
-  std::vector<std::string> out;
-  if (!summary.contains("completion") || !summary["completion"].contains("not_reached")) return out;
-  for (const auto& r : summary["completion"]["not_reached"])
-    out.push_back(NotReachedLine(r["outcome"].get<std::string>(), r["reason"].get<std::string>(),
-                                 r["walkers"].get<int>()));
   return out;
 }
 
@@ -245,6 +240,114 @@ nlohmann::json TrialSummary::ToJson() const {
   j["reached_goal"] = j["completion"]["reached_goal"]["fraction"];
   j["turned_back"] = j["completion"]["turned_back"]["fraction"];
   return j;
+}
+
+namespace {
+
+// Reads a summary block strictly, naming the key path of the first bad value (FromJson).
+class StrictReader {
+ public:
+  explicit StrictReader(std::string where) : where_(std::move(where)) {}
+
+  // `j` must be an object with exactly `keys`.
+  void Object(const nlohmann::json& j, const std::string& path,
+              const std::vector<std::string>& keys) const {
+    if (!j.is_object()) Fail(path, j, "an object");
+    for (const auto& k : keys)
+      if (!j.contains(k)) ThrowInputError(where_, 0, Join(path, k), "missing");
+    for (const auto& [k, v] : j.items())
+      if (std::find(keys.begin(), keys.end(), k) == keys.end())
+        ThrowInputError(where_, 0, Join(path, k), "unknown key (allowed: " + JoinNames(keys) + ")");
+  }
+  double Number(const nlohmann::json& j, const std::string& path) const {
+    if (!j.is_number()) Fail(path, j, "a number");
+    return j.get<double>();
+  }
+  int Int(const nlohmann::json& j, const std::string& path) const {
+    if (!j.is_number_integer() || j.get<int64_t>() < 0 || j.get<int64_t>() > (int64_t(1) << 31) - 1)
+      Fail(path, j, "a whole number >= 0");
+    return j.get<int>();
+  }
+  std::string String(const nlohmann::json& j, const std::string& path) const {
+    if (!j.is_string()) Fail(path, j, "a string");
+    return j.get<std::string>();
+  }
+  // {.., ci95: [lo, hi]}: the interval of `j`.
+  std::pair<double, double> Interval(const nlohmann::json& j, const std::string& path) const {
+    if (!j.is_array() || j.size() != 2) Fail(path, j, "[lo, hi]");
+    return {Number(j[0], path + "[0]"), Number(j[1], path + "[1]")};
+  }
+  MeanInterval Mean(const nlohmann::json& j, const std::string& path) const {
+    Object(j, path, {"mean", "ci95", "sd", "n"});
+    MeanInterval m;
+    m.mean = Number(j["mean"], path + ".mean");
+    std::tie(m.lo, m.hi) = Interval(j["ci95"], path + ".ci95");
+    m.sd = Number(j["sd"], path + ".sd");
+    m.n = Int(j["n"], path + ".n");
+    return m;
+  }
+  ProportionInterval Proportion(const nlohmann::json& j, const std::string& path) const {
+    Object(j, path, {"fraction", "ci95", "count", "n"});
+    ProportionInterval p;
+    p.p = Number(j["fraction"], path + ".fraction");
+    std::tie(p.lo, p.hi) = Interval(j["ci95"], path + ".ci95");
+    p.successes = Int(j["count"], path + ".count");
+    p.n = Int(j["n"], path + ".n");
+    return p;
+  }
+  [[noreturn]] void Fail(const std::string& path, const nlohmann::json& value,
+                         const std::string& allowed) const {
+    std::string shown = value.dump();
+    if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
+    ThrowInputError(where_, 0, path, shown + " is not " + allowed);
+  }
+
+ private:
+  static std::string Join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+  std::string where_;
+};
+
+}  // namespace
+
+TrialSummary TrialSummary::FromJson(const nlohmann::json& j, const std::string& where) {
+  const StrictReader in(where);
+  std::vector<std::string> keys;
+  for (const Metric& m : Metrics()) keys.push_back(m.name);
+  keys.insert(keys.end(), {"completion", "reached_goal", "turned_back"});
+  in.Object(j, "summary", keys);
+  TrialSummary s;
+  for (const Metric& m : Metrics())
+    s.*m.summary = in.Mean(j[m.name], std::string("summary.") + m.name);
+  const nlohmann::json& c = j["completion"];
+  std::vector<std::string> outcomes;
+  for (const auto& [key, label] : CompletionRows()) outcomes.push_back(key);
+  keys = outcomes;
+  keys.push_back("not_reached");
+  in.Object(c, "summary.completion", keys);
+  for (size_t k = 0; k < outcomes.size(); ++k)
+    s.completion[k] = in.Proportion(c[outcomes[k]], "summary.completion." + outcomes[k]);
+  const nlohmann::json& nr = c["not_reached"];
+  if (!nr.is_array()) in.Fail("summary.completion.not_reached", nr, "an array");
+  for (size_t i = 0; i < nr.size(); ++i) {
+    const std::string path = "summary.completion.not_reached[" + std::to_string(i) + "]";
+    in.Object(nr[i], path, {"outcome", "reason", "walkers"});
+    NotReached n;
+    n.outcome = in.String(nr[i]["outcome"], path + ".outcome");
+    if (std::find(outcomes.begin() + 1, outcomes.end(), n.outcome) == outcomes.end())
+      in.Fail(path + ".outcome", nr[i]["outcome"], "one of turned_back, fell, timed_out");
+    n.reason = in.String(nr[i]["reason"], path + ".reason");
+    n.walkers = in.Int(nr[i]["walkers"], path + ".walkers");
+    s.not_reached.push_back(std::move(n));
+  }
+  // The plain fractions repeat the completion block's (ToJson()); a file where they differ was
+  // not written by it.
+  for (const auto* key : {"reached_goal", "turned_back"})
+    if (in.Number(j[key], std::string("summary.") + key) != c[key]["fraction"].get<double>())
+      in.Fail(std::string("summary.") + key, j[key],
+              "summary.completion." + std::string(key) + ".fraction");
+  return s;
 }
 
 std::optional<double> TrialSummary::Figure(const std::string& name) const {

@@ -23,6 +23,9 @@ nlohmann::json ToJson(const MeanInterval& m);  ///< {mean, ci95: [lo, hi], sd, n
 nlohmann::json ToJson(const ProportionInterval& p);
 /// {mean, ci95: [lo, hi], t, p, dof, n}; t and p are null where the test is undefined.
 nlohmann::json ToJson(const DifferenceTest& d);
+/// The difference as ToJson() states it: every figure rounded as it rounds it (t and p stay NaN
+/// where they are null), so that tables printed from it show the file's digits.
+DifferenceTest Rounded(const DifferenceTest& d);
 
 /// How a trial ended: exactly one of these is true for every trial.
 enum class TrialOutcomeKind { kReachedGoal, kTurnedBack, kFell, kTimedOut };
@@ -58,6 +61,11 @@ struct TrialSummary {
   ///  "path_efficiency": {mean, ci95: [lo, hi], sd, n}, "reached_goal": fraction,
   ///  "turned_back": fraction, "completion": CompletionJson}
   nlohmann::json ToJson() const;
+  /// The inverse of ToJson(): a results.json "summary" block read back strictly. Every key
+  /// ToJson() writes must be there with its type and no other key may be; else an InputError
+  /// of one line naming `where` (the file), the key path and the bad value.
+  /// ToJson(FromJson(ToJson(s))) == ToJson(s).
+  static TrialSummary FromJson(const nlohmann::json& j, const std::string& where);
   /// {"reached_goal", "turned_back", "fell", "timed_out": {...}, "not_reached": [...]}
   nlohmann::json CompletionToJson() const;
 
@@ -92,12 +100,10 @@ const std::vector<std::pair<const char*, const char*>>& CompletionRows();
 /// "40% [17, 69]": a completion proportion with its Wilson interval, in percent (of the
 /// fraction and bounds rounded as results.json has them).
 std::string ProportionText(const ProportionInterval& p);
-/// The same of a summary's JSON "completion" object (documents that hold summaries as JSON,
-/// sim/study/encoding_comparison.cpp); `key` one of CompletionRows(), "-" where it is missing.
-std::string ProportionText(const nlohmann::json& completion, const char* key);
 
-/// "p = 0.012", "p < 0.001", or "" when `p` (a DifferenceTest's JSON p) is null.
-std::string PValueText(const nlohmann::json& p);
+/// "p = 0.012", "p < 0.001", or "" when `p` (a DifferenceTest's p) is undefined (NaN, null in
+/// the JSON).
+std::string PValueText(double p);
 
 /// Arms of a comparison: a label and its summary.
 using ArmSummaries = std::vector<std::pair<std::string, TrialSummary>>;
@@ -114,9 +120,6 @@ constexpr double kCompletionTolerance = 0.10;
 /// "9 turned back: 8 blind side-steps without getting forward, last on ... (at stairs down)",
 /// one line per not_reached entry of a summary; none when every walker reached the goal.
 std::vector<std::string> NotReachedLines(const TrialSummary& summary);
-/// The same of a summary as JSON (documents that hold summaries as JSON); none without a
-/// "completion" object.
-std::vector<std::string> NotReachedLines(const nlohmann::json& summary);
 
 /// One walker's line of trials.jsonl: walker, seed, profile, preferred speed, metrics, events
 /// and the path (one sample per 0.5 s), numbers rounded so that the file is byte-stable.

@@ -201,7 +201,7 @@ nlohmann::json Seed003(Replication& x, std::string& out) {
     const DifferenceTest speed = WelchT(MetricValues(arms[0], &TrialMetrics::walking_speed),
                                         MetricValues(arms[1], &TrialMetrics::walking_speed));
     out += Printf("  belt - cane speed %+.2f m/s [%+.2f, %+.2f], Welch %s\n", speed.mean, speed.lo,
-                  speed.hi, PValueText(ToJson(speed)["p"]).c_str());
+                  speed.hi, PValueText(Rounded(speed).p).c_str());
     out += CompletionNotes({&arms[0], &arms[1]});
     j["welch_speed_belt_minus_cane"].push_back({{"obstacles", n}, {"difference", ToJson(speed)}});
     j["completion_warnings"].push_back(CompletionWarning(
@@ -298,7 +298,7 @@ nlohmann::json Seed002(Replication& x, std::string& out) {
                MeanCiText(a->summary.time, 1).c_str(), MeanCiText(a->summary.collisions, 2).c_str(),
                MeanCiText(a->summary.falls, 2).c_str(), CompletionCells(*a).c_str());
   out += Printf("paired (same walkers): system - cane time %+.1f s [%+.1f, %+.1f], paired t %s\n",
-                diff.mean, diff.lo, diff.hi, PValueText(ToJson(diff)["p"]).c_str());
+                diff.mean, diff.lo, diff.hi, PValueText(Rounded(diff).p).c_str());
   out += CompletionNotes({&cane, &both});
   out += "Seed 002: 176.5 s vs 164.4 s (-12.1 s, -7%), paired t-test p = 0.0015.\n";
   return j;

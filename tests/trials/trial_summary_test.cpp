@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "test_support.h"
+
 namespace etasim {
 namespace {
 
@@ -78,6 +80,72 @@ TEST(TrialSummaryTest, TypedFiguresAreTheJsonOnesAndUnknownNamesAreNone) {
   EXPECT_EQ(r.ToJson(), j);
 }
 
+// Four walkers of every kind of ending, with spread in every metric.
+std::vector<TrialRecord> Mixed() {
+  std::vector<TrialRecord> v;
+  const TrialOutcomeKind kinds[] = {TrialOutcomeKind::kReachedGoal, TrialOutcomeKind::kTurnedBack,
+                                    TrialOutcomeKind::kFell, TrialOutcomeKind::kTimedOut,
+                                    TrialOutcomeKind::kReachedGoal};
+  for (int i = 0; i < 5; ++i) {
+    TrialRecord r = Ended(kinds[i], "no way round");
+    r.metrics.collisions = i % 3;
+    r.metrics.walking_speed = 0.4 + 0.123457 * i;
+    r.metrics.ppws = 70 + 3.33333 * i;
+    r.metrics.time = 30 + 1.0 / 7 * i;
+    r.metrics.path_efficiency = 0.9 - 0.0123456 * i;
+    v.push_back(r);
+  }
+  return v;
+}
+
+TEST(TrialSummaryTest, FromJsonIsTheInverseOfToJson) {
+  const TrialSummary s = TrialSummary::Of(Mixed());
+  const nlohmann::json j = s.ToJson();
+  // Through the file's text too: what a reader of results.json gets.
+  const TrialSummary back = TrialSummary::FromJson(nlohmann::json::parse(j.dump(2)), "r.json");
+  EXPECT_EQ(back.ToJson(), j);
+  EXPECT_EQ(back.ToJson().dump(2), j.dump(2));
+  // The typed figures are the file's, i.e. the rounded summary's.
+  EXPECT_EQ(back.walking_speed.mean, s.Rounded().walking_speed.mean);
+  EXPECT_EQ(back.ppws.hi, s.Rounded().ppws.hi);
+  EXPECT_EQ(back.Completion(TrialOutcomeKind::kFell).successes, 1);
+  EXPECT_EQ(back.Completion(TrialOutcomeKind::kReachedGoal).n, 5);
+  ASSERT_EQ(back.not_reached.size(), 3u);
+  EXPECT_EQ(NotReachedLines(back), NotReachedLines(s));
+}
+
+TEST(TrialSummaryTest, FromJsonRejectsAWrongOrMissingFieldInOneLine) {
+  const nlohmann::json good = TrialSummary::Of(Mixed()).ToJson();
+  auto error = [](const nlohmann::json& j) {
+    return InputErrorOf([&] { (void)TrialSummary::FromJson(j, "out/results.json"); });
+  };
+  nlohmann::json j = good;
+  j["collisions"]["mean"] = "0.5";
+  EXPECT_EQ(error(j), "out/results.json: summary.collisions.mean: \"0.5\" is not a number");
+  j = good;
+  j["completion"]["fell"]["count"] = 1.5;
+  EXPECT_EQ(error(j),
+            "out/results.json: summary.completion.fell.count: 1.5 is not a whole number >= 0");
+  j = good;
+  j["walking_speed"]["ci95"] = {0.5};
+  EXPECT_EQ(error(j), "out/results.json: summary.walking_speed.ci95: [0.5] is not [lo, hi]");
+  j = good;
+  j.erase("ppws");
+  EXPECT_EQ(error(j), "out/results.json: summary.ppws: missing");
+  j = good;
+  j["speed"] = 1;
+  EXPECT_NE(error(j).find("summary.speed: unknown key (allowed: collisions, "), std::string::npos);
+  j = good;
+  j["completion"]["not_reached"][0]["outcome"] = "reached_goal";
+  EXPECT_NE(error(j).find("not_reached[0].outcome: \"reached_goal\" is not one of"),
+            std::string::npos);
+  j = good;
+  j["reached_goal"] = 0.9;
+  EXPECT_NE(error(j).find("summary.reached_goal: 0.9 is not summary.completion.reached_goal"),
+            std::string::npos);
+  EXPECT_EQ(error(nlohmann::json::array()), "out/results.json: summary: [] is not an object");
+}
+
 TEST(TrialSummaryTest, CompletionCountsEveryOutcomeWithItsWilsonInterval) {
   std::vector<TrialRecord> v;
   for (int i = 0; i < 5; ++i) v.push_back(Ended(TrialOutcomeKind::kReachedGoal));
@@ -106,7 +174,7 @@ TEST(TrialSummaryTest, CompletionCountsEveryOutcomeWithItsWilsonInterval) {
   EXPECT_EQ(c["not_reached"][0]["outcome"], "turned_back");
   EXPECT_EQ(c["not_reached"][0]["reason"], "8 blind side-steps (at stairs down)");
   EXPECT_EQ(c["not_reached"][0]["walkers"], 3);
-  const std::vector<std::string> lines = NotReachedLines(s);
+  const std::vector<std::string> lines = NotReachedLines(TrialSummary::FromJson(s, "test"));
   ASSERT_EQ(lines.size(), 5u);
   EXPECT_EQ(lines[0], "3 turned back: 8 blind side-steps (at stairs down)");
   auto has = [&](const std::string& line) {
@@ -116,7 +184,9 @@ TEST(TrialSummaryTest, CompletionCountsEveryOutcomeWithItsWilsonInterval) {
   EXPECT_TRUE(has("1 turned back: no reason recorded"));
   EXPECT_TRUE(has("1 fell: stepped into an unwarned drop at y 24 m"));
   EXPECT_TRUE(has("1 timed out: standing at y 20 m at the time limit, last code perceived 'head'"));
-  EXPECT_EQ(ProportionText(c, "reached_goal"), "42% [19, 68]");
+  EXPECT_EQ(
+      ProportionText(TrialSummary::FromJson(s, "test").Completion(TrialOutcomeKind::kReachedGoal)),
+      "42% [19, 68]");
   // The typed summary reads the same lines and text.
   const TrialSummary typed = TrialSummary::Of(v);
   EXPECT_EQ(NotReachedLines(typed), lines);
