@@ -78,6 +78,7 @@ nlohmann::json WriteTrialOutputs(const TrialPlan& plan, const std::vector<TrialO
   in.title = plan.scenario.name + ": " + std::to_string(plan.walkers) + " walkers";
   in.scenario_name = plan.scenario.name;
   in.device_summary = plan.device_name == "none" ? "no device (" + plan.setup.profile.name + ")" : plan.device_name;
+  in.summary = TrialSummary::FromJson(results["summary"], "results.json");
   in.results = results;
   in.scene = ReportSceneOf(plan.scenario, *plan.setup.scene);
   for (const auto& o : outcomes) in.trials.push_back(o.record);

@@ -10,9 +10,9 @@
 #include <string_view>
 
 #include "scenes/semantic_class.h"
+#include "sim/output/output_dir.h"
 #include "sim/report/detection_overlay.h"
 #include "sim/report/html_text.h"
-#include "sim/output/output_dir.h"
 #include "trials/trial_summary.h"
 
 namespace etasim {
@@ -58,7 +58,6 @@ constexpr double kHeadHeight = 1.0;      // m: obstacles whose bottom is higher 
 std::string C(double v) {
   return Printf("%.1f", std::isfinite(v) ? v : 0.0);
 }
-
 
 std::string JsonScalar(const nlohmann::json& j) {
   if (j.is_string()) return Esc(j.get<std::string>());
@@ -154,7 +153,8 @@ std::string Title(const std::string& text) {
 // ---------------------------------------------------------------------------------------------
 // 1. Header and summary.
 
-void RenderSummary(const nlohmann::json& results, std::string& out) {
+void RenderSummary(const std::optional<TrialSummary>& typed, const nlohmann::json& results,
+                   std::string& out) {
   struct Metric {
     const char* key;
     const char* label;
@@ -166,88 +166,49 @@ void RenderSummary(const nlohmann::json& results, std::string& out) {
       {"near_misses", "near misses", "per walker", 2}, {"walking_speed", "walking speed", "m/s", 2},
       {"ppws", "PPWS", "% of preferred", 1},           {"time", "time", "s", 1},
   };
-  const nlohmann::json* summary =
-      results.is_object() && results.contains("summary") && results["summary"].is_object()
-          ? &results["summary"]
-          : nullptr;
   out += "<h2>Summary</h2>\n";
-  if (!summary) {
+  if (!typed) {
     out += "<p class=\"note\">No summary in the results.</p>\n";
   } else {
+    // The figures as results.json states them: the page shows the file's digits.
+    const TrialSummary s = typed->Rounded();
+    auto member = [](const std::string& key) {
+      for (const auto& m : TrialSummary::Metrics())
+        if (key == m.name) return m.summary;
+      return static_cast<MeanInterval TrialSummary::*>(nullptr);
+    };
     out +=
         "<table class=\"summary\"><tr><th class=\"l\">metric</th><th>mean</th><th>95% interval</th>"
         "<th class=\"l\">unit</th></tr>\n";
     auto row = [&](const std::string& key, const std::string& label, const std::string& unit,
-                   int decimals, double factor) {
-      const auto& v = (*summary)[key];
-      std::string mean = "\u2013", ci = "\u2013";
-      auto num = [&](const nlohmann::json& n) {
-        return n.is_number() ? Fmt(n.get<double>() * factor, decimals) : JsonScalar(n);
-      };
-      if (v.is_number()) {
-        mean = num(v);
-      } else if (v.is_object()) {
-        if (v.contains("mean")) mean = num(v["mean"]);
-        if (v.contains("ci95") && v["ci95"].is_array() && v["ci95"].size() == 2)
-          ci = num(v["ci95"][0]) + " \u2013 " + num(v["ci95"][1]);
-      } else {
-        mean = JsonScalar(v);
-      }
-      out += "<tr><td class=\"l\">" + Esc(label) + "</td><td>" + mean + "</td><td>" + ci +
+                   int decimals) {
+      const MeanInterval& v = s.*member(key);
+      out += "<tr><td class=\"l\">" + Esc(label) + "</td><td>" + Fmt(v.mean, decimals) +
+             "</td><td>" + Fmt(v.lo, decimals) + " \u2013 " + Fmt(v.hi, decimals) +
              "</td><td class=\"l\">" + Esc(unit) + "</td></tr>\n";
     };
-    std::vector<std::string> known;
+    std::vector<std::string> others;  // the metrics without a row of their own
+    for (const auto& m : TrialSummary::Metrics()) others.push_back(m.name);
     for (const auto& m : kMetrics) {
-      known.push_back(m.key);
-      if (summary->contains(m.key)) row(m.key, m.label, m.unit, m.decimals, 1.0);
+      others.erase(std::find(others.begin(), others.end(), m.key));
+      row(m.key, m.label, m.unit, m.decimals);
     }
-    known.insert(known.end(), {"reached_goal", "turned_back", "completion"});
-    const nlohmann::json* completion =
-        summary->contains("completion") && (*summary)["completion"].is_object()
-            ? &(*summary)["completion"]
-            : nullptr;
-    if (completion) {
-      // Every outcome with its Wilson interval (trials/trial_summary.h CompletionJson).
-      for (const auto& [key, label] : CompletionRows())
-        if (completion->contains(key) && (*completion)[key].is_object()) {
-          const auto& c = (*completion)[key];
-          std::string ci = "\u2013";
-          if (c.contains("ci95") && c["ci95"].is_array() && c["ci95"].size() == 2 &&
-              c["ci95"][0].is_number() && c["ci95"][1].is_number())
-            ci = Fmt(100 * c["ci95"][0].get<double>(), 0) + " \u2013 " +
-                 Fmt(100 * c["ci95"][1].get<double>(), 0);
-          const std::string value = c.contains("fraction") && c["fraction"].is_number()
-                                        ? Fmt(100 * c["fraction"].get<double>(), 0)
-                                        : std::string("\u2013");
-          const std::string count =
-              c.contains("count") && c.contains("n")
-                  ? " (" + JsonScalar(c["count"]) + " of " + JsonScalar(c["n"]) + ")"
-                  : "";
-          out += "<tr><td class=\"l\">" + Esc(label) + "</td><td>" + value + "</td><td>" + ci +
-                 "</td><td class=\"l\">% of walkers" + count + ", Wilson</td></tr>\n";
-        }
-    } else if (summary->contains("reached_goal")) {
-      const auto& g = (*summary)["reached_goal"];
-      const bool fraction = g.is_number() || (g.is_object() && g.contains("mean"));
-      row("reached_goal", "reached the goal", fraction ? "% of walkers" : "", 0,
-          fraction ? 100.0 : 1.0);
+    // Every outcome with its Wilson interval (trials/trial_summary.h CompletionJson).
+    for (size_t k = 0; k < CompletionRows().size(); ++k) {
+      const ProportionInterval& c = s.completion[k];
+      out += "<tr><td class=\"l\">" + Esc(CompletionRows()[k].second) + "</td><td>" +
+             Fmt(100 * c.p, 0) + "</td><td>" + Fmt(100 * c.lo, 0) + " \u2013 " +
+             Fmt(100 * c.hi, 0) + "</td><td class=\"l\">% of walkers (" +
+             std::to_string(c.successes) + " of " + std::to_string(c.n) + "), Wilson</td></tr>\n";
     }
-    for (const auto& [key, value] : summary->items())
-      if (std::find(known.begin(), known.end(), key) == known.end()) row(key, key, "", 3, 1.0);
+    // The others by name, the order results.json lists them in.
+    std::sort(others.begin(), others.end());
+    for (const auto& key : others) row(key, key, "", 3);
     out += "</table>\n";
     // Why walkers did not reach the goal (trials/trial_summary.h CompletionJson).
-    if (completion && completion->contains("not_reached") &&
-        (*completion)["not_reached"].is_array() && !(*completion)["not_reached"].empty()) {
+    if (!s.not_reached.empty()) {
       out += "<p>Did not reach the goal:</p><ul>\n";
-      for (const auto& r : (*completion)["not_reached"]) {
-        std::string outcome = r.is_object() ? JsonScalar(r.value("outcome", nlohmann::json())) : "";
-        for (const auto& [key, label] : CompletionRows())
-          if (outcome == key) outcome = label;
-        out += "<li>" + (r.is_object() ? JsonScalar(r.value("walkers", nlohmann::json())) : "") +
-               " " + outcome + ": " +
-               (r.is_object() ? JsonScalar(r.value("reason", nlohmann::json())) : JsonScalar(r)) +
-               "</li>\n";
-      }
+      for (const auto& line : NotReachedLines(s)) out += "<li>" + Esc(line) + "</li>\n";
       out += "</ul>\n";
     }
   }
@@ -975,7 +936,7 @@ std::string RenderTrialReport(const ReportInput& in) {
   out += " \u00b7 Device: <b>" + Esc(in.device_summary.empty() ? "\u2013" : in.device_summary) +
          "</b>";
   out += Printf(" \u00b7 Walkers: <b>%zu</b></p>\n", in.trials.size());
-  RenderSummary(in.results, out);
+  RenderSummary(in.summary, in.results, out);
   RenderMap(in, out);
   RenderTimelines(in, out);
   RenderSpeed(in, out);

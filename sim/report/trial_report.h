@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "trials/trial_record.h"
+#include "trials/trial_summary.h"
 
 namespace etasim {
 
@@ -56,7 +57,10 @@ struct ReportInput {
   std::string title;
   std::string scenario_name;
   std::string device_summary;  ///< e.g. "kinect_v1 + plane_segmentation + tongue_matrix"
-  nlohmann::json results;      ///< the results.json content (summary table)
+  /// The summary table (TrialSummary::FromJson of results.json's "summary"); none: the page
+  /// says there is none.
+  std::optional<TrialSummary> summary;
+  nlohmann::json results;  ///< the results.json content: every other block, as run details
   ReportScene scene;
   std::vector<TrialRecord> trials;
   std::optional<ActuatorPicture> actuators;

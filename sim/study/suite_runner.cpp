@@ -176,6 +176,8 @@ std::string CaseReport(const nlohmann::json& result, const TrialPlan& plan,
   in.scenario_name = plan.scenario.name;
   in.device_summary =
       plan.device_name == "none" ? "no device (" + plan.setup.profile.name + ")" : plan.device_name;
+  // The case's summary as results.json has it (a merge's too: computed from the trial lines).
+  in.summary = TrialSummary::FromJson(result["summary"], "results.json case " + in.title);
   in.results = result;
   in.scene = ReportSceneOf(plan.scenario, *plan.setup.scene);
   in.trials = std::move(records);

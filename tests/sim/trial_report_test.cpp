@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "sim/report/html_text.h"
 #include "test_support.h"
 #include "trials/trial_summary.h"
 
@@ -109,10 +110,7 @@ ReportInput Example() {
   in.results = nlohmann::json::parse(R"({
     "scenario": "corridor-mixed", "seed": 7, "walkers": 2, "profile": "trained_vi_user",
     "device": {"sensor": "kinect_v1", "detector": "plane_segmentation",
-               "encoding": "tongue_matrix"},
-    "summary": {"collisions": {"mean": 0.5, "ci95": [0.0, 1.48]},
-                "walking_speed": {"mean": 0.812, "ci95": [0.7, 0.92]},
-                "ppws": {"mean": 87.0, "ci95": [80.1, 93.9]}, "reached_goal": 0.5}})");
+               "encoding": "tongue_matrix"}})");
   ReportScene& s = in.scene;
   s.left_side = "windows";
   s.obstacles = {{"extinguisher_1", "fire_extinguisher", 0.65, 5.85, 0.95, 6.15, 0, 0.6},
@@ -159,6 +157,8 @@ ReportInput Example() {
   left.intensity[15] = 0.6;  // W2
   act.codes = {front, left};
   in.actuators = act;
+  in.summary = TrialSummary::Of(in.trials);
+  in.results["summary"] = in.summary->ToJson();  // as results.json has it
   return in;
 }
 
@@ -216,11 +216,25 @@ TEST(TrialReport, ShowsMapTimelinesFramesActuatorsAndWalkers) {
   EXPECT_NE(html.find("<b>M-left-far</b><br>1.40 s"), std::string::npos);
   EXPECT_EQ(Tags(html, "circle", "class=\"act on\"").size(), 4u);
 
-  // Summary from results.json, tolerating the missing metrics.
+  // The typed summary: every metric with its interval, at the file's digits.
   const std::string summary = Between(html, "<table class=\"summary\"", "</table>");
-  EXPECT_NE(summary.find("<td>0.81</td><td>0.70 \u2013 0.92</td>"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("<td>50</td>"), std::string::npos) << "reached goal in %";
-  EXPECT_EQ(summary.find(">falls<"), std::string::npos);
+  const TrialSummary r = in.summary->Rounded();
+  EXPECT_NE(summary.find("walking speed</td><td>" + Fmt(r.walking_speed.mean, 2) + "</td><td>" +
+                         Fmt(r.walking_speed.lo, 2) + " \u2013 " + Fmt(r.walking_speed.hi, 2) +
+                         "</td><td class=\"l\">m/s</td>"),
+            std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("falls</td><td>0.50</td><td>0.00 \u2013 6.85</td>"), std::string::npos)
+      << "1 fall of 2 walkers\n"
+      << summary;
+  EXPECT_NE(summary.find("reached goal</td><td>50</td><td>9 \u2013 91</td>"), std::string::npos)
+      << summary;
+  // The metrics without a row of their own, by name, as results.json lists them.
+  EXPECT_LT(summary.find(">head_collisions<"), summary.find(">path_efficiency<"));
+  EXPECT_LT(summary.find(">path_efficiency<"), summary.find(">warnings_sent<"));
+  EXPECT_NE(summary.find(">head_collisions</td><td>0.500</td>"), std::string::npos) << summary;
+  // The summary is not repeated among the run details.
+  EXPECT_EQ(html.find("summary.collisions"), std::string::npos);
   EXPECT_NE(html.find("plane_segmentation"), std::string::npos);
 
   // The per-walker table.
@@ -254,7 +268,7 @@ TEST(TrialReport, SummaryShowsCompletionWithIntervalsAndWhyWalkersTurnedBack) {
   back.events.push_back({40.0, Type::kTurnedBack, 0, 24.1, 0,
                          "8 blind side-steps without getting forward (at stairs down)"});
   in.trials.push_back(back);
-  in.results["summary"] = SummaryJson(in.trials);  // 1 fell, 1 reached the goal, 1 turned back
+  in.summary = TrialSummary::Of(in.trials);  // 1 fell, 1 reached the goal, 1 turned back
   const std::string html = RenderTrialReport(in);
   const std::string summary = Between(html, "<table class=\"summary\"", "</table>");
   // 1 of 3: 33 %, Wilson [6, 79].
@@ -286,7 +300,9 @@ TEST(TrialReport, EmptyInputStillRenders) {
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_NE(html.find("<svg class=\"map\""), std::string::npos);
   EXPECT_NE(html.find("No trials."), std::string::npos);
-  EXPECT_NE(html.find(">falls<"), std::string::npos);
+  // An untyped summary block is not guessed at: the report shows the typed summary only.
+  EXPECT_NE(html.find("No summary in the results."), std::string::npos);
+  EXPECT_EQ(html.find(">falls<"), std::string::npos);
   EXPECT_EQ(Count(html, "class=\"walker\" stroke"), 1u) << "only the legend";
 }
 
