@@ -9,6 +9,7 @@
 #include "sim/report/interval_plot.h"
 #include "sim/report/trial_report.h"
 #include "sim/version.h"
+#include "trials/trial_summary.h"
 
 namespace etasim {
 namespace {
@@ -33,18 +34,18 @@ std::string Cell(double v) {
   return std::isfinite(v) ? Printf("%.4g", v) : "-";
 }
 
-// "mean [lo, hi]" of a summary block {mean | fraction, ci95}; `scale` 100 for percentages.
-std::string MeanCi(const nlohmann::json& m, const char* key, double scale, const char* unit) {
-  if (!m.is_object() || !m.contains(key)) return "-";
-  return Cell(scale * Num(m[key])) + unit + " [" + Cell(scale * Num(m["ci95"][0])) + ", " +
-         Cell(scale * Num(m["ci95"][1])) + "]";
+// "mean [lo, hi]" of a summary figure; `scale` 100 for percentages.
+std::string MeanCi(double mean, double lo, double hi, double scale, const char* unit) {
+  return Cell(scale * mean) + unit + " [" + Cell(scale * lo) + ", " + Cell(scale * hi) + "]";
+}
+std::string MeanCi(const MeanInterval& m) {
+  return MeanCi(m.mean, m.lo, m.hi, 1, "");
 }
 
-IntervalRow SummaryRow(const nlohmann::json& c, const char* metric) {
-  const nlohmann::json& m = c["summary"][metric];
+IntervalRow SummaryRow(const std::string& id, const MeanInterval& m) {
   IntervalRow r;
-  r.label = c["id"].get<std::string>();
-  r.value = Num(m["mean"]), r.lo = Num(m["ci95"][0]), r.hi = Num(m["ci95"][1]);
+  r.label = id;
+  r.value = m.mean, r.lo = m.lo, r.hi = m.hi;
   return r;
 }
 
@@ -79,8 +80,11 @@ SuiteReport RenderSuiteReport(const nlohmann::json& results, const nlohmann::jso
   for (size_t i = 0; i < cases.size(); ++i) {
     const nlohmann::json& c = cases[i];
     const std::string id = c["id"].get<std::string>();
-    collisions.rows.push_back(SummaryRow(c, "collisions"));
-    speed.rows.push_back(SummaryRow(c, "walking_speed"));
+    // The case's summary as results.json states it (the plots and table show the file's digits).
+    const TrialSummary s =
+        TrialSummary::FromJson(c["summary"], "results.json case " + id).Rounded();
+    collisions.rows.push_back(SummaryRow(id, s.collisions));
+    speed.rows.push_back(SummaryRow(id, s.walking_speed));
     std::string checks;
     for (const auto& k : c["checks"]) {
       const bool ok = k["pass"].get<bool>();
@@ -121,7 +125,7 @@ SuiteReport RenderSuiteReport(const nlohmann::json& results, const nlohmann::jso
       p.rows.push_back(r);
     }
     const bool base = c.value("baseline_of_group", false), pass = c["pass"].get<bool>();
-    const nlohmann::json& s = c["summary"];
+    const ProportionInterval& goal = s.Completion(TrialOutcomeKind::kReachedGoal);
     rows += Printf(
         "<tr><td>%s</td><td class=\"%s\">%s</td><td>%s%s</td><td>%d</td><td>%s</td><td>%s</td>"
         "<td>%s</td><td>%s</td>%s<td><a href=\"%s\">trial report</a></td></tr>\n",
@@ -133,9 +137,9 @@ SuiteReport RenderSuiteReport(const nlohmann::json& results, const nlohmann::jso
         : pass ? "pass"
                : "FAIL",
         Esc(c["device"].get<std::string>()).c_str(), c.value("no_cane", false) ? " (no cane)" : "",
-        c["walkers"].get<int>(), MeanCi(s["collisions"], "mean", 1, "").c_str(),
-        MeanCi(s["completion"]["reached_goal"], "fraction", 100, "%").c_str(),
-        MeanCi(s["walking_speed"], "mean", 1, "").c_str(), checks.empty() ? "-" : checks.c_str(),
+        c["walkers"].get<int>(), MeanCi(s.collisions).c_str(),
+        MeanCi(goal.p, goal.lo, goal.hi, 100, "%").c_str(), MeanCi(s.walking_speed).c_str(),
+        checks.empty() ? "-" : checks.c_str(),
         !any_paper      ? ""
         : paper.empty() ? "<td>-</td>"
                         : ("<td>" + paper + "</td>").c_str(),
