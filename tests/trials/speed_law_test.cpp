@@ -1,12 +1,15 @@
 // The walking-speed law (trials/speed_law.h): the stopping speed against its closed form, and the
 // walker it drives: a short preview walks slower than a long one, a device's range makes a cane
-// user faster, a warning costs speed and its clearing gives it back.
+// user faster, a warning costs speed and its clearing gives it back; the two-point touch cane's
+// preview loses the step walked since the tip last crossed the walking line, and walking's
+// dual-task cost lengthens its latency.
 #include "trials/speed_law.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "scenes/person.h"
 #include "scenes/scenario_loader.h"
 #include "trials/long_cane.h"
 #include "trials/walker_agent.h"
@@ -29,6 +32,38 @@ TEST(SpeedLaw, StoppingSpeedStopsExactlyWithinTheClearDistance) {
   EXPECT_EQ(StoppingSpeed(-1.0, 0.5, 0.5), 0.0);
   EXPECT_LT(StoppingSpeed(1.0, 1.0, 0.5), StoppingSpeed(1.0, 0.5, 0.5))
       << "a slower reaction costs speed";
+}
+
+TEST(SpeedLaw, TheCanesPreviewLosesTheHalfStrideWalkedSinceTheTipLastCrossedTheLine) {
+  // At the returned speed the stopping distance plus half a stride is exactly the reach.
+  for (double reach : {0.5, 0.78, 1.2, 3.0}) {
+    const double v = CaneStoppingSpeed(reach, 0.43, 0.4, 1.75);
+    EXPECT_NEAR(StoppingDistance(v, 0.43, 0.4) + StrideLength(v, 1.75) / 2, reach, 1e-9) << reach;
+    EXPECT_LT(v, StoppingSpeed(reach, 0.43, 0.4)) << "the step since the last pass costs speed";
+  }
+  // Closed form where the stride is linear (0.75 v + 0.45 m, scenes/person.h):
+  // 1.25 v^2 + (0.43 + 0.375) v + 0.225 - 0.78 = 0.
+  EXPECT_NEAR(CaneStoppingSpeed(0.78, 0.43, 0.4, 1.75),
+              (-0.805 + std::sqrt(0.805 * 0.805 + 4 * 1.25 * 0.555)) / 2.5, 1e-9);
+  // A taller walker takes longer steps, so walks slower behind the same reach.
+  EXPECT_LT(CaneStoppingSpeed(0.78, 0.43, 0.4, 1.95), CaneStoppingSpeed(0.78, 0.43, 0.4, 1.55));
+  // Less reach beyond the front than the shortest half-stride (0.3 m): the cane gives no speed.
+  EXPECT_EQ(CaneStoppingSpeed(0.29, 0.43, 0.4, 1.75), 0.0);
+  EXPECT_GT(CaneStoppingSpeed(0.35, 0.43, 0.4, 1.75), 0.0);
+}
+
+TEST(SpeedLaw, WalkingsDualTaskCostSlowsTheCaneUser) {
+  WalkerProfile p = LoadWalkerProfile("vi_cane_only");
+  EXPECT_NEAR(CaneLatencyWhileWalking(p), kCaneFeelTime + 0.13, 1e-12) << "Bao et al. 2019";
+  const double loaded = CaneLawSpeed(p, p.body_radius);
+  p.perception_load.walking_rt = 0;
+  EXPECT_GT(CaneLawSpeed(p, p.body_radius), loaded + 0.02);
+  // vi_cane_only: 0.78 m beyond the body, 0.43 s, 0.4 m/s^2: 0.418 m/s (seed 003: ~0.37 with
+  // the cane, over its obstacle conditions).
+  EXPECT_NEAR(loaded, 0.418, 0.002);
+  // A rollator's frame 0.55 m ahead leaves 0.55 m of a 1.1 m cane: far slower.
+  const WalkerProfile r = LoadWalkerProfile("blindfolded_walker_user");
+  EXPECT_LT(CaneLawSpeed(r, r.frame_depth), 0.75 * loaded);
 }
 
 struct Corridor {
