@@ -162,7 +162,7 @@ double WalkerAgent::LawSpeed(double t) const {
   // Without any aid the person walks with a hand held out in front (unaided_clear).
   double v = StoppingSpeed(w_.unaided_clear, w_.reaction_time, a);
   if (w_.sighted) v = std::max(v, StoppingSpeed(w_.sight_range - front, w_.reaction_time, a));
-  if (w_.cane) v = std::max(v, StoppingSpeed(w_.cane_reach - front, kCaneLatency, a));
+  if (w_.cane) v = std::max(v, CaneLawSpeed(w_, front));  // two-point touch (speed_law.h)
   if (device_range_ > 0) {
     double clear = device_range_ - front;
     if (t < warned_until_) clear = std::min(clear, warned_clear_y_ - p_.y() - front);

@@ -27,7 +27,11 @@ memory: 2.5              # assumed (free): s a percept guides the walker
 # (Goldhammer et al. 2014, IEEE ITSC: intended stops over ~3 s from walking speed, 0.4 m/s^2;
 # fast stops in 2-3 steps, ~1 m/s^2).
 comfortable_decel: 0.4
-unaided_clear: 0.5       # assumed (free): a hand held out in front; the cane outranks it
+# assumed (free): what is known clear of the legs' path without the cane, a foot slid ahead
+# (as blindfolded_walker_user). A hand held out in front guards the upper body only
+# (upper hand and forearm technique), not where the cane finds things; at 0.5 m it
+# outran the two-point touch cane in the speed law (trials/speed_law.h).
+unaided_clear: 0.1
 # Veering: blind and blindfolded walkers veer alike, from undetected errors of step direction
 # (Kallie, Schrater & Legge 2007); untrained blind pedestrians left a 2 m wide, 20 m long lane
 # (Guth & LaDuke 1994; Guth's training study): a lateral error of sd ~0.5-1 m over 20 m, i.e.

@@ -98,12 +98,13 @@ TEST(SpeedLaw, AWalkerWithOneMetreOfPreviewWalksSlowerThanOneWithThree) {
   const double v1 = Cruise(a), v3 = Cruise(b);
   // The analytic stopping speed of what each knows clear ahead of the body.
   const double a_dec = short_cane.comfortable_decel;
-  const double expect1 = StoppingSpeed(1.0 - short_cane.body_radius, kCaneLatency, a_dec);
-  const double expect3 = StoppingSpeed(3.0 - long_cane.body_radius, kCaneLatency, a_dec);
+  const double t_r = CaneLatencyWhileWalking(short_cane);
+  const double expect1 = CaneStoppingSpeed(1.0 - short_cane.body_radius, t_r, a_dec, 1.75);
+  const double expect3 = CaneStoppingSpeed(3.0 - long_cane.body_radius, t_r, a_dec, 1.75);
   EXPECT_NEAR(v1, expect1, 1e-6);
   EXPECT_NEAR(v3, expect3, 1e-6);
   EXPECT_LT(v1, 0.8 * v3);
-  EXPECT_NEAR(v1, 0.599, 0.01) << "vi_cane_only's law: 0.78 m clear, 0.55 s, 0.4 m/s^2";
+  EXPECT_NEAR(v1, 0.418, 0.01) << "vi_cane_only's law: 0.78 m reach, half a stride, 0.43 s";
 }
 
 TEST(SpeedLaw, ADeviceRangeMakesACaneUserFasterAndAWarningCostsSpeedUntilCleared) {
@@ -126,7 +127,7 @@ TEST(SpeedLaw, ADeviceRangeMakesACaneUserFasterAndAWarningCostsSpeedUntilCleared
   const double warned = with_device.LawSpeed(20.0);
   EXPECT_NEAR(warned,
               std::max(StoppingSpeed(1.5 - p.body_radius, 1.5, p.comfortable_decel),
-                       StoppingSpeed(1.0 - p.body_radius, kCaneLatency, p.comfortable_decel)),
+                       CaneLawSpeed(p, p.body_radius)),
               1e-9);
   EXPECT_LT(warned, 0.75 * v_device);
   // The device says the way is clear again: the speed comes back.
