@@ -14,9 +14,11 @@ const std::vector<FreeParameter>& FreeParameters() {
        0.1,
        1.5,
        "m/s^2",
-       "seed003_table4",
+       "seed003_table4, seed004_table2",
        "deceleration of the walking-speed law (trials/speed_law.h); range: below deliberate "
-       "pedestrian stops (0.4, Goldhammer et al. 2014) to fast stops in 2-3 steps (~1)",
+       "pedestrian stops (0.4, Goldhammer et al. 2014) to fast stops in 2-3 steps (~1); set by "
+       "seed 003's cane speed, one value for every profile: seed 004's walker and cane cells "
+       "(3:02 empty, 1:53 with obstacles) ask for opposite changes of any speed parameter",
        {"blindfolded_sighted", "blindfolded_walker_user", "novice_vi_user", "sighted",
         "trained_vi_user", "vi_cane_only"}},
       {"veer",

@@ -23,10 +23,11 @@ scan_time: 2.0           # assumed (free): s exploring with the cane after a con
 sidestep: 0.6            # assumed (free): m of one step round an obstacle
 stairs_speed: 0.35       # assumed (free): m/s on known stairs
 memory: 2.5              # assumed (free): s a percept guides the walker
-# fitted: seed 003 Table 4 (cane ~0.37 m/s); at the low end of deliberate pedestrian stops
+# fitted on seed003_table4 + seed004_table2 by etasim calibrate on 2026-12-17 (-n 8, loss 31.3;
+# README, Calibration): the cane's ~0.37 m/s sets it. Below deliberate pedestrian stops
 # (Goldhammer et al. 2014, IEEE ITSC: intended stops over ~3 s from walking speed, 0.4 m/s^2;
-# fast stops in 2-3 steps, ~1 m/s^2).
-comfortable_decel: 0.4
+# fast stops in 2-3 steps, ~1 m/s^2), the profiles' value before the fit.
+comfortable_decel: 0.313
 # assumed (free): what is known clear of the legs' path without the cane, a foot slid ahead
 # (as blindfolded_walker_user). A hand held out in front guards the upper body only
 # (upper hand and forearm technique), not where the cane finds things; at 0.5 m it

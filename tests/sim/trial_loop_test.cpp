@@ -108,8 +108,11 @@ TEST(TrialLoop, VeeringWalkersWithoutACaneMeetTheHallwayWallsAndWithOneDoNot) {
     ov.walkers = 10;
     ov.no_device = true;
     ov.no_cane = !cane;
-    const TrialPlan plan =
+    TrialPlan plan =
         MakeTrialPlan(LoadScenario(AssetPath("scenarios/seed004_table2/hallway_empty.yaml")), ov);
+    // Unaided, they time out after 10-28 m and meet a wall late in the walk: held at the
+    // deceleration the counts below were measured with, whatever the calibration fits.
+    plan.setup.profile.comfortable_decel = 0.4;
     int hits = 0;
     for (const auto& o : RunTrials(plan, nullptr))
       for (const auto& e : o.record.events)

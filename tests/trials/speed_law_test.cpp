@@ -54,6 +54,7 @@ TEST(SpeedLaw, TheCanesPreviewLosesTheHalfStrideWalkedSinceTheTipLastCrossedTheL
 
 TEST(SpeedLaw, WalkingsDualTaskCostSlowsTheCaneUser) {
   WalkerProfile p = LoadWalkerProfile("vi_cane_only");
+  p.comfortable_decel = 0.4;  // the numbers below, whatever the calibration fitted
   EXPECT_NEAR(CaneLatencyWhileWalking(p), kCaneFeelTime + 0.13, 1e-12) << "Bao et al. 2019";
   const double loaded = CaneLawSpeed(p, p.body_radius);
   p.perception_load.walking_rt = 0;
@@ -62,7 +63,8 @@ TEST(SpeedLaw, WalkingsDualTaskCostSlowsTheCaneUser) {
   // the cane, over its obstacle conditions).
   EXPECT_NEAR(loaded, 0.418, 0.002);
   // A rollator's frame 0.55 m ahead leaves 0.55 m of a 1.1 m cane: far slower.
-  const WalkerProfile r = LoadWalkerProfile("blindfolded_walker_user");
+  WalkerProfile r = LoadWalkerProfile("blindfolded_walker_user");
+  r.comfortable_decel = 0.4;
   EXPECT_LT(CaneLawSpeed(r, r.frame_depth), 0.75 * loaded);
 }
 
@@ -80,6 +82,7 @@ WalkerProfile CaneUser(double reach) {
   p.speed_sd = 0, p.reaction_sd = 0, p.veer = 0;
   p.preferred_speed = 2.0;  // the law, not the cap, sets the speed
   p.cane_reach = reach;
+  p.comfortable_decel = 0.4;  // the numbers below, whatever the calibration fitted
   return p;
 }
 
