@@ -14,7 +14,7 @@ const std::vector<FreeParameter>& FreeParameters() {
        0.1,
        1.5,
        "m/s^2",
-       "seed003_table4, seed004_table2",
+       {"seed003_table4", "seed004_table2"},
        "deceleration of the walking-speed law (trials/speed_law.h); range: below deliberate "
        "pedestrian stops (0.4, Goldhammer et al. 2014) to fast stops in 2-3 steps (~1); set by "
        "seed 003's cane speed, one value for every profile: seed 004's walker and cane cells "
@@ -26,7 +26,7 @@ const std::vector<FreeParameter>& FreeParameters() {
        0.05,
        0.5,
        "m/sqrt(s)",
-       "seed004_table2",
+       {"seed004_table2"},
        "veering drift (trials/walker_profile.h): the lateral sd after T s of walking tends to "
        "veer * sqrt(T - veer_time); range around Guth & LaDuke 1994's 0.5-1 m over 20 m, whose "
        "middle the profiles' 0.15 is",

@@ -18,9 +18,8 @@ struct FreeParameter {
   double WalkerProfile::*member;
   double lo, hi;     ///< the search range, in the key's unit
   std::string unit;  ///< SI
-  /// The fit sets (sim/study/calibrate_figures.h, comma-separated) the value in the profile files
-  /// was fitted on.
-  std::string fitted_on;
+  /// The fit sets (sim/study/calibrate_figures.h) the value in the profile files was fitted on.
+  std::vector<std::string> fitted_on;
   std::string why;  ///< what it is and where its range comes from
   /// The profiles whose files carry the fitted value (one value shared by all of them).
   std::vector<std::string> profiles;

@@ -159,7 +159,9 @@ TEST(FreeParameters, EachIsOneValueSharedByItsProfilesAndWithinItsRange) {
     for (const auto& name : p.profiles)
       EXPECT_EQ(LoadWalkerProfile(name).*p.member, v) << p.key << " in " << name;
     const auto fit_sets = FitSetIds();
-    EXPECT_EQ(std::count(fit_sets.begin(), fit_sets.end(), p.fitted_on), 1) << p.key;
+    ASSERT_FALSE(p.fitted_on.empty()) << p.key;
+    for (const auto& set : p.fitted_on)
+      EXPECT_EQ(std::count(fit_sets.begin(), fit_sets.end(), set), 1) << p.key << ": " << set;
   }
   // A calibration sets the profiles listed and leaves the others: the sighted walker keeps
   // its line (veer 0) whatever the fit says.
