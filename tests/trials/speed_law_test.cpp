@@ -1,12 +1,15 @@
 // The walking-speed law (trials/speed_law.h): the stopping speed against its closed form, and the
 // walker it drives: a short preview walks slower than a long one, a device's range makes a cane
-// user faster, a warning costs speed and its clearing gives it back.
+// user faster, a warning costs speed and its clearing gives it back; the two-point touch cane's
+// preview loses the step walked since the tip last crossed the walking line, and walking's
+// dual-task cost lengthens its latency.
 #include "trials/speed_law.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "scenes/person.h"
 #include "scenes/scenario_loader.h"
 #include "trials/long_cane.h"
 #include "trials/walker_agent.h"
@@ -31,6 +34,40 @@ TEST(SpeedLaw, StoppingSpeedStopsExactlyWithinTheClearDistance) {
       << "a slower reaction costs speed";
 }
 
+TEST(SpeedLaw, TheCanesPreviewLosesTheHalfStrideWalkedSinceTheTipLastCrossedTheLine) {
+  // At the returned speed the stopping distance plus half a stride is exactly the reach.
+  for (double reach : {0.5, 0.78, 1.2, 3.0}) {
+    const double v = CaneStoppingSpeed(reach, 0.43, 0.4, 1.75);
+    EXPECT_NEAR(StoppingDistance(v, 0.43, 0.4) + StrideLength(v, 1.75) / 2, reach, 1e-9) << reach;
+    EXPECT_LT(v, StoppingSpeed(reach, 0.43, 0.4)) << "the step since the last pass costs speed";
+  }
+  // Closed form where the stride is linear (0.75 v + 0.45 m, scenes/person.h):
+  // 1.25 v^2 + (0.43 + 0.375) v + 0.225 - 0.78 = 0.
+  EXPECT_NEAR(CaneStoppingSpeed(0.78, 0.43, 0.4, 1.75),
+              (-0.805 + std::sqrt(0.805 * 0.805 + 4 * 1.25 * 0.555)) / 2.5, 1e-9);
+  // A taller walker takes longer steps, so walks slower behind the same reach.
+  EXPECT_LT(CaneStoppingSpeed(0.78, 0.43, 0.4, 1.95), CaneStoppingSpeed(0.78, 0.43, 0.4, 1.55));
+  // Less reach beyond the front than the shortest half-stride (0.3 m): the cane gives no speed.
+  EXPECT_EQ(CaneStoppingSpeed(0.29, 0.43, 0.4, 1.75), 0.0);
+  EXPECT_GT(CaneStoppingSpeed(0.35, 0.43, 0.4, 1.75), 0.0);
+}
+
+TEST(SpeedLaw, WalkingsDualTaskCostSlowsTheCaneUser) {
+  WalkerProfile p = LoadWalkerProfile("vi_cane_only");
+  p.comfortable_decel = 0.4;  // the numbers below, whatever the calibration fitted
+  EXPECT_NEAR(CaneLatencyWhileWalking(p), kCaneFeelTime + 0.13, 1e-12) << "Bao et al. 2019";
+  const double loaded = CaneLawSpeed(p, p.body_radius);
+  p.perception_load.walking_rt = 0;
+  EXPECT_GT(CaneLawSpeed(p, p.body_radius), loaded + 0.02);
+  // vi_cane_only: 0.78 m beyond the body, 0.43 s, 0.4 m/s^2: 0.418 m/s (seed 003: ~0.37 with
+  // the cane, over its obstacle conditions).
+  EXPECT_NEAR(loaded, 0.418, 0.002);
+  // A rollator's frame 0.55 m ahead leaves 0.55 m of a 1.1 m cane: far slower.
+  WalkerProfile r = LoadWalkerProfile("blindfolded_walker_user");
+  r.comfortable_decel = 0.4;
+  EXPECT_LT(CaneLawSpeed(r, r.frame_depth), 0.75 * loaded);
+}
+
 struct Corridor {
   Corridor()
       : scenario(ParseScenario("name: empty\nworld: {corridor: {length: 40, width: 2.2}}\n",
@@ -45,6 +82,7 @@ WalkerProfile CaneUser(double reach) {
   p.speed_sd = 0, p.reaction_sd = 0, p.veer = 0;
   p.preferred_speed = 2.0;  // the law, not the cap, sets the speed
   p.cane_reach = reach;
+  p.comfortable_decel = 0.4;  // the numbers below, whatever the calibration fitted
   return p;
 }
 
@@ -63,12 +101,13 @@ TEST(SpeedLaw, AWalkerWithOneMetreOfPreviewWalksSlowerThanOneWithThree) {
   const double v1 = Cruise(a), v3 = Cruise(b);
   // The analytic stopping speed of what each knows clear ahead of the body.
   const double a_dec = short_cane.comfortable_decel;
-  const double expect1 = StoppingSpeed(1.0 - short_cane.body_radius, kCaneLatency, a_dec);
-  const double expect3 = StoppingSpeed(3.0 - long_cane.body_radius, kCaneLatency, a_dec);
+  const double t_r = CaneLatencyWhileWalking(short_cane);
+  const double expect1 = CaneStoppingSpeed(1.0 - short_cane.body_radius, t_r, a_dec, 1.75);
+  const double expect3 = CaneStoppingSpeed(3.0 - long_cane.body_radius, t_r, a_dec, 1.75);
   EXPECT_NEAR(v1, expect1, 1e-6);
   EXPECT_NEAR(v3, expect3, 1e-6);
   EXPECT_LT(v1, 0.8 * v3);
-  EXPECT_NEAR(v1, 0.599, 0.01) << "vi_cane_only's law: 0.78 m clear, 0.55 s, 0.4 m/s^2";
+  EXPECT_NEAR(v1, 0.418, 0.01) << "vi_cane_only's law: 0.78 m reach, half a stride, 0.43 s";
 }
 
 TEST(SpeedLaw, ADeviceRangeMakesACaneUserFasterAndAWarningCostsSpeedUntilCleared) {
@@ -91,7 +130,7 @@ TEST(SpeedLaw, ADeviceRangeMakesACaneUserFasterAndAWarningCostsSpeedUntilCleared
   const double warned = with_device.LawSpeed(20.0);
   EXPECT_NEAR(warned,
               std::max(StoppingSpeed(1.5 - p.body_radius, 1.5, p.comfortable_decel),
-                       StoppingSpeed(1.0 - p.body_radius, kCaneLatency, p.comfortable_decel)),
+                       CaneLawSpeed(p, p.body_radius)),
               1e-9);
   EXPECT_LT(warned, 0.75 * v_device);
   // The device says the way is clear again: the speed comes back.
