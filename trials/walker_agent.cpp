@@ -19,6 +19,7 @@ constexpr double kLookAhead = 1.0;   // m: the walker steers towards its line th
 constexpr double kGoalRadius = 0.4;
 constexpr int kGiveUpScans = 3;       // explorations finding no way round before turning back
 constexpr int kGiveUpBlindStops = 8;  // device-only stops without getting forward
+constexpr double kProbeAgain = 0.05;  // m of probed way left ahead of the frame: stop, probe
 
 // Where an obstacle is, from a percept: its distance if told, else the middle of its level
 // (WarningOptions: near < 1 m, medium < 2 m, far < 4 m).
@@ -68,7 +69,9 @@ double WalkerAgent::HalfWidth() const {
   return scene_.corridor_width > 0 ? scene_.corridor_width / 2 - half_body - 0.05 : 1e9;
 }
 
-double WalkerAgent::LineLimit() const { return HalfWidth() - 0.1; }  // not brushing the wall
+double WalkerAgent::LineLimit() const {
+  return HalfWidth() - 0.1;
+}  // not brushing the wall
 
 int WalkerAgent::FreeSide() {
   // Already going round on that side: keep it, unless the line is at the wall there (the cane
@@ -162,7 +165,11 @@ double WalkerAgent::LawSpeed(double t) const {
   // Without any aid the person walks with a hand held out in front (unaided_clear).
   double v = StoppingSpeed(w_.unaided_clear, w_.reaction_time, a);
   if (w_.sighted) v = std::max(v, StoppingSpeed(w_.sight_range - front, w_.reaction_time, a));
-  if (w_.cane) v = std::max(v, StoppingSpeed(w_.cane_reach - front, kCaneLatency, a));
+  // Probing from stops, the walker knows where the probed stretch ends: no latency.
+  if (ProbesFromStops())
+    v = std::max(v, StoppingSpeed(probed_clear_y_ - p_.y() - front, 0, a));
+  else if (w_.cane)
+    v = std::max(v, StoppingSpeed(w_.cane_reach - front, kCaneLatency, a));
   if (device_range_ > 0) {
     double clear = device_range_ - front;
     if (t < warned_until_) clear = std::min(clear, warned_clear_y_ - p_.y() - front);
@@ -223,8 +230,10 @@ void WalkerAgent::Perceive(const Percept& pc) {
       // A wall met while veering: now the walker knows where they are, and walks on along it.
       if (pc.instance && pc.instance < scene_.instances.size() &&
           scene_.instances[pc.instance].cls == SemanticClass::kWall) {
-        // The frame against the wall also lines the walker up with it.
-        lat_err_ = 0, heading_err_ = 0;
+        // The contact says where the wall is, not which way the walker faces: a bump at one
+        // point of the frame gives no angle, so the heading error stays (steering by the
+        // corrected position takes the walker off the wall).
+        lat_err_ = 0;
         stop_for(0.5);
         return;
       }
@@ -250,6 +259,11 @@ void WalkerAgent::Perceive(const Percept& pc) {
     case Percept::Source::kDevice:
       break;
   }
+  // A warning that holds the walker: near, or medium while it has stopped them.
+  const bool holds = front && m.cls != Warning::Class::kMoving &&
+                     (m.level == Warning::Level::kNear || (pc.knows_distance && d < 1.0) ||
+                      (m.level == Warning::Level::kMedium && v_ < 0.05));
+  if (HeadingSearch(pc, holds)) return;
   // A device code: the person knows only what it conveys. The way is known clear only up to
   // the thing warned of (the speed law slows the walker) until the warning is `memory` s old.
   warned_clear_y_ = t < warned_until_ ? std::min(warned_clear_y_, obstacle_y) : obstacle_y;
@@ -277,6 +291,64 @@ void WalkerAgent::Perceive(const Percept& pc) {
   }
 }
 
+bool WalkerAgent::HeadingSearch(const Percept& pc, bool holds) {
+  const RollatorOptions& r = w_.rollator;
+  if (w_.frame_width <= 0 || w_.cane || r.search_step <= 0 || pc.knows_direction) return false;
+  if (search_k_ == 0) {
+    // Stepping aside after a search that found nothing: the buzz is expected, step first.
+    if (sidestep_) return true;
+    if (!holds) return false;
+    // First towards where the walker believes the corridor is wider, else a coin.
+    const double x = p_.x() + lat_err_;
+    search_side_ = scene_.corridor_width > 0 && std::abs(x) > 0.25 * HalfWidth()
+                       ? (x > 0 ? 1 : -1)
+                       : (rng_.Uniform(coins_++, 2) < 0.5 ? -1 : 1);
+    search_warned_t_ = pc.t;
+    AdvanceSearch(pc.t);
+    return search_k_ > 0;
+  }
+  if (holds) {
+    search_warned_t_ = pc.t;
+    // The handles still buzz at the new heading (a code from a frame taken after the turn):
+    // turn on at once instead of waiting out the confirmation.
+    if (pc.t > search_heading_t_ + device_latency_) AdvanceSearch(pc.t);
+  }
+  return true;  // while searching, the handles answer the search only
+}
+
+void WalkerAgent::AdvanceSearch(double t) {
+  const RollatorOptions& r = w_.rollator;
+  ++search_k_;
+  // +1, -1, +2, -2, ... steps: alternately either side of the heading the search began at.
+  const int n = (search_k_ + 1) / 2;
+  const double next = (search_k_ % 2 ? search_side_ : -search_side_) * n * r.search_step;
+  if (n * r.search_step > r.search_max + 1e-9) {
+    // No free heading within reach of the turn: the way is blocked here. Step aside blindly,
+    // and count it towards turning back as an exploration that found no way round.
+    search_k_ = 0, search_offset_ = 0;
+    if (p_.y() - episode_y_ > 0.5) episode_y_ = p_.y(), futile_scans_ = 0, blind_stops_ = 0;
+    ++futile_scans_;
+    busy_ = false;
+    Avoid(FreeSide(), p_.y() + 0.8, How::kBlind, 0, true, false);
+    return;
+  }
+  // Standing, the frame turns at the walker's turn rate; the device then needs its latency
+  // before the handles tell of the new heading, and search_confirm s of stillness say "free".
+  const double turn_time = std::abs(next - search_offset_) / kTurnRate;
+  search_offset_ = next;
+  search_heading_t_ = t + turn_time;
+  search_judge_t_ = search_heading_t_ + device_latency_ + r.search_confirm;
+  stop_until_ = std::max(stop_until_, search_judge_t_);
+}
+
+void WalkerAgent::FinishProbe() {
+  probed_clear_y_ = p_.y() + w_.rollator.cane_probe_reach;
+  // The arc covers the frame's width and a margin each side: a wall inside it is felt.
+  const double reach = w_.frame_width / 2 + w_.rollator.cane_arc_margin;
+  if (scene_.corridor_width > 0 && scene_.corridor_width / 2 - std::abs(p_.x()) < reach)
+    lat_err_ = 0;
+}
+
 void WalkerAgent::Step(double t, double dt, std::vector<TrialEvent>& events) {
   if (done()) return;
   ++steps_;
@@ -285,7 +357,26 @@ void WalkerAgent::Step(double t, double dt, std::vector<TrialEvent>& events) {
     events.push_back({t, TrialEvent::Type::kTurnedBack, p_.x(), p_.y(), 0, turn_back_reason_});
     return;
   }
-  if (w_.veer > 0 && !w_.sighted) {
+  if (search_k_ > 0 && t >= search_judge_t_) {
+    if (search_warned_t_ > search_heading_t_ + device_latency_) {
+      AdvanceSearch(t);  // the handles still buzz at this heading
+    } else {
+      // Free: the walker takes this heading as the way on (the turn becomes part of their
+      // walking direction, and regresses as the veer's does), and the way ahead as clear.
+      heading_err_ += search_offset_;
+      search_offset_ = 0, search_k_ = 0;
+      warned_until_ = -1;
+    }
+  }
+  if (ProbesFromStops()) {
+    if (probe_until_ >= 0 && t >= probe_until_) FinishProbe(), probe_until_ = -1;
+    if (probe_until_ < 0 && t >= stop_until_ &&
+        probed_clear_y_ - p_.y() - FrontReach() < kProbeAgain) {
+      probe_until_ = t + w_.rollator.cane_probe_time;
+      stop_until_ = std::max(stop_until_, probe_until_);
+    }
+  }
+  if (!w_.sighted) {
     // Veering: the believed lateral position drifts (Ornstein-Uhlenbeck) while walking; a side
     // wall within the cane's sweep (+-40 deg at cane_reach) shows where the walker is.
     // The drift comes from an undetected error of the walking direction (Kallie, Schrater &
@@ -294,14 +385,16 @@ void WalkerAgent::Step(double t, double dt, std::vector<TrialEvent>& events) {
     // random walk of the lateral position itself, the earlier model, turned the heading by
     // 10-25 deg every few seconds: seed 004's walker Kinect then saw the hallway's walls cross
     // its +-0.4 m pass-through ahead, true warnings of a heading the people did not have.)
+    // (veer 0: no drift, but a heading taken from a search still regresses.)
     if (v_ > 0.05) {
-      heading_err_ += -heading_err_ / w_.veer_time * dt + VeerHeadingSd(w_) *
-                                                              std::sqrt(2 * dt / w_.veer_time) *
-                                                              rng_.Gaussian(steps_, 3);
+      const double noise = w_.veer > 0 ? VeerHeadingSd(w_) * std::sqrt(2 * dt / w_.veer_time) *
+                                             rng_.Gaussian(steps_, 3)
+                                       : 0.0;
+      heading_err_ += -heading_err_ / w_.veer_time * dt + noise;
       lat_err_ += v_ * std::sin(heading_err_) * dt;  // the walker does not feel the drift
     }
     constexpr double kSweepHalfAngle = 0.7;  // rad
-    if (w_.cane && scene_.corridor_width > 0 &&
+    if (w_.cane && !ProbesFromStops() && scene_.corridor_width > 0 &&
         scene_.corridor_width / 2 - std::abs(p_.x()) < w_.cane_reach * std::sin(kSweepHalfAngle))
       lat_err_ = 0;
   }
@@ -333,7 +426,9 @@ void WalkerAgent::Step(double t, double dt, std::vector<TrialEvent>& events) {
     const Eigen::Vector2d to = aim - Eigen::Vector2d(p_.x() + lat_err_, p_.y());
     const double want = std::atan2(-to.x(), to.y());
     // The walker believes to head heading_ - heading_err_ (veering).
-    double turn = std::remainder(want + heading_err_ - heading_, 2 * std::numbers::pi);
+    // A heading search turns the frame search_offset_ from that.
+    double turn =
+        std::remainder(want + heading_err_ + search_offset_ - heading_, 2 * std::numbers::pi);
     if (!w_.sighted) turn += 0.02 * rng_.Gaussian(steps_, 1);
     heading_ += std::clamp(turn, -kTurnRate * dt, kTurnRate * dt);
     v_ += std::clamp(v_want - v_, -kDecel * dt, kAccel * dt);

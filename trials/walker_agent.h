@@ -94,6 +94,19 @@ class WalkerAgent {
   double LineLimit() const;
   /// The turn_back_reason() text for the current give-up.
   std::string TurnBackReason() const;
+  /// A smart-walker user without a cane answers a directionless warning that holds them by
+  /// turning the frame (RollatorOptions: heading search). True: the percept is the search's.
+  bool HeadingSearch(const Percept& p, bool holds);
+  /// The next heading of the search, or its end (found free, or given up) at time t.
+  void AdvanceSearch(double t);
+  /// Cane and rollator at once (RollatorOptions::cane_probe_time): stops at the end of the
+  /// probed stretch and sweeps the cane there.
+  bool ProbesFromStops() const {
+    return w_.cane && w_.frame_width > 0 && w_.rollator.cane_probe_time > 0;
+  }
+  /// At the end of a probe stop: the stretch ahead is known, and a side wall within the arc
+  /// tells where the walker is (not which way they face).
+  void FinishProbe();
 
   WalkerProfile w_;
   const Scene& scene_;
@@ -123,6 +136,16 @@ class WalkerAgent {
   double lat_err_ = 0;  ///< m: believed minus true lateral position (veering, WalkerProfile::veer)
   double heading_err_ = 0;  ///< rad: true minus intended walking direction (veering)
   double stairs_known_until_y_ = -1e9;
+  // Heading search (RollatorOptions): the frame's turn from the believed forward, the step
+  // (0: none; k: the k-th heading tried), when the current heading is judged, and when the
+  // last warning that holds the walker came.
+  double search_offset_ = 0;
+  int search_k_ = 0;
+  int search_side_ = 1;
+  double search_heading_t_ = -1, search_judge_t_ = -1, search_warned_t_ = -1e9;
+  // Probing from stops: y up to which the cane found the way clear, and the stop's end.
+  double probed_clear_y_ = -1e9;
+  double probe_until_ = -1;
   CounterRng rng_;
   uint64_t steps_ = 0, coins_ = 0;
 };

@@ -13,6 +13,31 @@
 
 namespace etasim {
 
+const OptionTable<RollatorOptions>& RollatorOptions::Table() {
+  using O = RollatorOptions;
+  static const auto t =
+      OptionTable<O>()
+          .Angle("search_step_deg", &O::search_step, Range::Between(0, 90),
+                 "turn of the frame per step of a heading search; 0: no search (assumed)")
+          .Angle("search_max_deg", &O::search_max, Range::Between(0, 180),
+                 "widest turn either way before the way is taken as blocked (assumed)")
+          .Number("search_confirm", &O::search_confirm, "s", Range::Between(0, 10),
+                  "handles still this long after the device's latency: the heading is free "
+                  "(assumed: two of walker_handles' 0.5 s code periods)")
+          .Number("cane_probe_time", &O::cane_probe_time, "s", Range::Between(0, 30),
+                  "standing to sweep the cane at each stop (seed 004 section I: stop "
+                  "periodically and observe with the cane); 0: swept while walking (assumed)")
+          .Number("cane_probe_reach", &O::cane_probe_reach, "m", Range::Between(0.1, 3),
+                  "the cane's reach ahead of the body axis when probing from a stop (assumed)")
+          .Number("cane_arc_margin", &O::cane_arc_margin, "m", Range::Between(0, 1),
+                  "the probe's arc beyond each side of the frame (assumed)");
+  return t;
+}
+
+void RollatorOptions::Validate() const {
+  Table().Validate(*this);
+}
+
 void WalkerProfile::Validate() const {
   std::ostringstream bad;
   auto need = [&](bool ok, const char* n, double v, const char* allowed) {
@@ -48,6 +73,11 @@ void WalkerProfile::Validate() const {
   need(memory > 0 && memory <= 30, "memory", memory, "0..30 s");
   need(veer >= 0 && veer <= 1, "veer", veer, "0..1 m/sqrt(s)");
   need(veer_time > 0 && veer_time <= 120, "veer_time", veer_time, "0..120 s");
+  try {
+    rollator.Validate();
+  } catch (const std::invalid_argument& e) {
+    bad << (bad.tellp() > 0 ? "; " : "") << "rollator: " << e.what();
+  }
   if (bad.tellp() > 0) throw std::invalid_argument(bad.str());
 }
 
@@ -96,8 +126,10 @@ WalkerProfile ReadProfile(YamlMap m, const std::string& path, const std::string&
   p.veer = m.Number("veer", p.veer, Range::Between(0, 1));
   p.veer_time = m.Number("veer_time", p.veer_time, Range::Between(0.1, 120));
   YamlMap load = m.Map("perception_load"), trust = m.Map("trust");  // empty when absent
+  YamlMap rollator = m.Map("rollator");
   PerceptionLoadOptions::Table().Read(load, p.perception_load);
   TrustOptions::Table().Read(trust, p.trust);
+  RollatorOptions::Table().Read(rollator, p.rollator);
   m.Finish();
   try {
     p.Validate();

@@ -2,13 +2,44 @@
 // Walker profiles (assets/walkers/*.yaml): who wears the device, how fast they walk, how they
 // sense the way (eyes, cane, device) and how they respond to what they perceive.
 
+#include <numbers>
 #include <string>
 #include <vector>
 
+#include "scenes/option_table.h"
 #include "trials/perception_load.h"
 #include "trials/trust_model.h"
 
 namespace etasim {
+
+/// How a rollator user (WalkerProfile::frame_width > 0) finds the way without sight: the
+/// profile's `rollator:` section. Every value is an assumption (seed 004 describes the
+/// behaviour, not its numbers); none is fitted.
+struct RollatorOptions {
+  /** Heading search (smart walker without a cane): a warning that says neither where nor which
+      way (seed 004 section III: the handles' intensity only; section V: "the walker does not
+      provide information ... which way to go") is answered by turning the frame in steps of
+      search_step, alternately to either side and wider each time, holding each heading until
+      the handles stay still for search_confirm s (after the device's own latency), then
+      walking on along it; beyond search_max either way the way is taken as blocked. 0: no
+      search (the blind side-step). */
+  double search_step = 15 * std::numbers::pi / 180;
+  double search_max = 90 * std::numbers::pi / 180;
+  double search_confirm = 1.0;
+  /** Cane and rollator at once (the Walker/Cane arm): seed 004 section I, "a common technique
+      for walker users who are blind is to stop periodically and observe their surroundings
+      using a white cane, which is slow, tedious". Both hands push the frame while walking, so
+      the cane is not swept; at each stop it is swept for cane_probe_time s, ahead to
+      cane_probe_reach m from the body axis and across the frame's width plus
+      cane_arc_margin m each side; the walker then walks the probed stretch (the speed law) and
+      stops again at its end. 0: the cane is swept while walking (WalkerProfile::cane_reach). */
+  double cane_probe_time = 2.0;
+  double cane_probe_reach = 1.4;
+  double cane_arc_margin = 0.1;
+
+  static const OptionTable<RollatorOptions>& Table();
+  void Validate() const;  ///< std::invalid_argument naming every bad field
+};
 
 struct WalkerProfile {
   std::string name;
@@ -69,6 +100,8 @@ struct WalkerProfile {
       `trust:` sections (trials/perception_load.h, trials/trust_model.h). */
   PerceptionLoadOptions perception_load;
   TrustOptions trust;
+  /** How a rollator user searches a heading and handles a cane with the frame: `rollator:`. */
+  RollatorOptions rollator;
 
   void Validate() const;  ///< std::invalid_argument naming the field
 };

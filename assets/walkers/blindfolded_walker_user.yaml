@@ -29,3 +29,22 @@ comfortable_decel: 0.4   # fitted: seed 003 Table 4 (see vi_cane_only.yaml)
 unaided_clear: 0.1       # assumed (free): the frame goes first; without an aid the user shuffles into what it meets
 veer: 0.15               # assumed: middle of Guth & LaDuke 1994's range (see vi_cane_only.yaml)
 veer_time: 10.0
+# How a rollator user finds the way (trials/walker_profile.h, RollatorOptions). All assumed:
+# seed 004 describes the behaviour, not its numbers; nothing here is fitted.
+rollator:
+  # The smart walker's handles say only "close / mid / far" (seed 004 sections III and V): the
+  # user turns the frame in 15 deg steps, alternately either side, up to a quarter turn, until
+  # the handles stay still for two of their 0.5 s code periods after the device's latency.
+  search_step_deg: 15
+  search_max_deg: 90
+  search_confirm: 1.0
+  # Walker/Cane: "stop periodically and observe their surroundings using a white cane"
+  # (seed 004 section I). Both hands push while walking; at each stop one hand sweeps the cane
+  # for 2 s (two arcs of ~0.5 s, and the hand off the frame and back), ahead to 1.4 m: a
+  # 1.3 m cane (sternum height) from a hand 0.9 m high at arm's length 0.5 m ahead of the body
+  # axis reaches sqrt(1.3^2 - 0.9^2) + 0.5 = 1.44 m; across the frame and 0.1 m beyond each
+  # side (the arc a little wider than what it protects). cane_reach above is then only the
+  # dragged tip's contact range while walking.
+  cane_probe_time: 2.0
+  cane_probe_reach: 1.4
+  cane_arc_margin: 0.1

@@ -4,10 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "scenes/scenario_loader.h"
 #include "sensors/ray_caster.h"
+#include "test_support.h"
 #include "trials/body_probe.h"
 #include "trials/walker_profile.h"
 
@@ -405,6 +408,138 @@ world: {corridor: {length: 80, width: 2.2}}
     EXPECT_LT(heading_rms, 0.1) << name << ": within 6 deg of the line";
   }
   EXPECT_EQ(LoadWalkerProfile("sighted").veer, 0.0) << "sight keeps the line";
+}
+
+// Seed 004's hallway, 1.8 m wide, and a stand-in for its walker Kinect: a band 0.8 m wide
+// (the point-cloud approach's +-0.4 m pass-through) from 0.4 to 4 m ahead of the frame's front
+// reports the nearest wall point in it as close (< 1 m), mid (< 2 m) or far, directionless,
+// every 0.5 s, perceived 1 s later. A frame crossing a wall is a touch (the loop's collision).
+const char* kHallway = R"(
+name: hallway
+world: {corridor: {length: 31, width: 1.8}}
+)";
+
+struct HallwayRun {
+  bool reached = false;
+  double time = 0;
+  int stops = 0;
+};
+
+HallwayRun WalkTheHallway(const World& w, const WalkerProfile& p, uint64_t seed, bool device) {
+  constexpr double kDt = 0.05, kLatency = 1.0, kHalf = 0.9;
+  WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 29.5}, seed);
+  if (device) a.SetDevicePreview(4.0, kLatency);
+  InstanceId wall = 0;
+  for (InstanceId id = 1; id < w.scene->instances.size(); ++id)
+    if (w.scene->instances[id].cls == SemanticClass::kWall) wall = id;
+  std::vector<TrialEvent> ev;
+  std::vector<Percept> due;
+  bool touching = false;
+  const double limit = 3 * 29 / p.preferred_speed + 30;  // the trial loop's
+  double t = 0;
+  for (int k = 0; t <= limit && !a.done(); t = ++k * kDt) {
+    const Eigen::Vector2d pos = a.position();
+    const double h = a.heading();
+    const Eigen::Vector2d fwd(-std::sin(h), std::cos(h)), right(std::cos(h), std::sin(h));
+    if (device && k % 10 == 0) {
+      double nearest = 1e9;
+      for (double u = -0.4; u <= 0.41; u += 0.2)
+        for (double z = 0.4; z <= 4.0 && z < nearest; z += 0.05)
+          if (std::abs((pos + (p.frame_depth + z) * fwd + u * right).x()) >= kHalf) nearest = z;
+      if (nearest < 4.0) {
+        Percept pc;
+        pc.t = t + kLatency;
+        pc.knows_direction = false;  // walker_handles
+        pc.meaning.cls = Warning::Class::kStationary;
+        pc.meaning.level = nearest < 1   ? Warning::Level::kNear
+                           : nearest < 2 ? Warning::Level::kMedium
+                                         : Warning::Level::kFar;
+        due.push_back(pc);
+      }
+    }
+    for (auto it = due.begin(); it != due.end();)
+      if (it->t <= t + 1e-9)
+        a.Perceive(*it), it = due.erase(it);
+      else
+        ++it;
+    a.Step(t, kDt, ev);
+    const bool now = std::abs(a.position().x()) + p.frame_width / 2 > kHalf;
+    if (now && !touching) {
+      Percept bump;
+      bump.t = t, bump.source = Percept::Source::kTouch, bump.instance = wall;
+      bump.knows_distance = true, bump.meaning.distance = 0.1;
+      bump.meaning.cls = Warning::Class::kStationary, bump.meaning.level = Warning::Level::kNear;
+      a.Perceive(bump);
+    }
+    touching = now;
+  }
+  HallwayRun r;
+  r.reached = a.reached_goal(), r.time = t;
+  for (const auto& e : ev) r.stops += e.type == TrialEvent::Type::kStop;
+  return r;
+}
+
+// The smart-walker arm: veering turns the frame towards a wall, whose near warning says
+// neither where nor which way. Standing, the walker's heading does not change, so without a
+// search the warning never clears and the walker stands until the time limit (80 % of seed 004
+// smart walkers timed out so). Turning the frame in steps finds the free heading.
+TEST(WalkerAgent, SmartWalkerTurnsTheFrameToAFreeHeadingAndWalksOn) {
+  World w(kHallway);
+  WalkerProfile searching = Steady("blindfolded_walker_user");
+  searching.cane = false;
+  ASSERT_GT(searching.rollator.search_step, 0) << "the shipped rollator user searches";
+  WalkerProfile blind = searching;
+  blind.rollator.search_step = 0;  // the blind side-step only
+  int reached_search = 0, reached_blind = 0;
+  std::vector<double> times;
+  constexpr int kWalkers = 12;
+  for (uint64_t seed = 1; seed <= kWalkers; ++seed) {
+    const HallwayRun s = WalkTheHallway(w, searching, seed, true);
+    reached_search += s.reached;
+    times.push_back(s.reached ? s.time : 1e9);
+    reached_blind += WalkTheHallway(w, blind, seed, true).reached;
+  }
+  EXPECT_GE(reached_search, kWalkers - 1) << "searching, (nearly) every walker gets through";
+  EXPECT_LE(reached_blind, kWalkers / 2) << "without the search most stand facing the wall";
+  std::sort(times.begin(), times.end());
+  // The limit is 3 times the straight walk + 30 s; the median walker is well inside it.
+  EXPECT_LT(times[kWalkers / 2], 3 * 29 / searching.preferred_speed)
+      << "the median walker within 3 times the straight walk";
+}
+
+// The Walker/Cane arm (seed 004 section I: stop periodically and probe with the cane): the
+// walker stops at the end of each probed stretch (cane_probe_reach - frame_depth), so over 29 m
+// they stop about 29 / 0.85 times and take longer than a cane swept while walking by at least
+// most of the probing time.
+TEST(WalkerAgent, RollatorAndCaneStopToProbeAtTheEndOfEachProbedStretch) {
+  World w(kHallway);
+  WalkerProfile probing = Steady("blindfolded_walker_user");
+  probing.veer = 0;  // the stops alone
+  ASSERT_TRUE(probing.cane);
+  const RollatorOptions& r = probing.rollator;
+  ASSERT_GT(r.cane_probe_time, 0);
+  WalkerProfile sweeping = probing;
+  sweeping.rollator.cane_probe_time = 0;
+  const HallwayRun pr = WalkTheHallway(w, probing, 3, false);
+  const HallwayRun sw = WalkTheHallway(w, sweeping, 3, false);
+  ASSERT_TRUE(pr.reached && sw.reached);
+  const double stretch = r.cane_probe_reach - probing.frame_depth;
+  const double expected = 29 / stretch;
+  EXPECT_NEAR(pr.stops, expected, 0.15 * expected);
+  EXPECT_EQ(sw.stops, 0) << "sweeping while walking, nothing stops the walker";
+  EXPECT_GT(pr.time - sw.time, 0.8 * pr.stops * r.cane_probe_time);
+}
+
+TEST(WalkerProfile, RollatorKeysAreReadAndRangeChecked) {
+  const WalkerProfile p = ParseWalkerProfile(
+      "preferred_speed: 0.7\nrollator: {search_step_deg: 20, cane_probe_time: 3}\n", "r.yaml");
+  EXPECT_NEAR(p.rollator.search_step, 20 * std::numbers::pi / 180, 1e-12);
+  EXPECT_EQ(p.rollator.cane_probe_time, 3.0);
+  const std::string msg = InputErrorOf([] {
+    ParseWalkerProfile("preferred_speed: 0.7\nrollator: {search_step_deg: 120}\n", "r.yaml");
+  });
+  EXPECT_NE(msg.find("search_step_deg"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("r.yaml"), std::string::npos) << msg;
 }
 
 }  // namespace
