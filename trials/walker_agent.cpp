@@ -304,6 +304,10 @@ bool WalkerAgent::HeadingSearch(const Percept& pc, bool holds) {
                        ? (x > 0 ? 1 : -1)
                        : (rng_.Uniform(coins_++, 2) < 0.5 ? -1 : 1);
     search_warned_t_ = pc.t;
+    // Turning replaces stepping aside: the search turns from the believed forward, not from a
+    // side-step line the walker was steering to; 1 m on they steer back to their line.
+    lateral_target_ = p_.x() + lat_err_;
+    avoid_side_ = search_side_, avoid_until_y_ = p_.y() + 1.0;
     AdvanceSearch(pc.t);
     return search_k_ > 0;
   }
