@@ -103,13 +103,14 @@ TEST(TrialLoop, TimingChainIsCaptureComputeDeliveryReaction) {
 }
 
 TEST(TrialLoop, VeeringWalkersWithoutACaneMeetTheHallwayWallsAndWithOneDoNot) {
-  auto wall_hits = [](bool cane) {
+  auto wall_hits = [](bool cane, bool probe_from_stops = false) {
     TrialOverrides ov;
     ov.walkers = 10;
     ov.no_device = true;
     ov.no_cane = !cane;
-    const TrialPlan plan =
+    TrialPlan plan =
         MakeTrialPlan(LoadScenario(AssetPath("scenarios/seed004_table2/hallway_empty.yaml")), ov);
+    if (!probe_from_stops) plan.setup.profile.rollator.cane_probe_time = 0;
     int hits = 0;
     for (const auto& o : RunTrials(plan, nullptr))
       for (const auto& e : o.record.events)
@@ -123,8 +124,12 @@ TEST(TrialLoop, VeeringWalkersWithoutACaneMeetTheHallwayWallsAndWithOneDoNot) {
   // hallway: some reach a wall (2 of 10 since veering became a smooth heading error; the lateral
   // drift grows with the distance walked, and unaided walkers walk slowly).
   EXPECT_GE(wall_hits(false), 2);
-  // The cane finds the wall first (shorelining) and the walker corrects.
+  // A cane swept while walking finds the wall first (shorelining) and the walker corrects.
   EXPECT_EQ(wall_hits(true), 0);
+  // Pushing the rollator with both hands, the shipped profile sweeps the cane only at stops
+  // (RollatorOptions::cane_probe_time, seed 004 section I) and across the frame's path: a walker
+  // veers into a wall between probes (seed 004 Table II: Walker/Cane 3 hits in the empty hallway).
+  EXPECT_GE(wall_hits(true, true), 1);
 }
 
 TEST(TrialLoop, MeasuredComputeTimeIsTheDetectorsOwnEachFrame) {
