@@ -103,7 +103,7 @@ TEST(TrialLoop, TimingChainIsCaptureComputeDeliveryReaction) {
 }
 
 TEST(TrialLoop, VeeringWalkersWithoutACaneMeetTheHallwayWallsAndWithOneDoNot) {
-  auto wall_hits = [](bool cane) {
+  auto wall_hits = [](bool cane, bool probe_from_stops = false) {
     TrialOverrides ov;
     ov.walkers = 10;
     ov.no_device = true;
@@ -113,6 +113,7 @@ TEST(TrialLoop, VeeringWalkersWithoutACaneMeetTheHallwayWallsAndWithOneDoNot) {
     // Unaided, they time out after 10-28 m and meet a wall late in the walk: held at the
     // deceleration the counts below were measured with, whatever the calibration fits.
     plan.setup.profile.comfortable_decel = 0.4;
+    if (!probe_from_stops) plan.setup.profile.rollator.cane_probe_time = 0;
     int hits = 0;
     for (const auto& o : RunTrials(plan, nullptr))
       for (const auto& e : o.record.events)
@@ -126,8 +127,12 @@ TEST(TrialLoop, VeeringWalkersWithoutACaneMeetTheHallwayWallsAndWithOneDoNot) {
   // hallway: some reach a wall (2 of 10 since veering became a smooth heading error; the lateral
   // drift grows with the distance walked, and unaided walkers walk slowly).
   EXPECT_GE(wall_hits(false), 2);
-  // The cane finds the wall first (shorelining) and the walker corrects.
+  // A cane swept while walking finds the wall first (shorelining) and the walker corrects.
   EXPECT_EQ(wall_hits(true), 0);
+  // Pushing the rollator with both hands, the shipped profile sweeps the cane only at stops
+  // (RollatorOptions::cane_probe_time, seed 004 section I) and across the frame's path: a walker
+  // veers into a wall between probes (seed 004 Table II: Walker/Cane 3 hits in the empty hallway).
+  EXPECT_GE(wall_hits(true, true), 1);
 }
 
 TEST(TrialLoop, MeasuredComputeTimeIsTheDetectorsOwnEachFrame) {
