@@ -119,6 +119,10 @@ struct WalkerSpec {
   int count = 20;
   Point2 start = {0.0, 0.5};
   Point2 goal = {0.0, 29.0};
+  /// s a walker may take before the trial ends as timed out; 0 = 3 x the straight walk at the
+  /// profile's preferred speed + 30 s (sim/engine/trial_loop.cpp). A protocol without a limit
+  /// (seed 004's subjects walked to the end) states one that the slowest walker stays under.
+  double time_limit = 0;
 };
 
 struct Scenario {

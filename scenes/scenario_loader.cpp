@@ -204,6 +204,8 @@ WalkerSpec ReadWalker(YamlMap m, const Scenario& s) {
   }
   if (std::hypot(w.goal[0] - w.start[0], w.goal[1] - w.start[1]) < 0.5)
     m.Fail("goal", "is less than 0.5 m from the start");
+  // An hour bounds the simulated work of one walker (10 Hz frames: 36 000 at most).
+  w.time_limit = m.Number("time_limit", w.time_limit, Range::Between(0, 3600));
   m.Finish();
   return w;
 }

@@ -23,8 +23,6 @@ namespace etasim {
 /// ways) and s from the tip meeting something to the walker acting on it.
 inline constexpr double kCaneSweepPeriod = 0.25;
 inline constexpr double kCaneFeelTime = 0.3;
-/// s from something entering the cane's reach to the start of braking (the speed law's latency).
-inline constexpr double kCaneLatency = kCaneSweepPeriod + kCaneFeelTime;
 
 class LongCane {
  public:

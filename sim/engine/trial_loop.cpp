@@ -158,7 +158,9 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
   const Eigen::Vector2d start(sc.walker.start[0], sc.walker.start[1]),
       goal(sc.walker.goal[0], sc.walker.goal[1]);
   const double straight = (goal - start).norm();
-  const double limit = s.time_limit > 0 ? s.time_limit : 3 * straight / ind.preferred_speed + 30;
+  const double limit = s.time_limit > 0           ? s.time_limit
+                       : sc.walker.time_limit > 0 ? sc.walker.time_limit
+                                                  : 3 * straight / ind.preferred_speed + 30;
 
   RayCaster caster(s.geometry);
   BodyProbe probe(caster, ind);

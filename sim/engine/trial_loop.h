@@ -51,7 +51,7 @@ struct TrialSetup {
   std::shared_ptr<const Encoding> encoding;
   PerceptionOptions perception;
   double dt = 0.05;       ///< s world step
-  double time_limit = 0;  ///< s; 0 = 3 x the straight walk at the profile's speed + 30 s
+  double time_limit = 0;  ///< s; 0 = the scenario's walker.time_limit (scenes/scenario.h)
   int snapshots = 0;      ///< sensor frames to keep for the report
 };
 

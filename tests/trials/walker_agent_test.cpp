@@ -91,6 +91,9 @@ TEST(WalkerAgent, VeeringWalkersDriftOffTheLineAndACaneAtTheWallResetsIt) {
   bool reset = false;
   WalkerProfile steady = Steady("blindfolded_sighted");
   steady.cane = false;
+  // Known clear far enough for the speed law to let them walk at the profile's speed: the
+  // figure below is of 20 s at that speed (the profile's own 0.1 m would shuffle).
+  steady.unaided_clear = 2.0;
   WalkerProfile straight = steady;
   straight.veer = 0;
   const double drift = spread(steady, &reset), none = spread(straight, &reset);
@@ -511,8 +514,9 @@ TEST(WalkerAgent, SmartWalkerTurnsTheFrameToAFreeHeadingAndWalksOn) {
 
 // The Walker/Cane arm (seed 004 section I: stop periodically and probe with the cane): the
 // walker stops at the end of each probed stretch (cane_probe_reach - frame_depth), so over 29 m
-// they stop about 29 / 0.85 times and take longer than a cane swept while walking by at least
-// most of the probing time.
+// they stop about 29 / 0.85 times, and each stop costs its probing time (a walker probing for
+// half as long is faster by half the probing time of every stop). A cane swept while walking
+// never stops them.
 TEST(WalkerAgent, RollatorAndCaneStopToProbeAtTheEndOfEachProbedStretch) {
   World w(kHallway);
   WalkerProfile probing = Steady("blindfolded_walker_user");
@@ -529,7 +533,13 @@ TEST(WalkerAgent, RollatorAndCaneStopToProbeAtTheEndOfEachProbedStretch) {
   const double expected = 29 / stretch;
   EXPECT_NEAR(pr.stops, expected, 0.15 * expected);
   EXPECT_EQ(sw.stops, 0) << "sweeping while walking, nothing stops the walker";
-  EXPECT_GT(pr.time - sw.time, 0.8 * pr.stops * r.cane_probe_time);
+  WalkerProfile quicker = probing;
+  quicker.rollator.cane_probe_time = r.cane_probe_time / 2;
+  const HallwayRun qk = WalkTheHallway(w, quicker, 3, false);
+  ASSERT_TRUE(qk.reached);
+  EXPECT_EQ(qk.stops, pr.stops) << "the stops are set by the probed stretch, not its time";
+  const double saved = pr.stops * r.cane_probe_time / 2;
+  EXPECT_NEAR(pr.time - qk.time, saved, 0.15 * saved);
 }
 
 TEST(WalkerProfile, RollatorKeysAreReadAndRangeChecked) {

@@ -17,3 +17,7 @@ walker:
   count: 10
   start: [0.0, 0.5]
   goal: [0.0, 29.5]
+  # The seed's subjects walked to the hallway's end (no limit is reported; its slowest mean,
+  # 3:37, is 217 s). The default limit (3 x 29 m at 0.7 m/s + 30 s = 154 s) would end walks the
+  # seed timed; 600 s only bounds the simulation.
+  time_limit: 600
