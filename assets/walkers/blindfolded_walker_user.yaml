@@ -25,7 +25,7 @@ scan_time: 3.0           # assumed (free)
 sidestep: 0.6            # assumed (free)
 stairs_speed: 0.35       # assumed (free)
 memory: 2.5              # assumed (free)
-comfortable_decel: 0.313  # fitted on seed003_table4 + seed004_table2 by etasim calibrate on 2026-12-17 (see vi_cane_only.yaml)
+comfortable_decel: 0.453  # fitted on seed003_table4 + seed004_table2 by etasim calibrate -n 32 on 2026-12-17 (see vi_cane_only.yaml)
 unaided_clear: 0.1       # assumed (free): the frame goes first; without an aid the user shuffles into what it meets
 veer: 0.15               # assumed: middle of Guth & LaDuke 1994's range (see vi_cane_only.yaml)
 veer_time: 10.0

@@ -11,5 +11,5 @@ sighted: true
 sight_range: 6.0         # assumed (free): the range a walker attends to in a corridor
 reaction_time: 0.25      # assumed (free): simple visual reaction
 reaction_sd: 0.05        # assumed (free)
-comfortable_decel: 0.313  # fitted on seed003_table4 + seed004_table2 by etasim calibrate on 2026-12-17 (see vi_cane_only.yaml); never binding at 6 m of sight
+comfortable_decel: 0.453  # fitted on seed003_table4 + seed004_table2 by etasim calibrate -n 32 on 2026-12-17 (see vi_cane_only.yaml); never binding at 6 m of sight
 veer: 0.0                # sight keeps the line

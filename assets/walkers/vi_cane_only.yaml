@@ -23,11 +23,12 @@ scan_time: 2.0           # assumed (free): s exploring with the cane after a con
 sidestep: 0.6            # assumed (free): m of one step round an obstacle
 stairs_speed: 0.35       # assumed (free): m/s on known stairs
 memory: 2.5              # assumed (free): s a percept guides the walker
-# fitted on seed003_table4 + seed004_table2 by etasim calibrate on 2026-12-17 (-n 8, loss 31.3;
-# README, Calibration): the cane's ~0.37 m/s sets it. Below deliberate pedestrian stops
-# (Goldhammer et al. 2014, IEEE ITSC: intended stops over ~3 s from walking speed, 0.4 m/s^2;
-# fast stops in 2-3 steps, ~1 m/s^2), the profiles' value before the fit.
-comfortable_decel: 0.313
+# fitted on seed003_table4 + seed004_table2 by etasim calibrate on 2026-12-17 (`calibrate -n 32
+# --params comfortable_decel`, loss 36.4 vs 40.8 at the earlier fit's 0.313, after the rollator
+# users' stop-and-probe; README, Calibration). Near deliberate pedestrian stops (Goldhammer et
+# al. 2014, IEEE ITSC: intended stops over ~3 s from walking speed, 0.4 m/s^2; fast stops in 2-3
+# steps, ~1 m/s^2), the profiles' value before any fit.
+comfortable_decel: 0.453
 # assumed (free): what is known clear of the legs' path without the cane, a foot slid ahead
 # (as blindfolded_walker_user). A hand held out in front guards the upper body only
 # (upper hand and forearm technique), not where the cane finds things; at 0.5 m it
