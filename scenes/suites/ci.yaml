@@ -3,8 +3,9 @@
 # the same people walk with and without it, sim/engine/trial_loop.h SeedsOf). Bounds are set from the
 # measured figures with room for the walker noise of 4 walkers; a change that breaks a device's
 # detector or encoding, or makes it worse than walking without it, fails them.
-# Budget: under 5 minutes on 2 cores. Measured: 32 trials, 65 s wall in ctest (2026-12-17, after
-# the two-point-touch speed law: cane users walk ~0.37 m/s, so every walk is longer).
+# Budget: under 5 minutes on 2 cores. Measured: 32 trials, 68 s wall in ctest (2026-12-17, after
+# the two-point-touch speed law: cane users walk ~0.4 m/s, so every walk is longer). Figures
+# below at comfortable_decel 0.453 (assets/walkers, fitted by etasim calibrate).
 name: ci
 description: every device preset on its own scenes, paired with walking without a device
 seed: 1
@@ -13,7 +14,7 @@ expect:
   - falls.mean <= 0.5
 groups:
   # Measured (4 walkers, seed 1, 2026-12-17): collisions 0.25 (baseline 0, paired difference
-  # 0.25 [-0.55, +1.05]), reached goal 100 %, object recall 0.99, situation accuracy 0.69 (0.76
+  # 0.25 [-0.55, +1.05]), reached goal 100 %, object recall 0.98, situation accuracy 0.69 (0.76
   # before the cane speed law: the slower walk sees other frames; the bound leaves room).
   - name: seed000
     scenarios: [assets/scenarios/seed000_dataset1/corridor_1.yaml]
@@ -25,8 +26,8 @@ groups:
       - collisions - baseline <= 1.5
       - detection.object.recall >= 0.8
       - detection.confusion.accuracy >= 0.6
-  # Measured: collisions 2.0 (1.5 without it), reached goal 100 % (both); object recall 0.40,
-  # accuracy 0.65 (0.44 before the flight down stopped being a front obstacle,
+  # Measured: collisions 2.25 (1.5 without it), reached goal 100 % (both); object recall 0.38,
+  # accuracy 0.60 (0.44 before the flight down stopped being a front obstacle,
   # detectors/vdisparity_region_growth.cpp). Recall is low because the walls beside the path
   # are truth objects the warning does not announce. The gate holds the detector where it is;
   # the walk is reported, not gated.
@@ -39,7 +40,7 @@ groups:
       - detection.object.recall >= 0.3
       - detection.confusion.accuracy >= 0.5
   # Measured: collisions 1.0 (1.25 without it, paired difference -0.25 [-1.05, +0.55]), reached
-  # goal 100 %, speed 0.59 m/s (0.37 without it), accuracy 0.80 (object recall 0.03: the stereo
+  # goal 100 %, speed 0.60 m/s (0.41 without it), accuracy 0.81 (object recall 0.02: the stereo
   # path finder reports free paths, not obstacle rectangles). The paired bound is on the
   # interval's upper end: with 4 walkers it is about +-0.8 wide.
   - name: seed003
@@ -50,13 +51,14 @@ groups:
       - reached_goal >= 0.75
       - collisions - baseline <= 1.0
       - detection.confusion.accuracy >= 0.7
-  # Measured: collisions 3.0 (4.0 with walker and cane), reached goal 0 %: the smart-walker
-  # users search for a free heading after a "close" warning (trials/walker_agent.h) and give up
-  # after three scans in this cluttered hallway (README, seed 004); accuracy 0.51.
+  # Measured: collisions 4.5 (4.5 with walker and cane; 3.0 at the earlier comfortable_decel
+  # 0.313), reached goal 25 %: the smart-walker users search for a free heading after a "close"
+  # warning (trials/walker_agent.h) and most give up after three scans in this cluttered
+  # hallway (README, seed 004); accuracy 0.48. The collision bound only keeps the walk sane.
   - name: seed004
     scenarios: [assets/scenarios/seed004_table2/hallway_obstacles.yaml]
     devices: [seed004_walker, none]
     baseline: none
     expect:
-      - collisions.mean <= 4
+      - collisions.mean <= 6.5
       - detection.confusion.accuracy >= 0.4
