@@ -50,8 +50,11 @@ groups:
     baseline: none
     cane_with_device: false
     expect:
-      # The smart walker hits more in the empty hallway (the seed: 5 against 3).
+      # The smart walker hits more in the empty hallway (the seed: 5 against 3), and is faster
+      # (the seed: 2:47 against 3:02). Measured 2026-12-17 (8 walkers): hits +1.0 [+0.23, +1.77],
+      # time 88 s against 143 s.
       - collisions - baseline >= 0
+      - time - baseline <= 0
     paper:
       - {figure: time.mean, value: 167, source: seed 004 Table II (2:47), device: seed004_walker}
       - {figure: collisions.mean, value: 5, source: seed 004 Table II, device: seed004_walker}
@@ -63,8 +66,12 @@ groups:
     baseline: none
     cane_with_device: false
     expect:
-      # The smart walker is slower than walker and cane (the seed: 3:37 against 1:53).
-      - time - baseline >= 0
+      # The seed: the smart walker slower than walker and cane (3:37 against 1:53). Not claimed:
+      # ours reach the goal 0 % with the smart walker (they give up after three scans find no
+      # way round our items, README "Seed 004"), so its time is of walks that ended short
+      # (measured 2026-12-17: 206 s [71, 340] against 159 s). The detector is held where it is
+      # (accuracy 0.55).
+      - detection.confusion.accuracy >= 0.4
     paper:
       - {figure: time.mean, value: 217, source: seed 004 Table II (3:37), device: seed004_walker}
       - {figure: collisions.mean, value: 2, source: seed 004 Table II, device: seed004_walker}
