@@ -3,7 +3,8 @@
 # the same people walk with and without it, sim/engine/trial_loop.h SeedsOf). Bounds are set from the
 # measured figures with room for the walker noise of 4 walkers; a change that breaks a device's
 # detector or encoding, or makes it worse than walking without it, fails them.
-# Budget: under 5 minutes on 2 cores. Measured: 32 trials, 68 s wall in ctest (2026-12-17, after
+# Budget: under 5 minutes on 2 cores. Measured: 32 trials, `etasim suite ci` 120.5 s at --jobs 1,
+# 92.3 s at --jobs 2 on 2 idle cores; 68 s wall in ctest (2026-12-17, after
 # the two-point-touch speed law: cane users walk ~0.4 m/s, so every walk is longer). Figures
 # below at comfortable_decel 0.453 (assets/walkers, fitted by etasim calibrate).
 name: ci
