@@ -142,6 +142,8 @@ const OptionTable<VDisparityRegionGrowthOptions>& VDisparityRegionGrowthOptions:
                   "rising stairs: depth between plateaus")
           .Number("stair_max_run", &O::stair_max_run, "m", {0, 2, true},
                   "rising stairs: farthest lower step")
+          .Number("stair_max_rise", &O::stair_max_rise, "m", {0.05, 1, true},
+                  "rising stairs: tallest riser")
           .Number(
               "ground_min_fraction", [](O& o) -> double& { return o.ground_curve.min_fraction; },
               "", {0, 1, true}, "ground curve: share of a row a V-disparity cell needs")
@@ -430,6 +432,8 @@ Detections VDisparityRegionGrowth::Detect(const SensorFrame& f, VDisparityStages
     pts.reserve(idx.size());
     std::vector<int> standing;
     standing.reserve(idx.size());
+    std::vector<double> ahead;  // of each standing pixel: its distance ahead along the floor, m
+    ahead.reserve(idx.size());
     cv::Mat mask = cv::Mat::zeros(H, W, CV_8U);
     int in_front = 0, below_count = 0;
     for (int i : idx) {
@@ -439,7 +443,9 @@ Detections VDisparityRegionGrowth::Detect(const SensorFrame& f, VDisparityStages
       }
       const Eigen::Vector3f p = point(i % W, i / W);
       pts.push_back(p), standing.push_back(i), mask.ptr<uint8_t>()[i] = 255;
-      in_front += std::abs(uf.ToG(p).x()) <= o.warning.front_half_width;
+      const Eigen::Vector3f g = uf.ToG(p);
+      ahead.push_back(g.z());
+      in_front += std::abs(g.x()) <= o.warning.front_half_width;
     }
     if (int(standing.size()) < min_pixels) {
       label_of[id] = below_count > 0 ? kLabelStairs : kLabelGround;
@@ -458,27 +464,41 @@ Detections VDisparityRegionGrowth::Detect(const SensorFrame& f, VDisparityStages
       label_of[id] = kLabelWall;
       continue;
     }
-    // Rising stairs: the row medians of depth fall from top to bottom in plateaus.
-    std::vector<std::vector<double>> rows(size_t(ob.rect.height));
-    for (int i : idx) rows[size_t(i / W - ob.rect.y)].push_back(depth_at(i % W, i / W));
-    std::vector<double> med;
-    for (auto& r : rows)
-      if (r.size() >= 3) med.push_back(Median(r));
-    // A plateau: at least plateau_rows rows within the noise of its first row (a riser);
-    // plateaus are stair_min_run apart and nearer going down.
+    // Rising stairs: the row medians of the distance ahead fall from top to bottom in
+    // plateaus. Along the floor, not along the optical axis: a chest camera pitched down sees
+    // a vertical face's lower rows farther in depth (0.12 m over a chair's back at 2 m), so
+    // depth cuts one tall face into short "risers".
+    std::vector<std::vector<double>> rows(size_t(ob.rect.height)), heights(rows.size());
+    for (size_t k = 0; k < idx.size(); ++k) {
+      const int i = idx[k];
+      rows[size_t(i / W - ob.rect.y)].push_back(ahead[k]);
+      heights[size_t(i / W - ob.rect.y)].push_back(height_of.ptr<float>()[i]);
+    }
+    std::vector<double> med, med_height;
+    for (size_t r = 0; r < rows.size(); ++r)
+      if (rows[r].size() >= 3)
+        med.push_back(Median(rows[r])), med_height.push_back(Median(heights[r]));
+    // A plateau: at least plateau_rows rows within the noise of its first row (a riser) and
+    // no taller than a riser (a chair's back or a box's front is one tall face: with the
+    // seat's or the lid's edge below it, two "levels" that are not steps); plateaus are
+    // stair_min_run apart and nearer going down.
     std::vector<double> plateaus;
     int rising = 0;
     size_t start = 0;
     const int plateau_rows = std::max(2, int(std::lround(o.stair_plateau_rows * H / 480.0)));
+    const auto close_plateau = [&](size_t end) {  // rows [start, end) within the noise
+      if (int(end - start) < plateau_rows ||
+          med_height[start] - med_height[end - 1] > o.stair_max_rise)
+        return;
+      if (plateaus.empty() || plateaus.back() - med[start] >= o.stair_min_run)
+        plateaus.push_back(med[start]);
+    };
     for (size_t j = 1; j < med.size(); ++j) {
       const double tol = 0.01 + 0.01 * med[start] * med[start];  // Kinect noise grows with z^2
       rising += med[j] > med[j - 1] + 3 * tol;  // nearer going down, else not stairs
-      if (std::abs(med[j] - med[start]) > tol)
-        start = j;
-      else if (int(j - start) + 1 == plateau_rows &&
-               (plateaus.empty() || plateaus.back() - med[start] >= o.stair_min_run))
-        plateaus.push_back(med[start]);
+      if (std::abs(med[j] - med[start]) > tol) close_plateau(j), start = j;
     }
+    if (!med.empty()) close_plateau(med.size());
     const bool stairs_up =
         int(plateaus.size()) >= o.stair_min_steps && rising <= int(0.1 * med.size());
     if (stairs_up) {

@@ -62,6 +62,10 @@ struct VDisparityRegionGrowthOptions {
   int stair_plateau_rows = 10;
   double stair_min_run = 0.15;
   double stair_max_run = 0.45;
+  /** Rising stairs: the tallest riser, m. A building's stair rises at most 0.22 m (UK Approved
+      Document K, Table 1.1: private stairs 0.15-0.22 m; general access 0.17 m); 0.25 leaves
+      the Kinect's noise and the gait's pitch a margin. Taller uniform faces are not risers. */
+  double stair_max_rise = 0.25;
   GroundCurveOptions ground_curve;
   WarningOptions warning;
 

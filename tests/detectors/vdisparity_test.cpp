@@ -365,3 +365,76 @@ INSTANTIATE_TEST_SUITE_P(NoisyAndClean, VDispFlightDown, ::testing::Values(false
 
 }  // namespace
 }  // namespace etasim
+
+namespace etasim {
+namespace {
+
+// Seed 002's chest Kinect (1.3 m, 20 deg down) before a chair and before a rising flight
+// (assets/scenarios/seed002_table6). A chair's back and its front legs are two tall faces, the
+// back farther: "hierarchical from top to bottom and from large to small" (section 2.8) holds
+// for it as for stairs, and it read as rising stairs until the plateaus were measured along the
+// floor and capped at a riser's height. Table 6 calls none of 1 684 obstacle frames stairs.
+Outcome OnTheTable6Scene(const std::string& scene, double walker_y, bool clean) {
+  std::string yaml = test::ReadFile(std::string(ETASIM_SOURCE_DIR) +
+                                    "/assets/scenarios/seed002_table6/" + scene + ".yaml");
+  const std::string from = "start: [0.0, 0.5]";
+  const size_t at = yaml.find(from);
+  EXPECT_NE(at, std::string::npos) << scene;
+  if (at != std::string::npos)
+    yaml.replace(at, from.size(), "start: [0.0, " + std::to_string(walker_y) + "]");
+  return DetectOn(yaml, clean);
+}
+
+class VDispTallFaces : public ::testing::TestWithParam<bool> {};
+
+TEST_P(VDispTallFaces, AChairIsAnObstacleNotRisingStairs) {
+  // The chair's back at y 2.4 + 0.2 m; the sensor 0.15 m ahead of the feet: 1.0 to 2.3 m.
+  for (const double y : {0.0, 0.3, 0.6, 0.9}) {
+    const Outcome r = OnTheTable6Scene("obstacle_chair", y, GetParam());
+    EXPECT_FALSE(r.d.stairs.has_value()) << "at y " << y << ": " << Describe(r.d);
+    EXPECT_EQ(r.d.warning.cls, Warning::Class::kStationary)
+        << "at y " << y << ": " << Describe(r.d);
+    EXPECT_EQ(r.e.predicted, Situation::kObstacle) << "at y " << y;
+  }
+}
+
+TEST_P(VDispTallFaces, ARisingFlightOfSeventeenCentimetreRisersIsStillStairsUp) {
+  for (const double y : {0.2, 0.5, 0.8}) {
+    const Outcome r = OnTheTable6Scene("upstairs", y, GetParam());
+    ASSERT_TRUE(r.d.stairs.has_value()) << "at y " << y << ": " << Describe(r.d);
+    EXPECT_TRUE(r.d.stairs->up) << "at y " << y;
+    EXPECT_EQ(r.d.warning.cls, Warning::Class::kStairsUp) << "at y " << y << ": " << Describe(r.d);
+    // The flight's region joins the side walls beside it (the overlay shows one region): its
+    // nearest pixels within range put the flight up to 0.3 m nearer than its first riser, a
+    // warning early rather than late (the same before the riser cap).
+    const double riser = 2.6 - (y + 0.15);
+    EXPECT_GT(r.d.warning.distance, riser - 0.35) << "at y " << y;
+    EXPECT_LT(r.d.warning.distance, riser + 0.10) << "at y " << y;
+  }
+}
+
+TEST(VDispTallFaces, WithoutTheRiserCapTheChairReadsAsRisingStairs) {
+  // The cap is what separates the two: with none, the chair's back (0.44 m tall) and its front
+  // legs (0.44 m), 0.44 m apart along the floor, are two "steps".
+  FrameSourceOptions fo;
+  fo.frames = 1, fo.clean = true;
+  const auto src = OpenScenarioSource(
+      ParseScenario(test::ReadFile(std::string(ETASIM_SOURCE_DIR) +
+                                   "/assets/scenarios/seed002_table6/obstacle_chair.yaml"),
+                    "obstacle_chair.yaml"),
+      fo);
+  const SourceFrame f = src->Get(0);
+  auto seed = MakeDetector("vdisparity_region_growth", nullptr, src->mounting());
+  YamlMap options = YamlMap::LoadString("stair_max_rise: 1.0\n", "o.yaml");
+  auto uncapped = MakeDetector("vdisparity_region_growth", &options, src->mounting());
+  const Detections d = seed->Detect(f.observed), u = uncapped->Detect(f.observed);
+  EXPECT_EQ(d.warning.cls, Warning::Class::kStationary) << Describe(d);
+  ASSERT_TRUE(u.stairs.has_value()) << Describe(u);
+  EXPECT_TRUE(u.stairs->up) << Describe(u);
+}
+
+INSTANTIATE_TEST_SUITE_P(NoisyAndClean, VDispTallFaces, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "clean" : "kinect"; });
+
+}  // namespace
+}  // namespace etasim
