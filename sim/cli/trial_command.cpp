@@ -126,7 +126,7 @@ void AddTrialCommand(CLI::App& app) {
       ->check(FiniteRange(1, kMaxWalkers));
   cmd->add_option(
       "--profile", args->profile,
-      "Walker profile (assets/walkers): sighted, vi_cane_only, trained_vi_user, novice_vi_user");
+      "Walker profile (assets/walkers: " + JoinNames(WalkerProfileNames()) + ") or its YAML file");
   cmd->add_flag("--no-device", args->no_device,
                 "Walk without the device (the profile's own senses only)");
   cmd->add_flag("--no-cane", args->no_cane,
