@@ -81,6 +81,11 @@ std::vector<SeedFigure> AllFigures() {
   f.push_back({"seed002_table7", "system - cane, paired (s)", "",
                "/seed002/paired_time_difference_s", -12.1, -12.1, "-12.1 (p = 0.0015)",
                TenPercent(176.5)});
+  // The same as a fraction of the cane time: the seed's course is not in its text, so the
+  // absolute times depend on our course's length and the fraction is what carries over.
+  f.push_back({"seed002_table7", "system - cane, paired (fraction)", "",
+               "/seed002/paired_time_change_fraction", 164.4 / 176.5 - 1, 164.4 / 176.5 - 1,
+               "-0.069 (-12.1 / 176.5)", 0.1});
   // Seed 000 section 4.6: left and right obstacles avoided by 45 % to ~62 %; the front is
   // "really high", no number, so it is no figure.
   for (const char* side : {"left", "right"})

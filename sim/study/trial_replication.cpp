@@ -265,8 +265,16 @@ nlohmann::json Seed002(Replication& x, std::string& out) {
   const Arm cane = Run("seed002_cane", x);
   const Arm both = Run("seed002_system", x);
   // The same walkers with both aids: the paired t test the seed used.
-  const DifferenceTest diff =
-      PairedT(MetricValues(cane, &TrialMetrics::time), MetricValues(both, &TrialMetrics::time));
+  const std::vector<double> t_cane = MetricValues(cane, &TrialMetrics::time),
+                            t_both = MetricValues(both, &TrialMetrics::time);
+  const DifferenceTest diff = PairedT(t_cane, t_both);
+  // The seed's course (its Fig. 28) is not in its text, so our course is not its length: the
+  // comparable figure is the change relative to the cane time, walker by walker (the seed's
+  // -12.1 s of 176.5 s is -6.9 %).
+  std::vector<double> relative, none;
+  for (size_t i = 0; i < t_cane.size() && i < t_both.size(); ++i)
+    if (t_cane[i] > 0) relative.push_back(t_both[i] / t_cane[i] - 1), none.push_back(0);
+  const DifferenceTest rel = PairedT(none, relative);
   nlohmann::json j = {
       {"title",
        "seed 002 section 3.9: cane vs cane + system, stairs up and down, static and moving "
@@ -284,21 +292,26 @@ nlohmann::json Seed002(Replication& x, std::string& out) {
         {"falls", ToJson(both.summary.falls)},
         {"completion", both.summary.CompletionToJson()}}},
       {"paired_time_difference_s", ToJson(diff)},
+      {"paired_time_change_fraction", ToJson(rel)},
       {"completion_warning",
        CompletionWarning({{cane.c.label, cane.summary}, {both.c.label, both.summary}})}};
   out +=
       "\nSeed 002 section 3.9 (replicated): blindfolded walkers, stairs up and down, obstacles, a "
       "person; " +
       std::to_string(walkers) + " walkers\n";
-  out += Printf("%-24s %-24s %-22s %-22s %s\n", "aid", "time s [95% CI]", "collisions/walker",
+  out += Printf("%-30s %-24s %-22s %-22s %s\n", "aid", "time s [95% CI]", "collisions/walker",
                 "falls/walker", "reached goal / turned back");
   for (const Arm* a : {&cane, &both})
     out +=
-        Printf("%-24s %-24s %-22s %-22s %s\n", a->c.label.c_str(),
+        Printf("%-30s %-24s %-22s %-22s %s\n", a->c.label.c_str(),
                MeanCiText(a->summary.time, 1).c_str(), MeanCiText(a->summary.collisions, 2).c_str(),
                MeanCiText(a->summary.falls, 2).c_str(), CompletionCells(*a).c_str());
   out += Printf("paired (same walkers): system - cane time %+.1f s [%+.1f, %+.1f], paired t %s\n",
                 diff.mean, diff.lo, diff.hi, PValueText(Rounded(diff).p).c_str());
+  out += Printf(
+      "relative to each walker's cane time: %+.1f %% [%+.1f, %+.1f] (the course is "
+      "not the seed's: its Fig. 28 layout is not in the text)\n",
+      100 * rel.mean, 100 * rel.lo, 100 * rel.hi);
   out += CompletionNotes({&cane, &both});
   out += "Seed 002: 176.5 s vs 164.4 s (-12.1 s, -7%), paired t-test p = 0.0015.\n";
   return j;
