@@ -102,6 +102,38 @@ InstanceId BodyProbe::Overlap(const Eigen::Vector2d& p, double floor_z) const {
   return 0;
 }
 
+double BodyProbe::Penetration(const std::map<InstanceId, Contact>& around) const {
+  double deepest = 0;
+  for (const auto& [id, c] : around)
+    if (!caster_.scene().instances.at(id).moving) deepest = std::min(deepest, c.clearance);
+  return deepest;
+}
+
+Eigen::Vector2d BodyProbe::Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                     double heading,
+                                     const std::map<InstanceId, Contact>& at_to) const {
+  if (Penetration(at_to) >= 0) return to;
+  const FloorProfile& floor = caster_.scene().floor;
+  auto depth = [&](const Eigen::Vector2d& p) {
+    return Penetration(Surroundings(p, heading, floor.HeightAt(p.y()), 0.0));
+  };
+  // 0.1 mm: the rays' float precision; a body already touching may move along the thing.
+  const double allowed = std::min(0.0, depth(from)) - 1e-4;
+  Eigen::Vector2d best = from;
+  for (const Eigen::Vector2d& slide :
+       {Eigen::Vector2d(to.x(), from.y()), Eigen::Vector2d(from.x(), to.y())})
+    if ((slide - from).norm() > (best - from).norm() + 1e-9 && depth(slide) >= allowed)
+      best = slide;
+  if (best != from) return best;
+  // Head-on: the farthest point of the step that stays clear (the contact, within 1/64 step).
+  double lo = 0, hi = 1;
+  for (int i = 0; i < 6; ++i) {
+    const double mid = (lo + hi) / 2;
+    (depth(from + mid * (to - from)) >= allowed ? lo : hi) = mid;
+  }
+  return from + lo * (to - from);
+}
+
 std::optional<Percept> BodyProbe::Cane(const Eigen::Vector2d& p, double heading, double floor_z,
                                        double t) const {
   // The tip sweeps an arc of about +-40 degrees, 1 m ahead, low: what reaches below the knee.

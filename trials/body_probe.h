@@ -32,6 +32,17 @@ class BodyProbe {
   /// start and goal must be free. Vertical rays through the body's cylinder catch the inside of
   /// large things that the outward rays of Surroundings never reach.
   InstanceId Overlap(const Eigen::Vector2d& p, double floor_z) const;
+  /// m: the deepest overlap (a negative clearance) of the body with a thing that does not move
+  /// (walls, obstacles; not people or swinging doors, Scene's `moving`) in `around`; 0: clear.
+  double Penetration(const std::map<InstanceId, Contact>& around) const;
+  /// Where the body gets to stepping from `from` to `to` (facing `heading`): `to`, unless the
+  /// body would be pushed into a thing that does not move (`at_to`: Surroundings at `to`). Then
+  /// it slides along the thing (the step's part along y or along x: the scenes' walls and
+  /// boxes are axis-aligned, scenes/corridor.cpp) or, if neither part is free, stops at the
+  /// farthest point of the step short of it. Never deeper into a thing than at `from`. People
+  /// and swinging doors are passed through (the walker and they do not push each other).
+  Eigen::Vector2d Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double heading,
+                            const std::map<InstanceId, Contact>& at_to) const;
   /// The cane's sweep: the nearest thing below cane_height within cane_reach ahead, and
   /// whether the floor drops within reach.
   std::optional<Percept> Cane(const Eigen::Vector2d& p, double heading, double floor_z,

@@ -23,10 +23,10 @@ struct PathSample {
 
 struct TrialEvent {
   enum class Type {
-    kCollision,    ///< body (or head) contact with an obstacle, wall or person; once per instance
-    kNearMiss,     ///< clearance under 0.3 m to an instance never touched
-    kFall,         ///< stepped into a descending stair or drop unwarned
-    kWarningSent,  ///< the device started delivering a code
+    kCollision,         ///< a body (or head) contact starts: contact_episodes.h
+    kNearMiss,          ///< clearance under 0.3 m to an instance never touched
+    kFall,              ///< stepped into a descending stair or drop unwarned
+    kWarningSent,       ///< the device started delivering a code
     kWarningPerceived,  ///< the person understood a code (correctly or not)
     kMisread,           ///< perceived code differs from the delivered one
     kStop,              ///< the walker stopped (to scan, at stairs, at a cane contact)

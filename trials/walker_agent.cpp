@@ -438,6 +438,13 @@ void WalkerAgent::Step(double t, double dt, std::vector<TrialEvent>& events) {
     v_ += std::clamp(v_want - v_, -kDecel * dt, kAccel * dt);
     next += v_ * dt * Eigen::Vector2d(-std::sin(heading_), std::cos(heading_));
   }
+  if (limit_) {  // a wall or a box stops the body
+    const Eigen::Vector2d held = limit_(p_, next, heading_);
+    // A side step that meets it ends there: the walker's line is where they stand.
+    if (sidestep_ && (held - next).norm() > 1e-6)
+      sidestep_ = false, lateral_target_ = held.x() + lat_err_;
+    next = held;
+  }
   // The floor under the next step: a step down nobody warned about is a fall.
   const double z_next = scene_.floor.HeightAt(next.y());
   if (z_next < floor_z_ - 0.05 && !stairs_known_) {

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -39,6 +40,12 @@ class WalkerAgent {
   void SetDevicePreview(double range, double latency) {
     device_range_ = range, device_latency_ = latency;
   }
+  /// Where a step from `from` towards `to` (facing `heading`) gets the body: the trial loop
+  /// stops it at walls and obstacles (sim/engine/trial_loop.cpp, BodyProbe::Reachable). Unset:
+  /// nothing stops it.
+  using MotionLimit = std::function<Eigen::Vector2d(const Eigen::Vector2d& from,
+                                                    const Eigen::Vector2d& to, double heading)>;
+  void SetMotionLimit(MotionLimit limit) { limit_ = std::move(limit); }
   /// m/s: the speed the walking-speed law allows now (trials/speed_law.h), before the
   /// preferred-speed cap: the fastest of what the eyes, the cane, the device and the hands
   /// know to be clear ahead of the body's leading edge.
@@ -148,6 +155,7 @@ class WalkerAgent {
   double probe_until_ = -1;
   CounterRng rng_;
   uint64_t steps_ = 0, coins_ = 0;
+  MotionLimit limit_;
 };
 
 }  // namespace etasim

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <set>
 
 #include "detectors/stereo_rectifier.h"
 #include "scenes/yaml_reader.h"
 #include "sensors/counter_rng.h"
 #include "trials/body_probe.h"
+#include "trials/contact_episodes.h"
 #include "trials/long_cane.h"
 #include "trials/trust_model.h"
 #include "trials/walker_agent.h"
@@ -30,6 +30,23 @@ SensorFrame SnapshotOf(const SensorFrame& f) {
 
 constexpr double kNearMiss = 0.3;     // m of clearance (docs/ARCHITECTURE.md §6.4)
 constexpr double kSampleEvery = 0.1;  // s between path samples
+// s between two feelings of a wall or a box the body keeps pushing against (held there, one
+// hit): without them a walker held at a box would push on it unknowing until the time limit.
+// About a bump's own stop (walker_agent.cpp: 0.5-1 s). A modelling choice, not fitted.
+constexpr double kFeelPushAgain = 1.0;
+
+// A bump, felt at once (the trial loop's touch percept): the agent stops, then steps around it.
+Percept BumpOf(InstanceId id, double t) {
+  Percept bump;
+  bump.t = t;
+  bump.source = Percept::Source::kTouch;
+  bump.instance = id;
+  bump.knows_distance = true;
+  bump.meaning.cls = Warning::Class::kStationary;
+  bump.meaning.level = Warning::Level::kNear;
+  bump.meaning.distance = 0.1;
+  return bump;
+}
 
 // The person of this trial: the profile with their own speed and reaction time.
 WalkerProfile DrawIndividual(const WalkerProfile& p, uint64_t seed) {
@@ -50,17 +67,6 @@ double WarnedRange(const TrialSetup& s) {
       s.detector_options["warning"]["far_max"])
     far = s.detector_options["warning"]["far_max"].as<double>();
   return std::min(far, MaxRange(s.sensor));
-}
-
-// s from an obstacle entering the device's range to the walker braking: the wait for the next
-// frame, the compute time, a near front code's delivery and the person's reaction.
-double DeviceLatency(const TrialSetup& s, const WalkerProfile& person) {
-  Warning near;
-  near.cls = Warning::Class::kStationary;
-  near.level = Warning::Level::kNear;
-  near.distance = 0.8;
-  return std::max(1.0 / s.rate, s.compute_time) + s.encoding->Encode(near).duration +
-         person.reaction_time;
 }
 
 // The device's output side: which code plays now, under the encoding's update policy.
@@ -120,6 +126,18 @@ class Encoder {
 };
 
 }  // namespace
+
+double DeviceLatency(const TrialSetup& s, const WalkerProfile& person) {
+  Warning near;
+  near.cls = Warning::Class::kStationary;
+  near.level = Warning::Level::kNear;
+  near.distance = 0.8;
+  // The perceived code's reaction carries walking's dual-task cost, walking_rt x speed /
+  // preferred speed (trials/perception_load.h); the law plans the walker's own pace, where it
+  // is the whole walking_rt, as the cane's latency does (speed_law.h: CaneLatencyWhileWalking).
+  return std::max(1.0 / s.rate, s.compute_time) + s.encoding->Encode(near).duration +
+         person.reaction_time + person.perception_load.walking_rt;
+}
 
 WalkerSeeds SeedsOf(uint64_t seed, const std::string& scenario_sha, const std::string& device,
                     int index) {
@@ -184,8 +202,21 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
   LongCane cane(ind, seeds.person);
 
   std::multimap<double, Percept> due;  // percepts by the time the walker acts on them
-  std::set<InstanceId> touched;
-  std::map<InstanceId, double> clearance;
+  ContactEpisodes contacts;            // hits: contacts started (trials/contact_episodes.h)
+  static_assert(kNearMiss >= kReleaseClearance, "the surroundings must show a contact's end");
+  // Walls and boxes stop the body (people are walked through); what the body met on the way is
+  // what the step tried to walk into, so the contacts are those of the attempted position.
+  std::optional<std::map<InstanceId, Contact>> attempted;
+  InstanceId pushed = 0;  // the thing the step pushed into and was held at (0: none)
+  double next_feel_push = 0;
+  agent.SetMotionLimit([&](const Eigen::Vector2d& from, const Eigen::Vector2d& to, double heading) {
+    attempted = probe.Surroundings(to, heading, s.scene->floor.HeightAt(to.y()), kNearMiss);
+    double deepest = 0;
+    for (const auto& [id, c] : *attempted)
+      if (c.clearance < deepest && !s.scene->instances.at(id).moving)
+        deepest = c.clearance, pushed = id;
+    return probe.Reachable(from, to, heading, *attempted);
+  });
   std::optional<std::pair<double, Detections>> pending;  // warning ready at .first
   double next_capture = 0, next_cane = 0, next_sight = 0, next_sample = 0;
   uint64_t frame = 0, perceive_counter = 0;
@@ -306,29 +337,26 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
       due.erase(due.begin());
     }
     // 4. Motion, then what the body touches.
+    attempted.reset();
+    pushed = 0;
     agent.Step(t, s.dt, rec.events);
-    const auto around =
-        probe.Surroundings(agent.position(), agent.heading(), agent.floor_height(), kNearMiss);
-    for (const auto& [id, c] : around) {
-      auto [it, fresh] = clearance.try_emplace(id, c.clearance);
-      if (!fresh) it->second = std::min(it->second, c.clearance);
-      if (c.clearance < 0 && touched.insert(id).second) {
-        ++rec.metrics.collisions;
-        rec.metrics.head_collisions += c.head;
-        rec.events.push_back(
-            {t, TrialEvent::Type::kCollision, agent.position().x(), agent.position().y(), int(id),
-             std::string(ClassName(s.scene->instances.at(id).cls)) + (c.head ? " (head)" : "")});
-        // A bump is felt at once: stop, then step around it.
-        Percept bump;
-        bump.t = t;
-        bump.source = Percept::Source::kTouch;
-        bump.instance = id;
-        bump.knows_distance = true;
-        bump.meaning.cls = Warning::Class::kStationary;
-        bump.meaning.level = Warning::Level::kNear;
-        bump.meaning.distance = 0.1;
-        agent.Perceive(bump);
-      }
+    const auto around = attempted ? *attempted
+                                  : probe.Surroundings(agent.position(), agent.heading(),
+                                                       agent.floor_height(), kNearMiss);
+    for (const Contact& c : contacts.Update(around, agent.position())) {
+      const InstanceId id = c.instance;
+      ++rec.metrics.collisions;
+      rec.metrics.head_collisions += c.head;
+      rec.events.push_back(
+          {t, TrialEvent::Type::kCollision, agent.position().x(), agent.position().y(), int(id),
+           std::string(ClassName(s.scene->instances.at(id).cls)) + (c.head ? " (head)" : "")});
+      agent.Perceive(BumpOf(id, t));
+      next_feel_push = t + kFeelPushAgain;
+    }
+    // Still pushing against it (the same contact, no new hit): felt again now and then.
+    if (pushed && t >= next_feel_push) {
+      agent.Perceive(BumpOf(pushed, t));
+      next_feel_push = t + kFeelPushAgain;
     }
     if (t >= next_sample) {
       next_sample = t + kSampleEvery;
@@ -336,8 +364,7 @@ TrialOutcome RunTrial(const TrialSetup& s, int index, const WalkerSeeds& seeds) 
           {t, agent.position().x(), agent.position().y(), agent.heading(), agent.speed()});
     }
   }
-  for (const auto& [id, c] : clearance)
-    if (c < kNearMiss && !touched.count(id)) ++rec.metrics.near_misses;
+  rec.metrics.near_misses = contacts.NearMisses(kNearMiss);
   if (!agent.done())
     rec.events.push_back(
         {t, TrialEvent::Type::kTimeout, agent.position().x(), agent.position().y(), 0, ""});

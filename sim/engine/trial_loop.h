@@ -73,6 +73,12 @@ struct WalkerSeeds {
 WalkerSeeds SeedsOf(uint64_t seed, const std::string& scenario_sha, const std::string& device,
                     int index);
 
+/// s from an obstacle entering the device's range to the walker braking, walking at their own
+/// pace (the walking-speed law's latency, trials/speed_law.h): the wait for the next frame, the
+/// compute time, a near front code's delivery, the person's reaction and walking's dual-task
+/// cost (PerceptionLoadOptions::walking_rt). Needs setup.encoding.
+double DeviceLatency(const TrialSetup& setup, const WalkerProfile& person);
+
 /// Individual `index` of the trial: draws the person from the profile and runs the loop. Pure
 /// function of (setup, index, seeds) apart from compute_s.
 TrialOutcome RunTrial(const TrialSetup& setup, int index, const WalkerSeeds& seeds);

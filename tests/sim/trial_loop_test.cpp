@@ -135,6 +135,56 @@ TEST(TrialLoop, VeeringWalkersWithoutACaneMeetTheHallwayWallsAndWithOneDoNot) {
   EXPECT_GE(wall_hits(true, true), 1);
 }
 
+TEST(TrialLoop, AWalkerAimedIntoAWallIsHeldAtItNotWalkedThrough) {
+  // Blind, no cane, no device, the goal 2 m beyond the end wall (set after the plan's goal
+  // check): the walker walks into the wall and presses on it until the time runs out.
+  TrialOverrides ov;
+  ov.walkers = 3;
+  ov.profile = "vi_cane_only";
+  ov.no_cane = true;
+  TrialPlan plan = MakeTrialPlan(ParseScenario(R"(
+name: into-the-end-wall
+seed: 5
+world: {corridor: {length: 6, width: 2.2, end: wall}}
+device: {encoding: none}
+walker: {start: [0.0, 0.5], goal: [0.0, 5.0]}
+)",
+                                               "into-the-end-wall.yaml"),
+                                 ov);
+  plan.scenario.walker.goal = {0.0, 8.0};
+  plan.setup.time_limit = 60;  // unaided, they walk ~0.2 m/s
+  const double r = plan.setup.profile.body_radius;
+  for (const auto& o : RunTrials(plan, nullptr)) {
+    const TrialRecord& rec = o.record;
+    ASSERT_FALSE(rec.path.empty());
+    double farthest = 0;
+    for (const auto& s : rec.path) {
+      farthest = std::max(farthest, s.y);
+      EXPECT_LE(std::abs(s.x), 1.1 - r + 0.01) << "a side wall, walker " << rec.walker;
+    }
+    EXPECT_LE(farthest, 6.0 - r + 0.01) << "walker " << rec.walker;
+    EXPECT_GT(farthest, 6.0 - r - 0.1) << "walked up to the wall, walker " << rec.walker;
+    EXPECT_FALSE(rec.metrics.reached_goal);
+    // Pressing on the wall after the bump's stop is the same contact: one hit on the end wall.
+    int end_hits = 0;
+    for (const auto& e : rec.events)
+      end_hits += e.type == TrialEvent::Type::kCollision && e.y > 5.0;
+    EXPECT_EQ(end_hits, 1) << "walker " << rec.walker;
+  }
+}
+
+TEST(TrialLoop, DeviceLatencyIncludesWalkingsDualTaskCost) {
+  const TrialPlan plan = Plan("head_height_signs.yaml");
+  ASSERT_TRUE(plan.setup.encoding);
+  WalkerProfile p = plan.setup.profile;
+  p.perception_load.walking_rt = 0;
+  const double without = DeviceLatency(plan.setup, p);
+  p.perception_load.walking_rt = 0.3;
+  EXPECT_NEAR(DeviceLatency(plan.setup, p) - without, 0.3, 1e-12);
+  // The rest: a frame (or the compute time), a near code's delivery and the reaction.
+  EXPECT_GT(without, p.reaction_time + std::max(1 / plan.setup.rate, plan.setup.compute_time));
+}
+
 TEST(TrialLoop, MeasuredComputeTimeIsTheDetectorsOwnEachFrame) {
   TrialOverrides ov;
   ov.walkers = 1;
