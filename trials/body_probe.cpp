@@ -103,35 +103,45 @@ InstanceId BodyProbe::Overlap(const Eigen::Vector2d& p, double floor_z) const {
 }
 
 double BodyProbe::Penetration(const std::map<InstanceId, Contact>& around) const {
-  double deepest = 0;
+  return StaticClearance(around, 0.0);
+}
+
+double BodyProbe::StaticClearance(const std::map<InstanceId, Contact>& around, double cap) const {
+  double nearest = cap;
   for (const auto& [id, c] : around)
-    if (!caster_.scene().instances.at(id).moving) deepest = std::min(deepest, c.clearance);
-  return deepest;
+    if (!caster_.scene().instances.at(id).moving) nearest = std::min(nearest, c.clearance);
+  return nearest;
 }
 
 Eigen::Vector2d BodyProbe::Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                                      double heading,
                                      const std::map<InstanceId, Contact>& at_to) const {
   if (Penetration(at_to) >= 0) return to;
+  // m a head-on bump sets the body back: people recoil from what they walk into, and the ways
+  // round are felt from there. FindOpening's sideways sweep keeps a hand's width (0.05 m) ahead
+  // of the body: from nearer, every lane would start inside the thing (a chair's seat). 0.08 m:
+  // that and a margin; less than kReleaseClearance (contact_episodes.h), so the recoil is not
+  // the end of the contact. A modelling choice, not fitted.
+  constexpr double kRecoil = 0.08;
   const FloorProfile& floor = caster_.scene().floor;
-  auto depth = [&](const Eigen::Vector2d& p) {
-    return Penetration(Surroundings(p, heading, floor.HeightAt(p.y()), 0.0));
+  auto clearance = [&](const Eigen::Vector2d& p) {
+    return StaticClearance(Surroundings(p, heading, floor.HeightAt(p.y()), kRecoil), kRecoil);
   };
+  const double here = clearance(from);
   // 0.1 mm: the rays' float precision; a body already touching may move along the thing.
-  const double allowed = std::min(0.0, depth(from)) - 1e-4;
+  const double allowed = std::min(0.0, here) - 1e-4;
+  // Sliding along it: the part of the step along y or along x, if it is most of the step.
+  const double step = (to - from).norm();
   Eigen::Vector2d best = from;
   for (const Eigen::Vector2d& slide :
        {Eigen::Vector2d(to.x(), from.y()), Eigen::Vector2d(from.x(), to.y())})
-    if ((slide - from).norm() > (best - from).norm() + 1e-9 && depth(slide) >= allowed)
+    if ((slide - from).norm() >= std::max(0.5 * step, (best - from).norm() + 1e-9) &&
+        clearance(slide) >= allowed)
       best = slide;
-  if (best != from) return best;
-  // Head-on: the farthest point of the step that stays clear (the contact, within 1/64 step).
-  double lo = 0, hi = 1;
-  for (int i = 0; i < 6; ++i) {
-    const double mid = (lo + hi) / 2;
-    (depth(from + mid * (to - from)) >= allowed ? lo : hi) = mid;
-  }
-  return from + lo * (to - from);
+  if (best != from || step < 1e-9) return best;
+  // Head-on: set back along the step, if nothing is nearer there.
+  const Eigen::Vector2d back = from - kRecoil * (to - from) / step;
+  return clearance(back) >= std::min(kRecoil, here) - 1e-4 ? back : from;
 }
 
 std::optional<Percept> BodyProbe::Cane(const Eigen::Vector2d& p, double heading, double floor_z,

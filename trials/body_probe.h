@@ -37,9 +37,9 @@ class BodyProbe {
   double Penetration(const std::map<InstanceId, Contact>& around) const;
   /// Where the body gets to stepping from `from` to `to` (facing `heading`): `to`, unless the
   /// body would be pushed into a thing that does not move (`at_to`: Surroundings at `to`). Then
-  /// it slides along the thing (the step's part along y or along x: the scenes' walls and
-  /// boxes are axis-aligned, scenes/corridor.cpp) or, if neither part is free, stops at the
-  /// farthest point of the step short of it. Never deeper into a thing than at `from`. People
+  /// it slides along the thing (the step's part along y or along x, when that is most of the
+  /// step: the scenes' walls and boxes are axis-aligned, scenes/corridor.cpp) or, head-on, is
+  /// set back 8 cm from `from` (a recoil), or stays at `from` if that is no clearer. People
   /// and swinging doors are passed through (the walker and they do not push each other).
   Eigen::Vector2d Reachable(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double heading,
                             const std::map<InstanceId, Contact>& at_to) const;
@@ -67,6 +67,8 @@ class BodyProbe {
 
  private:
   bool Ignored(InstanceId id) const;
+  /// The smallest clearance to a thing that does not move in `around`, at most `cap`.
+  double StaticClearance(const std::map<InstanceId, Contact>& around, double cap) const;
   /// Adds what a rollator's frame (WalkerProfile::frame_*) touches or passes within margin.
   void FrameContacts(const Eigen::Vector2d& p, double heading, double floor_z, double margin,
                      std::map<InstanceId, Contact>& out, std::map<InstanceId, double>& body) const;

@@ -113,13 +113,13 @@ TEST(BodyProbe, AWallStopsTheBodyWhichSlidesAlongIt) {
   EXPECT_LE(got.x(), touch + 0.005);
   EXPECT_NEAR(got.y(), 5.04, 1e-9);
   EXPECT_GE(h.probe.Penetration(h.At(got.x(), got.y())), -0.005);
-  // Head-on into the end wall: stopped at contact, within 1/64 of the step.
+  // Head-on into the end wall: stopped, and set back by the bump's recoil (8 cm).
   const double end = 31 - h.profile.body_radius;
   const Eigen::Vector2d before(0, end - 0.02), through(0, end + 0.3);
   const Eigen::Vector2d held = h.probe.Reachable(before, through, 0, h.At(0, end + 0.3));
-  EXPECT_LE(held.y(), end + 1e-3);
-  EXPECT_GE(held.y(), end - 0.02 - 1e-9);
+  EXPECT_NEAR(held.y(), end - 0.10, 1e-9);
   EXPECT_NEAR(held.x(), 0, 1e-9);
+  EXPECT_GT(h.probe.Penetration(h.At(held.x(), held.y())), -1e-9);
   // A free step is walked as it is.
   const Eigen::Vector2d free_to(0.1, 10.05);
   EXPECT_EQ(h.probe.Reachable({0.1, 10}, free_to, 0, h.At(0.1, 10.05)), free_to);
