@@ -227,7 +227,8 @@ std::optional<double> BodyProbe::FindOpening(const Eigen::Vector2d& p, double fl
     return true;
   };
   const int side = scan.prefer_side >= 0 ? 1 : -1;
-  for (double o = 0; o <= scan.max_offset + 1e-9; o += 0.1)
+  const double step = scan.step > 0 ? scan.step : 0.1;
+  for (double o = 0; o <= scan.max_offset + 1e-9; o += step)
     for (int s : {side, -side}) {
       if (lane_free(p.x() + s * o)) return p.x() + s * o;
       if (o == 0) break;

@@ -47,6 +47,10 @@ class BodyProbe {
     double range = 1.3;       ///< m ahead the new lane must be free
     int prefer_side = 1;      ///< +1 right (+x), -1 left: tried first at every offset
     double max_offset = 1.2;  ///< m: the widest step considered
+    /// m between the lanes tried: hands and cane feel an edge continuously, so this is the
+    /// lane test's resolution, not a behaviour (a rollator's 0.8 m lane in a 0.85 m gap fits
+    /// only 5 cm of lane centres: WalkerAgent passes a finer step).
+    double step = 0.1;
   };
   /// The world x of the nearest free walking lane (+y) from p: the body can slide sideways to
   /// it and then walk `range` ahead without touching anything below `max_height`. nullopt: no

@@ -20,6 +20,13 @@ constexpr double kGoalRadius = 0.4;
 constexpr int kGiveUpScans = 3;       // explorations finding no way round before turning back
 constexpr int kGiveUpBlindStops = 8;  // device-only stops without getting forward
 constexpr double kProbeAgain = 0.05;  // m of probed way left ahead of the frame: stop, probe
+// m beyond the frame's front a way found by shuffling is held before steering back to the
+// walking line: the near level's 1 m (WarningOptions) and an item's depth (assumed 0.5 m).
+constexpr double kPassNear = 1.5;
+// m between the lanes an exploration tries (BodyProbe::Scan::step): hands and cane feel an edge
+// continuously; 2.5 cm resolves the 5 cm of lane centres a rollator's 0.8 m lane has in a
+// 0.85 m gap (the default 0.1 m missed them, and the walker walked on into the thing).
+constexpr double kExploreStep = 0.025;
 
 // Where an obstacle is, from a percept: its distance if told, else the middle of its level
 // (WarningOptions: near < 1 m, medium < 2 m, far < 4 m).
@@ -84,7 +91,7 @@ int WalkerAgent::FreeSide() {
   return rng_.Uniform(coins_++, 2) < 0.5 ? -1 : 1;  // nothing tells which side is free
 }
 
-void WalkerAgent::Avoid(int side, double obstacle_y, How how, double max_height, bool sidestep_now,
+bool WalkerAgent::Avoid(int side, double obstacle_y, How how, double max_height, bool sidestep_now,
                         bool moving) {
   // A new stop (not one while already standing, not for a person who will pass) counts
   // towards turning back unless the walker got forward since the first.
@@ -98,6 +105,7 @@ void WalkerAgent::Avoid(int side, double obstacle_y, How how, double max_height,
     scan.max_height = max_height;
     scan.range = w_.sighted ? std::clamp(obstacle_y - p_.y() + 0.5, 1.0, 3.0) : w_.cane_reach + 0.3;
     scan.max_offset = std::min(1.5, 2 * HalfWidth());
+    scan.step = kExploreStep;
     opening = probe_->FindOpening(p_, floor_z_, scan);
     explored = true;
     // The device said "in front, near" but the cane finds the way clear: the thing is higher
@@ -105,14 +113,21 @@ void WalkerAgent::Avoid(int side, double obstacle_y, How how, double max_height,
     if (how == How::kVerify && opening && std::abs(*opening - p_.x()) < 0.05)
       opening.reset(), explored = false;
   }
-  if (explored && !opening) {
-    if (counts) ++futile_scans_;  // no way round within reach
-  } else if (opening) {
-    // The gap is felt where it is, relative to the body: the walker steers by belief.
-    lateral_target_ = *opening + lat_err_;
+  const bool futile = explored && !opening;
+  if (futile && counts) ++futile_scans_;  // no way round within reach
+  if (opening) {
+    // The gap is felt where it is, relative to the body: the walker steers by belief. The
+    // first free lane just clears the thing: the walker goes a lane step further, not to the
+    // edge (a side-step stops within 1 cm of its aim).
+    const double past = std::abs(*opening - p_.x()) > 0.05
+                            ? (*opening > p_.x() ? kExploreStep : -kExploreStep)
+                            : 0.0;
+    lateral_target_ = *opening + past + lat_err_;
     if (std::abs(*opening - p_.x()) > 0.05) avoid_side_ = *opening > p_.x() ? 1 : -1;
   } else {
-    if (counts) ++blind_stops_;
+    // Nothing told where to go, or the exploration found no way round within reach: a blind
+    // step aside (standing still, the walker would walk on into what they have just felt).
+    if (counts && !futile) ++blind_stops_;
     const bool continuing = avoid_side_ == side && p_.y() < avoid_until_y_;
     // A blind step of `sidestep` from where the walker believes to be: lateral_target_ is a
     // believed position (Step steers and side-steps by belief), so a veered walker steps the
@@ -129,6 +144,7 @@ void WalkerAgent::Avoid(int side, double obstacle_y, How how, double max_height,
     turned_back_ = true;
     turn_back_reason_ = TurnBackReason();
   }
+  return futile;
 }
 
 std::string WalkerAgent::TurnBackReason() const {
@@ -169,13 +185,20 @@ double WalkerAgent::LawSpeed(double t) const {
   if (ProbesFromStops())
     v = std::max(v, StoppingSpeed(probed_clear_y_ - p_.y() - front, 0, a));
   else if (w_.cane)
-    v = std::max(v, CaneLawSpeed(w_, front));  // two-point touch (speed_law.h)
+    v = std::max(v, CaneSpeed());  // two-point touch (speed_law.h)
   if (device_range_ > 0) {
     double clear = device_range_ - front;
     if (t < warned_until_) clear = std::min(clear, warned_clear_y_ - p_.y() - front);
     v = std::max(v, StoppingSpeed(clear, device_latency_, a));
   }
   return v;
+}
+
+double WalkerAgent::CaneSpeed() const {
+  // CaneLawSpeed bisects 60 times; its inputs (the profile, the front) are fixed per walker.
+  const double front = FrontReach();
+  if (!(front == cane_front_)) cane_front_ = front, cane_speed_ = CaneLawSpeed(w_, front);
+  return cane_speed_;
 }
 
 void WalkerAgent::Perceive(const Percept& pc) {
@@ -235,6 +258,14 @@ void WalkerAgent::Perceive(const Percept& pc) {
         // corrected position takes the walker off the wall).
         lat_err_ = 0;
         stop_for(0.5);
+        // Shuffling the frame sideways into the wall: that way is done, shuffle the other.
+        if (shuffling_ && search_k_ > 0) {
+          if (!shuffle_back_)
+            shuffle_back_ = true, shuffle_dir_ = -shuffle_dir_, shuffle_n_ = 0;
+          else
+            shuffle_n_ = std::numeric_limits<int>::max() / 2;  // both ways done
+          AdvanceSearch(t);
+        }
         return;
       }
       // Bumped into it. A person moves on: step aside and let them pass; a thing: feel round it.
@@ -247,14 +278,17 @@ void WalkerAgent::Perceive(const Percept& pc) {
     case Percept::Source::kCane:
       // The tip met something in reach: stop, explore its extent with the cane, step round.
       // While standing or stepping sideways the person is exploring already.
-      // A thing already explored is passed by, not explored again.
-      if (t < stop_until_ || sidestep_) return;
+      // A thing already explored is passed by, not explored again. Standing to probe with the
+      // cane (ProbesFromStops) is the moment to find it: what the tip meets then is acted on.
+      if ((t < stop_until_ && !(probe_until_ >= 0 && t < probe_until_)) || sidestep_) return;
       if (auto k = known_.find(pc.instance); k != known_.end() && p_.y() < k->second) return;
       if (pc.instance) known_[pc.instance] = obstacle_y + 1.0;
       stop_for(w_.scan_time);
-      Avoid(away ? away : FreeSide(), obstacle_y,
-            m.cls == Warning::Class::kMoving ? How::kBlind : How::kExplore, w_.cane_height, true,
-            m.cls == Warning::Class::kMoving);
+      // No way round found: the thing is not passed; the cane meeting it again is news.
+      if (Avoid(away ? away : FreeSide(), obstacle_y,
+                m.cls == Warning::Class::kMoving ? How::kBlind : How::kExplore, w_.cane_height,
+                true, m.cls == Warning::Class::kMoving))
+        known_.erase(pc.instance);
       return;
     case Percept::Source::kDevice:
       break;
@@ -323,34 +357,97 @@ bool WalkerAgent::HeadingSearch(const Percept& pc, bool holds) {
 void WalkerAgent::AdvanceSearch(double t) {
   const RollatorOptions& r = w_.rollator;
   ++search_k_;
-  // +1, -1, +2, -2, ... steps: alternately either side of the heading the search began at.
-  const int n = (search_k_ + 1) / 2;
-  const double next = (search_k_ % 2 ? search_side_ : -search_side_) * n * r.search_step;
-  if (n * r.search_step > r.search_max + 1e-9) {
-    // No free heading within reach of the turn: the way is blocked here. Step aside blindly,
-    // and count it towards turning back as an exploration that found no way round.
-    search_k_ = 0, search_offset_ = 0;
-    if (p_.y() - episode_y_ > 0.5) episode_y_ = p_.y(), futile_scans_ = 0, blind_stops_ = 0;
-    ++futile_scans_;
-    busy_ = false;
-    Avoid(FreeSide(), p_.y() + 0.8, How::kBlind, 0, true, false);
-    return;
+  double next = 0;
+  if (!shuffling_) {
+    // +1, -1, +2, -2, ... steps: alternately either side of the heading the search began at.
+    const int n = (search_k_ + 1) / 2;
+    next = (search_k_ % 2 ? search_side_ : -search_side_) * n * r.search_step;
+    if (n * r.search_step > r.search_max + 1e-9) {
+      // No free heading within reach of the turn: back to forward, and shuffle the frame
+      // sideways along the thing until its edge leaves the device's view.
+      next = 0;
+      shuffling_ = true, shuffle_back_ = false;
+      shuffle_dir_ = search_side_, shuffle_n_ = 0;
+      shuffle_x0_ = shuffle_x_ = p_.x() + lat_err_;
+    }
   }
-  // Standing, the frame turns at the walker's turn rate; the device then needs its latency
-  // before the handles tell of the new heading, and search_confirm s of stillness say "free".
+  if (shuffling_ && !NextShuffle()) return GiveUpSearch();
+  // Standing, the frame turns at the walker's turn rate and shuffles at the side-step speed;
+  // the device then needs its latency before the handles tell of the new pose, and
+  // search_confirm s of stillness say "free".
   const double turn_time = std::abs(next - search_offset_) / kTurnRate;
+  const double slide_time =
+      shuffling_ ? std::abs(shuffle_x_ - (p_.x() + lat_err_)) / kSideSpeed : 0.0;
   search_offset_ = next;
-  search_heading_t_ = t + turn_time;
+  search_heading_t_ = t + std::max(turn_time, slide_time);
   search_judge_t_ = search_heading_t_ + device_latency_ + r.search_confirm;
   stop_until_ = std::max(stop_until_, search_judge_t_);
 }
 
-void WalkerAgent::FinishProbe() {
-  probed_clear_y_ = p_.y() + w_.rollator.cane_probe_reach;
+bool WalkerAgent::NextShuffle() {
+  const RollatorOptions& r = w_.rollator;
+  if (r.search_shuffle_step <= 0) return false;
+  // Out to the span, or until the frame meets a wall (Perceive turns the shuffle round): where
+  // the walker believes the wall is can be off by their veer, and a gap may lie just there.
+  for (;;) {
+    ++shuffle_n_;
+    const double x = shuffle_x0_ + shuffle_dir_ * shuffle_n_ * r.search_shuffle_step;
+    if (shuffle_n_ * r.search_shuffle_step <= r.search_shuffle_span + 1e-9) {
+      shuffle_x_ = lateral_target_ = x;
+      return true;
+    }
+    if (shuffle_back_) return false;  // both ways done
+    shuffle_back_ = true, shuffle_dir_ = -shuffle_dir_, shuffle_n_ = 0;
+  }
+}
+
+void WalkerAgent::GiveUpSearch() {
+  // No free heading and no free lane within the shuffle: the way is blocked here. Step aside
+  // blindly, and count it towards turning back as an exploration that found no way round.
+  search_k_ = 0, search_offset_ = 0, shuffling_ = false;
+  if (p_.y() - episode_y_ > 0.5) episode_y_ = p_.y(), futile_scans_ = 0, blind_stops_ = 0;
+  ++futile_scans_;
+  busy_ = false;
+  Avoid(FreeSide(), p_.y() + 0.8, How::kBlind, 0, true, false);
+}
+
+void WalkerAgent::FinishProbe(double t) {
+  const RollatorOptions& r = w_.rollator;
+  probed_clear_y_ = p_.y() + r.cane_probe_reach;
   // The arc covers the frame's width and a margin each side: a wall inside it is felt.
-  const double reach = w_.frame_width / 2 + w_.rollator.cane_arc_margin;
+  const double reach = w_.frame_width / 2 + r.cane_arc_margin;
   if (scene_.corridor_width > 0 && scene_.corridor_width / 2 - std::abs(p_.x()) < reach)
     lat_err_ = 0;
+  // The probe looks (RollatorOptions::cane_probe_arcs): is anything low in the frame's lane
+  // within the probed stretch? (Already stepping round what the tip met: nothing new.)
+  if (!probe_ || sidestep_) return;
+  BodyProbe::Scan lane;
+  lane.max_height = w_.cane_height, lane.max_offset = 0, lane.range = r.cane_probe_reach;
+  if (probe_->FindOpening(p_, floor_z_, lane) || !ProbeFeels()) return;
+  // Where it begins: the shortest stretch that is not free.
+  double at = FrontReach();
+  for (; at < r.cane_probe_reach; at += 0.1) {
+    lane.range = at;
+    if (!probe_->FindOpening(p_, floor_z_, lane)) break;
+  }
+  // Felt: explore it and step round, as a contact of the walking cane; the new lane is probed
+  // before walking on (Step), so nothing ahead is known clear now.
+  probed_clear_y_ = p_.y();
+  last_percept_ = Percept{};
+  last_percept_.t = t, last_percept_.source = Percept::Source::kCane;
+  last_percept_.knows_distance = true, last_percept_.meaning.distance = at;
+  last_percept_.meaning.cls = Warning::Class::kStationary;
+  last_percept_.meaning.level = Warning::Level::kNear;
+  stop_until_ = std::max(stop_until_, t + w_.scan_time);
+  busy_ = false;
+  const bool futile = Avoid(FreeSide(), p_.y() + at, How::kExplore, w_.cane_height, true, false);
+  // A way round within a hand's width of here: walked onto while walking, probed as found.
+  if (!futile && !sidestep_) probed_clear_y_ = p_.y() + r.cane_probe_reach;
+}
+
+bool WalkerAgent::ProbeFeels() {
+  const double miss = std::pow(1 - w_.cane_detect_center, w_.rollator.cane_probe_arcs);
+  return rng_.Uniform(probes_++, 4) >= miss;
 }
 
 void WalkerAgent::Step(double t, double dt, std::vector<TrialEvent>& events) {
@@ -370,10 +467,17 @@ void WalkerAgent::Step(double t, double dt, std::vector<TrialEvent>& events) {
       heading_err_ += search_offset_;
       search_offset_ = 0, search_k_ = 0;
       warned_until_ = -1;
+      if (shuffling_) {
+        // A lane found by shuffling: walk on along it until past what was near in front.
+        shuffling_ = false;
+        lateral_target_ = p_.x() + lat_err_;
+        avoid_side_ = shuffle_dir_;
+        avoid_until_y_ = std::max(avoid_until_y_, p_.y() + FrontReach() + kPassNear);
+      }
     }
   }
   if (ProbesFromStops()) {
-    if (probe_until_ >= 0 && t >= probe_until_) FinishProbe(), probe_until_ = -1;
+    if (probe_until_ >= 0 && t >= probe_until_) probe_until_ = -1, FinishProbe(t);
     if (probe_until_ < 0 && t >= stop_until_ &&
         probed_clear_y_ - p_.y() - FrontReach() < kProbeAgain) {
       probe_until_ = t + w_.rollator.cane_probe_time;
@@ -421,22 +525,34 @@ void WalkerAgent::Step(double t, double dt, std::vector<TrialEvent>& events) {
     const double dx = lateral_target_ - (p_.x() + lat_err_);
     const double step = std::clamp(dx, -kSideSpeed * dt, kSideSpeed * dt);
     next.x() += step;
-    if (std::abs(dx - step) < 0.01) sidestep_ = false;
+    if (std::abs(dx - step) < 0.01) {
+      sidestep_ = false;
+      if (ProbesFromStops()) probed_clear_y_ = -1e9;  // probe the new lane before walking it
+    }
   } else {
     // Steer towards the line ahead, with a little heading wander (walkers without sight
     // drift; the cane and the walls bring them back).
     // Steered by where the walker believes to be (veering: off by lat_err_).
-    const Eigen::Vector2d aim(lateral_target_, p_.y() + kLookAhead);
+    // A rollator about to be shuffled sideways stays facing forward: turned towards the new
+    // line while standing, its front corner would swing into the wall as it slides.
+    const bool facing = w_.frame_width > 0 && (sidestep_ || (shuffling_ && search_k_ > 0));
+    const Eigen::Vector2d aim(facing ? p_.x() + lat_err_ : lateral_target_, p_.y() + kLookAhead);
     const Eigen::Vector2d to = aim - Eigen::Vector2d(p_.x() + lat_err_, p_.y());
     const double want = std::atan2(-to.x(), to.y());
     // The walker believes to head heading_ - heading_err_ (veering).
     // A heading search turns the frame search_offset_ from that.
     double turn =
         std::remainder(want + heading_err_ + search_offset_ - heading_, 2 * std::numbers::pi);
-    if (!w_.sighted) turn += 0.02 * rng_.Gaussian(steps_, 1);
+    // (A rollator standing on its wheels does not wander: a search judges a still frame.)
+    if (!w_.sighted && !(w_.frame_width > 0 && v_ < 0.05)) turn += 0.02 * rng_.Gaussian(steps_, 1);
     heading_ += std::clamp(turn, -kTurnRate * dt, kTurnRate * dt);
     v_ += std::clamp(v_want - v_, -kDecel * dt, kAccel * dt);
     next += v_ * dt * Eigen::Vector2d(-std::sin(heading_), std::cos(heading_));
+    // The heading search's sideways shuffle, standing (RollatorOptions::search_shuffle_step).
+    if (shuffling_ && search_k_ > 0) {
+      const double dx = shuffle_x_ - (p_.x() + lat_err_);
+      next.x() += std::clamp(dx, -kSideSpeed * dt, kSideSpeed * dt);
+    }
   }
   // The floor under the next step: a step down nobody warned about is a fall.
   const double z_next = scene_.floor.HeightAt(next.y());

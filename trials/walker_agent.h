@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -45,6 +46,9 @@ class WalkerAgent {
   double LawSpeed(double t) const;
   /// m from the body axis to the leading edge: the body, or a rollator's frame in front of it.
   double FrontReach() const { return std::max(w_.body_radius, w_.frame_depth); }
+  /// m/s: the cane's law speed (CaneLawSpeed(profile, FrontReach()), trials/speed_law.h). Its
+  /// inputs are fixed per walker, so it is computed once per distinct front, not every step.
+  double CaneSpeed() const;
 
   /// Acts on a percept now (reaction time already spent by the caller).
   void Perceive(const Percept& p);
@@ -85,7 +89,8 @@ class WalkerAgent {
   /// Moves the walking line round an obstacle ending at obstacle_y, preferring `side` (+1
   /// right); `sidestep_now`: slide sideways before walking on. A `moving` obstacle (a person)
   /// passes by itself: stopping for it never counts towards turning back.
-  void Avoid(int side, double obstacle_y, How how, double max_height, bool sidestep_now,
+  /// Returns true when an exploration found no way round (then a blind step was taken).
+  bool Avoid(int side, double obstacle_y, How how, double max_height, bool sidestep_now,
              bool moving);
   /// Side to step to when the percept says "in front": away from the nearer wall, else a coin.
   int FreeSide();
@@ -99,6 +104,11 @@ class WalkerAgent {
   bool HeadingSearch(const Percept& p, bool holds);
   /// The next heading of the search, or its end (found free, or given up) at time t.
   void AdvanceSearch(double t);
+  /// The search's next sideways shuffle of the frame (RollatorOptions::search_shuffle_*); false
+  /// when both ways are exhausted.
+  bool NextShuffle();
+  /// The way is blocked here: the search's end as a scan that found no way round.
+  void GiveUpSearch();
   /// Cane and rollator at once (RollatorOptions::cane_probe_time): stops at the end of the
   /// probed stretch and sweeps the cane there.
   bool ProbesFromStops() const {
@@ -106,7 +116,9 @@ class WalkerAgent {
   }
   /// At the end of a probe stop: the stretch ahead is known, and a side wall within the arc
   /// tells where the walker is (not which way they face).
-  void FinishProbe();
+  void FinishProbe(double t);
+  /// True when what the probe stop found in the probed stretch is felt (a draw per stop).
+  bool ProbeFeels();
 
   WalkerProfile w_;
   const Scene& scene_;
@@ -143,9 +155,17 @@ class WalkerAgent {
   int search_k_ = 0;
   int search_side_ = 1;
   double search_heading_t_ = -1, search_judge_t_ = -1, search_warned_t_ = -1e9;
+  // Its sideways shuffle: on (no heading was free), the direction (+1 right), the step count
+  // in it, the believed x it started from and is heading for, and whether it has turned round.
+  bool shuffling_ = false, shuffle_back_ = false;
+  int shuffle_dir_ = 1, shuffle_n_ = 0;
+  double shuffle_x0_ = 0, shuffle_x_ = 0;
   // Probing from stops: y up to which the cane found the way clear, and the stop's end.
   double probed_clear_y_ = -1e9;
   double probe_until_ = -1;
+  uint64_t probes_ = 0;  ///< probe stops that found something (the draw's counter)
+  // CaneSpeed()'s memo: the front it was computed for (NaN: not yet) and the speed.
+  mutable double cane_front_ = std::numeric_limits<double>::quiet_NaN(), cane_speed_ = 0;
   CounterRng rng_;
   uint64_t steps_ = 0, coins_ = 0;
 };

@@ -24,13 +24,21 @@ const OptionTable<RollatorOptions>& RollatorOptions::Table() {
           .Number("search_confirm", &O::search_confirm, "s", Range::Between(0, 10),
                   "handles still this long after the device's latency: the heading is free "
                   "(assumed: two of walker_handles' 0.5 s code periods)")
+          .Number("search_shuffle_step", &O::search_shuffle_step, "m", Range::Between(0, 0.5),
+                  "sideways shuffle of the frame per step once no heading is free; 0: no "
+                  "shuffle (assumed)")
+          .Number("search_shuffle_span", &O::search_shuffle_span, "m", Range::Between(0, 3),
+                  "farthest shuffle either way from where the search began (assumed)")
           .Number("cane_probe_time", &O::cane_probe_time, "s", Range::Between(0, 30),
                   "standing to sweep the cane at each stop (seed 004 section I: stop "
                   "periodically and observe with the cane); 0: swept while walking (assumed)")
           .Number("cane_probe_reach", &O::cane_probe_reach, "m", Range::Between(0.1, 3),
                   "the cane's reach ahead of the body axis when probing from a stop (assumed)")
           .Number("cane_arc_margin", &O::cane_arc_margin, "m", Range::Between(0, 1),
-                  "the probe's arc beyond each side of the frame (assumed)");
+                  "the probe's arc beyond each side of the frame (assumed)")
+          .Integer("cane_probe_arcs", &O::cane_probe_arcs, "", Range::Between(1, 10),
+                   "cane arcs swept at each probe stop, each felt as the walking cane's centre "
+                   "detection (assumed: two arcs in cane_probe_time)");
   return t;
 }
 

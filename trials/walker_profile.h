@@ -26,6 +26,16 @@ struct RollatorOptions {
   double search_step = 15 * std::numbers::pi / 180;
   double search_max = 90 * std::numbers::pi / 180;
   double search_confirm = 1.0;
+  /** When no heading within search_max clears the handles, the walker turns the frame back to
+      forward and shuffles it sideways, facing forward, search_shuffle_step m at a time (each
+      step judged as a heading is: the device's latency, then search_confirm s of still
+      handles), first towards the side the heading search began on, up to search_shuffle_span m
+      from where the search began or until the frame meets a wall, then the other way as far. A gap
+     is found where the detector's pass-through band clears the obstacle's edge. Only when both ways
+     are exhausted is the way taken as blocked (a blind side-step, counted towards turning back as a
+     scan that found no way round). 0: no shuffle (the heading search alone). */
+  double search_shuffle_step = 0.04;
+  double search_shuffle_span = 1.0;
   /** Cane and rollator at once (the Walker/Cane arm): seed 004 section I, "a common technique
       for walker users who are blind is to stop periodically and observe their surroundings
       using a white cane, which is slow, tedious". Both hands push the frame while walking, so
@@ -36,6 +46,12 @@ struct RollatorOptions {
   double cane_probe_time = 2.0;
   double cane_probe_reach = 1.4;
   double cane_arc_margin = 0.1;
+  /** The probe stop looks: what reaches below cane_height into the probed stretch (the frame's
+      lane, to cane_probe_reach) is felt with probability 1 - (1 - cane_detect_center)^
+      cane_probe_arcs, each standing arc a draw of the walking cane's centre detection
+      (WalkerProfile::cane_detect_center, Kim & Emerson 2018); felt, it is explored and stepped
+      round as a cane contact, and the new lane is probed again before walking on. */
+  int cane_probe_arcs = 2;
 
   static const OptionTable<RollatorOptions>& Table();
   void Validate() const;  ///< std::invalid_argument naming every bad field

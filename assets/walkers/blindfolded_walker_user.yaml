@@ -33,11 +33,19 @@ veer_time: 10.0
 # seed 004 describes the behaviour, not its numbers; nothing here is fitted.
 rollator:
   # The smart walker's handles say only "close / mid / far" (seed 004 sections III and V): the
-  # user turns the frame in 15 deg steps, alternately either side, up to a quarter turn, until
+  # user turns the frame in 15 deg steps, alternately either side, until
   # the handles stay still for two of their 0.5 s code periods after the device's latency.
+  # Up to 45 deg either way (assumed): past that a rollator turned in place points at a
+  # hallway's wall, and the user shuffles the frame sideways instead (below).
   search_step_deg: 15
-  search_max_deg: 90
+  search_max_deg: 45
   search_confirm: 1.0
+  # No heading within 45 deg clears the handles: turn back to forward and shuffle the frame
+  # sideways (rollator users shuffle their walker sideways), 4 cm per step, each step judged as
+  # a heading is, out to 1 m or until the frame meets the wall, then the other way. Assumed: the smallest
+  # deliberate shuffle of a rollator's wheels; the span is a 1.8 m hallway's free width.
+  search_shuffle_step: 0.04
+  search_shuffle_span: 1.0
   # Walker/Cane: "stop periodically and observe their surroundings using a white cane"
   # (seed 004 section I). Both hands push while walking; at each stop one hand sweeps the cane
   # for 2 s (two arcs of ~0.5 s, and the hand off the frame and back), ahead to 1.4 m: a
@@ -48,3 +56,6 @@ rollator:
   cane_probe_time: 2.0
   cane_probe_reach: 1.4
   cane_arc_margin: 0.1
+  # The probe stop looks for what is in the probed stretch: two standing arcs (the 2 s above),
+  # each felt with the walking cane's centre detection (cane_detect_center): 86 % per stop.
+  cane_probe_arcs: 2

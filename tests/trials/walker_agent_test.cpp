@@ -12,6 +12,7 @@
 #include "sensors/ray_caster.h"
 #include "test_support.h"
 #include "trials/body_probe.h"
+#include "trials/speed_law.h"
 #include "trials/walker_profile.h"
 
 namespace etasim {
@@ -428,6 +429,37 @@ struct HallwayRun {
   int stops = 0;
 };
 
+// The stand-in walker_handles code of the nearest thing `nearest` m into the band, perceived
+// at t: directionless, close (< 1 m), mid (< 2 m) or far.
+Percept HandlesCode(double t, double nearest) {
+  Percept pc;
+  pc.t = t;
+  pc.knows_direction = false;  // walker_handles
+  pc.meaning.cls = Warning::Class::kStationary;
+  pc.meaning.level = nearest < 1   ? Warning::Level::kNear
+                     : nearest < 2 ? Warning::Level::kMedium
+                                   : Warning::Level::kFar;
+  return pc;
+}
+
+// Hands the agent the percepts due by t.
+void DeliverDue(WalkerAgent& a, std::vector<Percept>& due, double t) {
+  for (auto it = due.begin(); it != due.end();)
+    if (it->t <= t + 1e-9)
+      a.Perceive(*it), it = due.erase(it);
+    else
+      ++it;
+}
+
+// The frame meeting the wall `wall` at t (the loop's collision percept).
+Percept WallBump(double t, InstanceId wall) {
+  Percept bump;
+  bump.t = t, bump.source = Percept::Source::kTouch, bump.instance = wall;
+  bump.knows_distance = true, bump.meaning.distance = 0.1;
+  bump.meaning.cls = Warning::Class::kStationary, bump.meaning.level = Warning::Level::kNear;
+  return bump;
+}
+
 HallwayRun WalkTheHallway(const World& w, const WalkerProfile& p, uint64_t seed, bool device) {
   constexpr double kDt = 0.05, kLatency = 1.0, kHalf = 0.9;
   WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 29.5}, seed);
@@ -449,30 +481,13 @@ HallwayRun WalkTheHallway(const World& w, const WalkerProfile& p, uint64_t seed,
       for (double u = -0.4; u <= 0.41; u += 0.2)
         for (double z = 0.4; z <= 4.0 && z < nearest; z += 0.05)
           if (std::abs((pos + (p.frame_depth + z) * fwd + u * right).x()) >= kHalf) nearest = z;
-      if (nearest < 4.0) {
-        Percept pc;
-        pc.t = t + kLatency;
-        pc.knows_direction = false;  // walker_handles
-        pc.meaning.cls = Warning::Class::kStationary;
-        pc.meaning.level = nearest < 1   ? Warning::Level::kNear
-                           : nearest < 2 ? Warning::Level::kMedium
-                                         : Warning::Level::kFar;
-        due.push_back(pc);
-      }
+      if (nearest < 4.0) due.push_back(HandlesCode(t + kLatency, nearest));
     }
-    for (auto it = due.begin(); it != due.end();)
-      if (it->t <= t + 1e-9)
-        a.Perceive(*it), it = due.erase(it);
-      else
-        ++it;
+    DeliverDue(a, due, t);
     a.Step(t, kDt, ev);
     const bool now = std::abs(a.position().x()) + p.frame_width / 2 > kHalf;
     if (now && !touching) {
-      Percept bump;
-      bump.t = t, bump.source = Percept::Source::kTouch, bump.instance = wall;
-      bump.knows_distance = true, bump.meaning.distance = 0.1;
-      bump.meaning.cls = Warning::Class::kStationary, bump.meaning.level = Warning::Level::kNear;
-      a.Perceive(bump);
+      a.Perceive(WallBump(t, wall));
     }
     touching = now;
   }
@@ -540,6 +555,165 @@ TEST(WalkerAgent, RollatorAndCaneStopToProbeAtTheEndOfEachProbedStretch) {
   EXPECT_EQ(qk.stops, pr.stops) << "the stops are set by the probed stretch, not its time";
   const double saved = pr.stops * r.cane_probe_time / 2;
   EXPECT_NEAR(pr.time - qk.time, saved, 0.15 * saved);
+}
+
+// A row of items across a 3 m hallway with one 0.85 m gap, x in [-1.2, -0.35], its near face
+// at y = 8: the stand-in Kinect (+-0.4 m pass-through band, as above) is quiet only with the
+// frame's centre in [-0.8, -0.75], 5 cm that no heading within 45 deg and no blind 0.6 m
+// side-step reaches.
+struct RowRun {
+  bool reached = false, turned_back = false;
+  int row_hits = 0;  ///< 1: the frame was pushed into the row (the run ends there)
+};
+
+RowRun WalkPastTheRow(const WalkerProfile& p, uint64_t seed) {
+  constexpr double kDt = 0.05, kLatency = 1.0, kHalf = 1.5, kGap0 = -1.2, kGap1 = -0.35;
+  constexpr double kRow0 = 8.0, kRow1 = 8.4;
+  World w(R"(
+name: row
+world: {corridor: {length: 20, width: 3.0}}
+)");
+  auto in_row = [&](const Eigen::Vector2d& q) {
+    return q.y() >= kRow0 && q.y() <= kRow1 && (q.x() < kGap0 || q.x() > kGap1);
+  };
+  // Starting 1.5 m before the row, facing it: the first code is "close".
+  WalkerAgent a(p, *w.scene, {0, 6.5}, {0, 14}, seed);
+  a.SetDevicePreview(4.0, kLatency);
+  InstanceId wall = 0;
+  for (InstanceId id = 1; id < w.scene->instances.size(); ++id)
+    if (w.scene->instances[id].cls == SemanticClass::kWall) wall = id;
+  std::vector<TrialEvent> ev;
+  std::vector<Percept> due;
+  bool touching_wall = false;
+  RowRun r;
+  double t = 0;
+  for (int k = 0; t <= 600 && !a.done(); t = ++k * kDt) {
+    const Eigen::Vector2d pos = a.position();
+    const double h = a.heading();
+    const Eigen::Vector2d fwd(-std::sin(h), std::cos(h)), right(std::cos(h), std::sin(h));
+    if (k % 10 == 0) {
+      double nearest = 1e9;
+      for (double u = -0.4; u <= 0.41; u += 0.05)
+        for (double z = 0.4; z <= 4.0 && z < nearest; z += 0.05) {
+          const Eigen::Vector2d q = pos + (p.frame_depth + z) * fwd + u * right;
+          if (std::abs(q.x()) >= kHalf || in_row(q)) nearest = z;
+        }
+      if (nearest < 4.0) due.push_back(HandlesCode(t + kLatency, nearest));
+    }
+    DeliverDue(a, due, t);
+    a.Step(t, kDt, ev);
+    // The frame (its outline, 0.7 x 0.55 m) touching the row or a wall is a bump.
+    const Eigen::Vector2d q = a.position();
+    const Eigen::Vector2d f(-std::sin(a.heading()), std::cos(a.heading()));
+    const Eigen::Vector2d s(f.y(), -f.x());
+    bool row = false, at_wall = false;  // the frame's outline touching the row, a wall
+    for (double u = -p.frame_width / 2; u <= p.frame_width / 2 + 1e-9; u += 0.05)
+      for (double d : {0.0, p.frame_depth / 2, p.frame_depth}) {
+        const Eigen::Vector2d c = q + d * f + u * s;
+        row = row || in_row(c);
+        at_wall = at_wall || std::abs(c.x()) > kHalf;
+      }
+    if (row) {  // pushed into the row: the walk has failed
+      r.row_hits = 1;
+      break;
+    }
+    if (at_wall && !touching_wall) {
+      a.Perceive(WallBump(t, wall));
+    }
+    touching_wall = at_wall;
+  }
+  r.reached = a.reached_goal();
+  r.turned_back = a.turned_back();
+  return r;
+}
+
+// Seed 004 section V: the handles say neither where nor which way. With no free heading the
+// rollator user shuffles the frame sideways, facing forward, until the handles go still, and
+// walks through the gap; the heading search alone turns, steps aside blindly and gives up.
+TEST(WalkerAgent, SmartWalkerShufflesTheFrameSidewaysToAGapAndWalksThrough) {
+  WalkerProfile shuffling = Steady("blindfolded_walker_user");
+  shuffling.cane = false, shuffling.veer = 0;
+  ASSERT_GT(shuffling.rollator.search_shuffle_step, 0) << "the shipped rollator user shuffles";
+  WalkerProfile turning = shuffling;
+  turning.rollator.search_shuffle_step = 0;  // the heading search alone
+  constexpr int kWalkers = 8;
+  int through_shuffle = 0, through_turn = 0;
+  for (uint64_t seed = 1; seed <= kWalkers; ++seed) {
+    const RowRun s = WalkPastTheRow(shuffling, seed);
+    through_shuffle += s.reached && s.row_hits == 0;
+    const RowRun t = WalkPastTheRow(turning, seed);
+    through_turn += t.reached && t.row_hits == 0;
+  }
+  // 3 of 8 walk through; the others find the gap too, but the walking frame's heading wander
+  // brings the band's edge onto the row again in the gap, and turning there pushes it in.
+  EXPECT_GE(through_shuffle, 3) << "shuffling, walkers find the gap and walk through";
+  EXPECT_EQ(through_turn, 0) << "turning alone, the gap is not found";
+}
+
+// The Walker/Cane arm walked into what its probe stop should have found: the probe only timed
+// the stop and declared the probed stretch clear (seed004 obstacles: 3.8 hits per walker, 18 of
+// 38 on items the walking cane never met). Now the standing sweep looks: a box in the frame's
+// lane is felt (86 % per stop), explored and stepped round; with a cane that feels nothing
+// (detection 0, what the old probe amounted to) every walker pushes the frame into it.
+TEST(WalkerAgent, RollatorAndCaneFindTheBoxInTheProbedStretchAndStepRoundIt) {
+  World w(R"(
+name: box
+world:
+  corridor: {length: 14, width: 2.2}
+  obstacles:
+    - {kind: box, size: [0.5, 0.4, 0.6], at: [0.0, 6.0]}
+)");
+  InstanceId box = 0;
+  for (InstanceId id = 1; id < w.scene->instances.size(); ++id)
+    if (w.scene->instances[id].cls != SemanticClass::kWall &&
+        w.scene->instances[id].name.find("box") == 0)
+      box = id;
+  ASSERT_NE(box, 0u);
+  constexpr int kWalkers = 20;
+  auto hits = [&](const WalkerProfile& p) {
+    BodyProbe probe(w.caster, p);
+    int n = 0;
+    for (uint64_t seed = 1; seed <= kWalkers; ++seed) {
+      WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 12}, seed, &probe);
+      std::vector<TrialEvent> ev;
+      bool hit = false;
+      for (int k = 0; k < 4000 && !a.done() && !hit; ++k) {
+        a.Step(k * 0.05, 0.05, ev);
+        const auto around = probe.Surroundings(a.position(), a.heading(), 0, 0.0);
+        const auto c = around.find(box);
+        hit = c != around.end() && c->second.clearance < 0;
+      }
+      n += hit;
+    }
+    return n;
+  };
+  WalkerProfile p = Steady("blindfolded_walker_user");
+  p.veer = 0;
+  ASSERT_TRUE(p.cane && p.rollator.cane_probe_time > 0);
+  WalkerProfile numb = p;
+  numb.cane_detect_center = 0;
+  // Here the box is in the probed stretch at one stop: 14.5 % of the walkers miss it there (2.9
+  // of 20 expected; no walking cane in this test to find it as the frame closes in).
+  EXPECT_LE(hits(p), kWalkers * 3 / 10) << "the probe finds the box";
+  EXPECT_EQ(hits(numb), kWalkers) << "a probe that feels nothing walks every walker into it";
+}
+
+// CaneSpeed() memoises CaneLawSpeed (60 bisections) per walker: bit-identical to the direct
+// call, and so is the law speed built on it.
+TEST(WalkerAgent, CaneSpeedIsTheDirectCaneLawSpeedBitForBit) {
+  World w(kEmpty);
+  for (const char* name : {"vi_cane_only", "blindfolded_walker_user", "novice_vi_user"}) {
+    WalkerProfile p = LoadWalkerProfile(name);
+    p.rollator.cane_probe_time = 0;  // the walking cane's law
+    if (!p.cane) continue;
+    WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 20}, 1);
+    const double direct = CaneLawSpeed(p, a.FrontReach());
+    EXPECT_EQ(a.CaneSpeed(), direct) << name;
+    EXPECT_EQ(a.CaneSpeed(), direct) << name << ": the memo again";
+    const double law =
+        std::max(StoppingSpeed(p.unaided_clear, p.reaction_time, p.comfortable_decel), direct);
+    EXPECT_EQ(a.LawSpeed(0), p.sighted ? a.LawSpeed(0) : law) << name;
+  }
 }
 
 TEST(WalkerProfile, RollatorKeysAreReadAndRangeChecked) {
