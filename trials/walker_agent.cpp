@@ -105,7 +105,7 @@ bool WalkerAgent::Avoid(int side, double obstacle_y, How how, double max_height,
     scan.max_height = max_height;
     scan.range = w_.sighted ? std::clamp(obstacle_y - p_.y() + 0.5, 1.0, 3.0) : w_.cane_reach + 0.3;
     scan.max_offset = std::min(1.5, 2 * HalfWidth());
-    scan.step = kExploreStep;
+    if (w_.frame_width > 0) scan.step = kExploreStep;  // a frame's lane is the tight one
     opening = probe_->FindOpening(p_, floor_z_, scan);
     explored = true;
     // The device said "in front, near" but the cane finds the way clear: the thing is higher
@@ -115,18 +115,23 @@ bool WalkerAgent::Avoid(int side, double obstacle_y, How how, double max_height,
   }
   const bool futile = explored && !opening;
   if (futile && counts) ++futile_scans_;  // no way round within reach
+  // A rollator user who found no way round steps aside blindly: standing still, then walking
+  // on, they pushed the frame into what they had just felt (seed004 obstacles). Walkers without
+  // a frame keep the earlier rule (stand, walk on feeling it with the cane): not re-evaluated
+  // against seed 003 here, whose figures it holds.
+  const bool blind_after_futile = futile && w_.frame_width > 0;
   if (opening) {
     // The gap is felt where it is, relative to the body: the walker steers by belief. The
     // first free lane just clears the thing: the walker goes a lane step further, not to the
     // edge (a side-step stops within 1 cm of its aim).
-    const double past = std::abs(*opening - p_.x()) > 0.05
+    const double past = w_.frame_width > 0 && std::abs(*opening - p_.x()) > 0.05
                             ? (*opening > p_.x() ? kExploreStep : -kExploreStep)
                             : 0.0;
     lateral_target_ = *opening + past + lat_err_;
     if (std::abs(*opening - p_.x()) > 0.05) avoid_side_ = *opening > p_.x() ? 1 : -1;
-  } else {
-    // Nothing told where to go, or the exploration found no way round within reach: a blind
-    // step aside (standing still, the walker would walk on into what they have just felt).
+  } else if (!futile || blind_after_futile) {
+    // Nothing told where to go, or (a rollator) the exploration found no way round: a blind
+    // step aside.
     if (counts && !futile) ++blind_stops_;
     const bool continuing = avoid_side_ == side && p_.y() < avoid_until_y_;
     // A blind step of `sidestep` from where the walker believes to be: lateral_target_ is a
@@ -144,7 +149,7 @@ bool WalkerAgent::Avoid(int side, double obstacle_y, How how, double max_height,
     turned_back_ = true;
     turn_back_reason_ = TurnBackReason();
   }
-  return futile;
+  return blind_after_futile;
 }
 
 std::string WalkerAgent::TurnBackReason() const {

@@ -89,7 +89,8 @@ class WalkerAgent {
   /// Moves the walking line round an obstacle ending at obstacle_y, preferring `side` (+1
   /// right); `sidestep_now`: slide sideways before walking on. A `moving` obstacle (a person)
   /// passes by itself: stopping for it never counts towards turning back.
-  /// Returns true when an exploration found no way round (then a blind step was taken).
+  /// Returns true when an exploration found no way round and a rollator user stepped aside
+  /// blindly instead (the thing is then not passed).
   bool Avoid(int side, double obstacle_y, How how, double max_height, bool sidestep_now,
              bool moving);
   /// Side to step to when the percept says "in front": away from the nearer wall, else a coin.
