@@ -251,15 +251,37 @@ std::optional<double> BodyProbe::FindOpening(const Eigen::Vector2d& p, double fl
     const HitRecord hit = caster_.Cast(o, d, 0, length);
     return hit.hit && !Ignored(hit.instance);
   };
+  // m: how far ahead of the body's centre line (and of its sides) nothing stands, per height,
+  // less 1 cm: what the sideways sweep may reach forward.
+  std::vector<float> ahead_free;
+  const float reach = r + float(w_.frame_depth) + 0.01f;
+  for (double h : heights) {
+    float free = reach;
+    // Every 2 cm across the body (the frame): a chair's legs are 3 cm thick.
+    const double half = std::max(w_.body_radius, w_.frame_width / 2);
+    const int n = int(std::ceil(2 * half / 0.02));
+    for (int i = 0; i <= n; ++i) {
+      const double dx = -half + 2 * half * i / n;
+      const HitRecord hit =
+          caster_.Cast({float(p.x() + dx), float(p.y()), float(floor_z + h)}, {0, 1, 0}, 0, reach);
+      if (hit.hit && !Ignored(hit.instance)) free = std::min(free, hit.t);
+    }
+    ahead_free.push_back(std::max(0.f, free - 0.01f));
+  }
   auto lane_free = [&](double x) {
     const double slide = x - p.x();
     const Eigen::Vector3f side(slide >= 0 ? 1.f : -1.f, 0, 0), ahead(0, 1, 0);
-    for (double h : heights) {
-      const float z = float(floor_z + h);
-      // Sliding sideways: the leading shoulder sweeps the front, middle and back of the body.
+    for (size_t k = 0; k < heights.size(); ++k) {
+      const float z = float(floor_z + heights[k]);
+      // Sliding sideways: the leading shoulder sweeps the back, middle and front of the body
+      // (of the frame: its front), none of it past what the body stands against. The sweep's
+      // lane is a hand's width wider than the body, but not ahead of it: a chair's front legs
+      // 3 cm before the chest do not stop a shuffle sideways, and held at the chair a sweep a
+      // hand's width ahead started inside its seat, so every lane read "blocked".
       if (std::abs(slide) > 1e-3)
-        for (float dy : {-0.5f * r, 0.f, r, float(w_.frame_depth)})
-          if (blocked({float(p.x()), float(p.y()) + dy, z}, side, float(std::abs(slide)) + r))
+        for (float dy : {-0.5f * r, 0.f, float(w_.body_radius), float(w_.frame_depth)})
+          if (blocked({float(p.x()), float(p.y()) + std::min(dy, ahead_free[k]), z}, side,
+                      float(std::abs(slide)) + r))
             return false;
       // Then straight ahead across the lane's width.
       for (float dx : {-r, -0.5f * r, 0.f, 0.5f * r, r})

@@ -40,22 +40,25 @@ groups:
       - collisions.mean <= 3
       - detection.object.recall >= 0.3
       - detection.confusion.accuracy >= 0.5
-  # Measured: collisions 1.0 (1.25 without it, paired difference -0.25 [-1.05, +0.55]), reached
-  # goal 100 %, speed 0.60 m/s (0.41 without it), accuracy 0.81 (object recall 0.02: the stereo
+  # Measured: collisions 1.0 (1.0 without it, paired difference 0 [-1.30, +1.30]), reached
+  # goal 100 %, speed 0.59 m/s (0.40 without it), accuracy 0.80 (object recall 0.02: the stereo
   # path finder reports free paths, not obstacle rectangles). The paired bound is on the
-  # interval's upper end: with 4 walkers it is about +-0.8 wide.
+  # interval's upper end: with 4 walkers it is about +-1.3 wide since a hit is a contact
+  # started (trials/contact_episodes.h: a thing bumped again after stepping clear counts again;
+  # before, +-0.8 with one hit per thing per trial), so the bound is 1.5 (was 1.0).
   - name: seed003
     scenarios: [assets/scenarios/seed003_path/obstacles_2.yaml]
     devices: [seed003_belt, none]
     baseline: none
     expect:
       - reached_goal >= 0.75
-      - collisions - baseline <= 1.0
+      - collisions - baseline <= 1.5
       - detection.confusion.accuracy >= 0.7
-  # Measured: collisions 4.5 (4.5 with walker and cane; 3.0 at the earlier comfortable_decel
-  # 0.313), reached goal 25 %: the smart-walker users search for a free heading after a "close"
-  # warning (trials/walker_agent.h) and most give up after three scans in this cluttered
-  # hallway (README, seed 004); accuracy 0.48. The collision bound only keeps the walk sane.
+  # Measured: collisions 3.25 (1.75 with walker and cane), reached goal 0 % of 4 (60 % of 10 in
+  # `reproduce trials`): walls and boxes now stop the body, and the smart-walker users' search
+  # (heading scans, then shuffling the frame sideways, trials/walker_agent.h) often fails in
+  # this 1.8 m hallway (README, seed 004); accuracy 0.89. The collision bound only keeps the
+  # walk sane.
   - name: seed004
     scenarios: [assets/scenarios/seed004_table2/hallway_obstacles.yaml]
     devices: [seed004_walker, none]

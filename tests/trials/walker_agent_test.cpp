@@ -233,6 +233,33 @@ TEST(BodyProbe, OpeningIsTheNearestLaneClearOfTheBoxOnThePreferredSide) {
   EXPECT_GT(std::abs(*probe.FindOpening({0, 7.0}, 0, scan)), 0.3);
 }
 
+const char* kChair = R"(
+name: chair
+world:
+  corridor: {length: 20, width: 4.57, left_side: open, right_side: open}
+  obstacles:
+    - {kind: chair, at: [0.2, 16.0]}
+)";
+
+TEST(BodyProbe, HeldAgainstAChairsLegsTheWalkerStillFindsTheWayRound) {
+  // Seed 003's 5-obstacle path (assets/scenarios/seed003_path/obstacles_5.yaml): walls and boxes
+  // stop the body, so a cane user who bumps the chair stands with the chest a few cm from (or
+  // touching) its front legs. The shoulder's sideways sweep a hand's width ahead of the body
+  // crossed those legs at every lane and the walker turned back after three scans.
+  World w(kChair);
+  const WalkerProfile p = Steady("vi_cane_only");
+  BodyProbe probe(w.caster, p);
+  BodyProbe::Scan scan;
+  scan.max_height = p.cane_height;
+  scan.range = p.cane_reach + 0.3;
+  scan.max_offset = 1.5;
+  for (double y = 15.50; y <= 15.581; y += 0.02) {
+    const auto x = probe.FindOpening({0.19, y}, 0, scan);
+    ASSERT_TRUE(x.has_value()) << "at y " << y;
+    EXPECT_GE(std::abs(*x - 0.2), 0.45) << "at y " << y << ": the lane clears the chair";
+  }
+}
+
 TEST(WalkerAgent, CaneUserStepsRoundTheBoxAndWalksIntoTheSign) {
   World w(kBoxAndSign);
   const WalkerProfile p = Steady("vi_cane_only");
