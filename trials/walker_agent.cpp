@@ -144,7 +144,9 @@ bool WalkerAgent::Avoid(int side, double obstacle_y, How how, double max_height,
     avoid_side_ = side;
   }
   avoid_until_y_ = std::max(avoid_until_y_, obstacle_y + 0.8);
-  sidestep_ = sidestep_ || (sidestep_now && std::abs(lateral_target_ - (p_.x() + lat_err_)) > 0.05);
+  const bool stepping = sidestep_now && std::abs(lateral_target_ - (p_.x() + lat_err_)) > 0.05;
+  if (stepping) felt_way_ = opening.has_value();  // this side step goes where the way was felt
+  sidestep_ = sidestep_ || stepping;
   if (!turned_back_ && (futile_scans_ >= kGiveUpScans || blind_stops_ >= kGiveUpBlindStops)) {
     turned_back_ = true;
     turn_back_reason_ = TurnBackReason();
@@ -307,6 +309,10 @@ void WalkerAgent::Perceive(const Percept& pc) {
   // the thing warned of (the speed law slows the walker) until the warning is `memory` s old.
   warned_clear_y_ = t < warned_until_ ? std::min(warned_clear_y_, obstacle_y) : obstacle_y;
   warned_until_ = t + w_.memory;
+  // Stepping round what the cane or the hands found: the way is known by touch, and a code
+  // that says otherwise waits (held at a chair, the belt's alternating turn-left / turn-right
+  // moved a walker to and fro for 100 s where touch had found the way round).
+  if (sidestep_ && felt_way_) return;
   const int side = away ? away : FreeSide();
   // Already off the line on the side away from it: stay off until past it.
   if (away != 0 && away == avoid_side_) avoid_until_y_ = std::max(avoid_until_y_, obstacle_y + 0.8);

@@ -177,6 +177,7 @@ class WalkerAgent {
   CounterRng rng_;
   uint64_t steps_ = 0, coins_ = 0;
   MotionLimit limit_;
+  bool felt_way_ = false;  ///< the side step under way goes to a lane touch found (Avoid)
 };
 
 }  // namespace etasim
