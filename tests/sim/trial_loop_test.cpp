@@ -241,3 +241,31 @@ TEST(TrialLoop, SameSeedSameTrialsWhateverTheThreadCount) {
 
 }  // namespace
 }  // namespace etasim
+
+namespace etasim {
+namespace {
+
+TEST(TrialLoop, BeltUsersHeldAtTheChairFollowTheWayTouchFoundAndReachTheGoal) {
+  // Seed 003's 5-obstacle path with its belt (assets/scenarios/seed003_path/obstacles_5.yaml):
+  // walkers 5 and 8 bump the chair at y 16 m, their hands and cane find the way round, and the
+  // belt's codes (turn left, turn right: the stereo path finder at 1 Hz) arrive while they step
+  // there. Followed, they moved the walker to and fro at the chair until the time limit (both
+  // timed out); the side step to the lane touch found now ends before a code redirects it.
+  TrialOverrides ov;
+  ov.device = "seed003_belt";
+  ov.profile = "trained_vi_user";
+  const TrialPlan plan =
+      MakeTrialPlan(LoadScenario(std::string(ETASIM_SOURCE_DIR) +
+                                 "/assets/scenarios/seed003_path/obstacles_5.yaml"),
+                    ov);
+  for (int i : {5, 8}) {
+    const TrialOutcome o =
+        RunTrial(plan.setup, i, SeedsOf(plan.seed, plan.scenario.sha256, plan.device_name, i));
+    EXPECT_TRUE(o.record.metrics.reached_goal)
+        << "walker " << i << ": time " << o.record.metrics.time << " s, stopped at y "
+        << (o.record.path.empty() ? 0.0 : o.record.path.back().y);
+  }
+}
+
+}  // namespace
+}  // namespace etasim
