@@ -122,14 +122,14 @@ struct WalkerProfile {
   void Validate() const;  ///< std::invalid_argument naming the field
 };
 
-/// Loads assets/walkers/<name>.yaml, or a user's profile file (a name with '/' or ending in
-/// .yaml, resolved against `referring_file` as ResolveUserPath does); an unknown name is an
-/// InputError listing the profiles.
 /// rad: the stationary sd of a veering walker's heading error, veer / (v sqrt(2 veer_time)) at
 /// the preferred speed v: an integrated Ornstein-Uhlenbeck heading of that sd has the long-run
 /// lateral diffusion `veer` (WalkerProfile::veer).
 double VeerHeadingSd(const WalkerProfile& p);
 
+/// Loads assets/walkers/<name>.yaml, or a user's profile file (a name with '/' or ending in
+/// .yaml, resolved against `referring_file` as ResolveUserPath does); an unknown name is an
+/// InputError listing the profiles.
 WalkerProfile LoadWalkerProfile(const std::string& name, const std::string& referring_file = "",
                                 int line = 0);
 /// Parses profile text; `file` names it in messages (and its stem is the default name).
