@@ -208,13 +208,19 @@ TEST(BodyProbe, TheCaneFindsTheLowBoxNotTheHeadHeightSign) {
   EXPECT_TRUE(head);
 }
 
+// The cane's exploration of a profile: below its height, `range` ahead.
+BodyProbe::Scan CaneScan(const WalkerProfile& p, double range) {
+  BodyProbe::Scan scan;
+  scan.max_height = p.cane_height;
+  scan.range = range;
+  return scan;
+}
+
 TEST(BodyProbe, OpeningIsTheNearestLaneClearOfTheBoxOnThePreferredSide) {
   World w(kBoxAndSign);
   const WalkerProfile p = Steady("vi_cane_only");
   BodyProbe probe(w.caster, p);
-  BodyProbe::Scan scan;
-  scan.max_height = p.cane_height;
-  scan.range = 1.3;
+  BodyProbe::Scan scan = CaneScan(p, 1.3);
   // The box spans |x| <= 0.25; the lane is the body plus 5 cm (0.27 m) each side: the first
   // clear centre on the 0.1 m lattice is 0.6.
   for (int side : {1, -1}) {
@@ -249,9 +255,7 @@ TEST(BodyProbe, HeldAgainstAChairsLegsTheWalkerStillFindsTheWayRound) {
   World w(kChair);
   const WalkerProfile p = Steady("vi_cane_only");
   BodyProbe probe(w.caster, p);
-  BodyProbe::Scan scan;
-  scan.max_height = p.cane_height;
-  scan.range = p.cane_reach + 0.3;
+  BodyProbe::Scan scan = CaneScan(p, p.cane_reach + 0.3);
   scan.max_offset = 1.5;
   for (double y = 15.50; y <= 15.581; y += 0.02) {
     const auto x = probe.FindOpening({0.19, y}, 0, scan);
