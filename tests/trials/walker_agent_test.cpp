@@ -28,6 +28,13 @@ struct World {
   std::shared_ptr<Scene> scene;
   std::shared_ptr<SceneGeometry> geometry;
   RayCaster caster;
+  /// The last instance of class `cls` (0: none), e.g. the corridor's wall.
+  InstanceId Last(SemanticClass cls) const {
+    InstanceId found = 0;
+    for (InstanceId id = 1; id < scene->instances.size(); ++id)
+      if (scene->instances[id].cls == cls) found = id;
+    return found;
+  }
 };
 
 const char* kEmpty = R"(
@@ -495,9 +502,7 @@ HallwayRun WalkTheHallway(const World& w, const WalkerProfile& p, uint64_t seed,
   constexpr double kDt = 0.05, kLatency = 1.0, kHalf = 0.9;
   WalkerAgent a(p, *w.scene, {0, 0.5}, {0, 29.5}, seed);
   if (device) a.SetDevicePreview(4.0, kLatency);
-  InstanceId wall = 0;
-  for (InstanceId id = 1; id < w.scene->instances.size(); ++id)
-    if (w.scene->instances[id].cls == SemanticClass::kWall) wall = id;
+  const InstanceId wall = w.Last(SemanticClass::kWall);
   std::vector<TrialEvent> ev;
   std::vector<Percept> due;
   bool touching = false;
@@ -610,9 +615,7 @@ world: {corridor: {length: 20, width: 3.0}}
   // Starting 1.5 m before the row, facing it: the first code is "close".
   WalkerAgent a(p, *w.scene, {0, 6.5}, {0, 14}, seed);
   a.SetDevicePreview(4.0, kLatency);
-  InstanceId wall = 0;
-  for (InstanceId id = 1; id < w.scene->instances.size(); ++id)
-    if (w.scene->instances[id].cls == SemanticClass::kWall) wall = id;
+  const InstanceId wall = w.Last(SemanticClass::kWall);
   std::vector<TrialEvent> ev;
   std::vector<Percept> due;
   bool touching_wall = false;
